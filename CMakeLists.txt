@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.16)
+# C is enabled because VTK (pulled in by PCL's CMake config) needs it for its MPI target.
+project(lidarmesh VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LIDARMESH_BUILD_TESTS "Build the test suite" ON)
+option(LIDARMESH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+
+# Order matters: PCL first, so that VTK's FindTBB defines the TBB targets before TBB's own config.
+find_package(PCL 1.12 REQUIRED COMPONENTS common io)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(TBB REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Open3D REQUIRED)
+find_package(OpenVDB REQUIRED)
+find_package(Threads REQUIRED)
+
+# Third-party headers are SYSTEM so that -Werror judges our code only.
+add_library(lidarmesh_third_party INTERFACE)
+target_include_directories(lidarmesh_third_party SYSTEM INTERFACE
+  ${EIGEN3_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR} ${EMBREE_INCLUDE_DIRS})
+
+# lidarmesh_module(NAME DEPENDS ...): one static library per folder of modules/, from every .cpp
+# in it (recursively), so that adding a stage is adding a file.
+function(lidarmesh_module name)
+  cmake_parse_arguments(ARG "" "" "DEPENDS;SYSTEM_DEPENDS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  add_library(lidarmesh_${name} STATIC ${sources})
+  add_library(lidarmesh::${name} ALIAS lidarmesh_${name})
+  target_include_directories(lidarmesh_${name} PUBLIC ${PROJECT_SOURCE_DIR}/modules)
+  target_link_libraries(lidarmesh_${name} PUBLIC lidarmesh_third_party ${ARG_DEPENDS})
+  foreach(dep ${ARG_SYSTEM_DEPENDS})
+    get_target_property(dirs ${dep} INTERFACE_INCLUDE_DIRECTORIES)
+    if(dirs)
+      target_include_directories(lidarmesh_${name} SYSTEM PUBLIC ${dirs})
+    endif()
+    target_link_libraries(lidarmesh_${name} PUBLIC ${dep})
+  endforeach()
+  lidarmesh_warnings(lidarmesh_${name})
+endfunction()
+
+function(lidarmesh_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+endfunction()
+
+add_subdirectory(modules)
+add_subdirectory(pipelines)
+
+if(LIDARMESH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

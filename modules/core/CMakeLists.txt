@@ -1,0 +1,1 @@
+lidarmesh_module(core DEPENDS yaml-cpp TBB::tbb Threads::Threads SYSTEM_DEPENDS nanoflann::nanoflann)

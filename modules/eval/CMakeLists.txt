@@ -1,0 +1,1 @@
+lidarmesh_module(eval DEPENDS lidarmesh_core)

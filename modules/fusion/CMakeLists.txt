@@ -1,0 +1,1 @@
+lidarmesh_module(fusion DEPENDS lidarmesh_core)

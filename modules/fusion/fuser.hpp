@@ -1,0 +1,21 @@
+#pragma once
+// Stage `fuser`: merges a finished local mesh window into the global mesh (PUMA adds one every
+// M = 30 scans and removes duplicates, Vizzo et al. 2021, Sec. III-C).
+
+#include "core/registry.hpp"
+#include "core/triangle_mesh.hpp"
+
+namespace lidarmesh {
+
+class Fuser {
+public:
+    virtual ~Fuser() = default;
+    // Scans between two fusions (M).
+    virtual int every() const = 0;
+    virtual void fuse(TriangleMesh& global, const TriangleMesh& window) const = 0;
+};
+
+// The built-in fusers. The mesh-window fuser arrives with the mesh-map work.
+Registry<Fuser>& fuserRegistry();
+
+}  // namespace lidarmesh

@@ -1,0 +1,21 @@
+#pragma once
+// Single scan files. Every reader returns a scan with at least one point and only finite
+// coordinates; anything else is a lidarmesh::DataError naming the file and the problem.
+
+#include <string>
+
+#include "core/scan.hpp"
+
+namespace lidarmesh {
+
+// KITTI Velodyne .bin: float32 x y z reflectance per point, little-endian, no header.
+// Fills points and intensities.
+Scan readKittiBin(const std::string& path);
+// Writes points and intensities (0 where the scan has none), atomically.
+void writeKittiBin(const std::string& path, const Scan& scan);
+
+// By extension: .bin (KITTI), .ply (vertex x y z, and nx ny nz / intensity when present) or
+// .pcd (x y z, and normal_x normal_y normal_z / intensity when present, read with PCL).
+Scan readScanFile(const std::string& path);
+
+}  // namespace lidarmesh

@@ -1,0 +1,1 @@
+lidarmesh_module(maps DEPENDS lidarmesh_core lidarmesh_association lidarmesh_meshing lidarmesh_pruning lidarmesh_fusion)

@@ -1,0 +1,38 @@
+#pragma once
+// Stage `map`: the representation a pipeline builds from registered scans - PUMA's mesh, or a
+// baseline of its comparisons (TSDF, surfels, points). Each map integrates scans its own way
+// and offers a registration target for the next scan.
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "core/point_cloud.hpp"
+#include "core/registration_target.hpp"
+#include "core/registry.hpp"
+#include "core/scan.hpp"
+#include "core/se3.hpp"
+#include "core/triangle_mesh.hpp"
+
+namespace lidarmesh {
+
+class Map {
+public:
+    virtual ~Map() = default;
+    // Target kinds offered by target() (checked against the association before any data).
+    virtual std::vector<TargetKind> provides() const = 0;
+    // Adds a scan (sensor frame, with normals when the pipeline computes them) seen at `pose`.
+    virtual void integrate(const Scan& scan, const SE3& pose) = 0;
+    virtual RegistrationTarget target() const = 0;
+    // Bytes of the map structure as stored (for the memory-over-time plots, PUMA Fig. 4).
+    virtual std::size_t memoryBytes() const = 0;
+    // Waits for background work; called once after the last scan.
+    virtual void finish() {}
+    // The map as a mesh (written to mesh.ply) or as points (written to map.ply), if it is one.
+    virtual std::optional<TriangleMesh> mesh() const { return std::nullopt; }
+    virtual std::optional<PointCloud> cloud() const { return std::nullopt; }
+};
+
+Registry<Map>& mapRegistry();
+
+}  // namespace lidarmesh

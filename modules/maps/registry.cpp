@@ -1,0 +1,17 @@
+// The built-in maps: one line each.
+#include "maps/last_scan_map.hpp"
+#include "maps/voxel_point_map.hpp"
+
+namespace lidarmesh {
+
+Registry<Map>& mapRegistry() {
+    static Registry<Map> registry = [] {
+        Registry<Map> r("map");
+        r.add<LastScanMap>("last_scan", "the previous scan only (frame-to-frame ICP)");
+        r.add<VoxelPointMap>("points", "voxel-hashed raw points (frame-to-map ICP, Fig. 4 baseline)");
+        return r;
+    }();
+    return registry;
+}
+
+}  // namespace lidarmesh

@@ -1,0 +1,1 @@
+lidarmesh_module(meshing DEPENDS lidarmesh_core)

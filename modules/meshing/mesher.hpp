@@ -1,0 +1,27 @@
+#pragma once
+// Stage `mesher`: a surface reconstruction of the points of a local map (world frame, with
+// normals). PUMA uses screened Poisson (Kazhdan and Hoppe 2013) with per-vertex densities.
+
+#include <string>
+#include <vector>
+
+#include "core/point_cloud.hpp"
+#include "core/registry.hpp"
+#include "core/triangle_mesh.hpp"
+
+namespace lidarmesh {
+
+class Mesher {
+public:
+    virtual ~Mesher() = default;
+    // True when reconstruct() needs input normals (Poisson does).
+    virtual bool needsNormals() const = 0;
+    // Vertex attributes the output carries, e.g. {"density"} (checked against the pruner).
+    virtual std::vector<std::string> providedAttributes() const = 0;
+    virtual TriangleMesh reconstruct(const PointCloud& points) const = 0;
+};
+
+// The built-in meshers. The Poisson and PPM meshers arrive with the mesh-map work.
+Registry<Mesher>& mesherRegistry();
+
+}  // namespace lidarmesh

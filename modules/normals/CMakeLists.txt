@@ -1,0 +1,1 @@
+lidarmesh_module(normals DEPENDS lidarmesh_core TBB::tbb)

@@ -1,0 +1,77 @@
+#include "normals/range_image_normals.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace lidarmesh {
+
+void RangeImageNormals::Config::validate(const ConfigNode& node) const {
+    require(width > 1, node, "width", "> 1", width);
+    require(height > 1, node, "height", "> 1", height);
+    require(fov_up > fov_down, node, "fov_up", "greater than fov_down", fov_up);
+    require(max_range > 0.0, node, "max_range", "> 0", max_range);
+    require(max_gap > 0.0, node, "max_gap", "> 0", max_gap);
+}
+
+void RangeImageNormals::compute(Scan& scan) const {
+    const int W = config_.width;
+    const int H = config_.height;
+    const double up = config_.fov_up * M_PI / 180.0;
+    const double fov = (config_.fov_up - config_.fov_down) * M_PI / 180.0;
+
+    // Vertex map: for each pixel the index of the nearest point that falls in it.
+    std::vector<int> pixel_of(scan.size(), -1);
+    std::vector<int> winner(static_cast<std::size_t>(W) * H, -1);
+    std::vector<double> range(scan.size());
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+        const Eigen::Vector3d p = scan.points[i] - scan.origin;
+        const double r = p.norm();
+        range[i] = r;
+        if (r <= 0.0 || r > config_.max_range) continue;
+        const double yaw = std::atan2(p.y(), p.x());
+        const double pitch = std::asin(p.z() / r);
+        const int u = static_cast<int>(std::floor(0.5 * (1.0 - yaw / M_PI) * W)) % W;
+        const int v = static_cast<int>(std::floor((up - pitch) / fov * H));
+        if (v < 0 || v >= H) continue;
+        const int pix = v * W + u;
+        pixel_of[i] = pix;
+        int& w = winner[pix];
+        if (w < 0 || r < range[w]) w = static_cast<int>(i);
+    }
+
+    // Normal of each pixel from its right (wrapping) and lower neighbours.
+    std::vector<Eigen::Vector3d> pixel_normal(winner.size(), Eigen::Vector3d::Zero());
+    for (int v = 0; v + 1 < H; ++v) {
+        for (int u = 0; u < W; ++u) {
+            const int c = winner[v * W + u];
+            const int r = winner[v * W + (u + 1) % W];
+            const int d = winner[(v + 1) * W + u];
+            if (c < 0 || r < 0 || d < 0) continue;
+            const Eigen::Vector3d& p = scan.points[c];
+            const Eigen::Vector3d dr = scan.points[r] - p;
+            const Eigen::Vector3d dd = scan.points[d] - p;
+            const double gap = config_.max_gap * range[c];
+            if (dr.norm() > gap || dd.norm() > gap) continue;
+            Eigen::Vector3d n = dr.cross(dd);
+            const double len = n.norm();
+            if (len <= std::numeric_limits<double>::epsilon()) continue;
+            n /= len;
+            if (n.dot(p - scan.origin) > 0.0) n = -n;  // towards the sensor
+            pixel_normal[v * W + u] = n;
+        }
+    }
+
+    // Each point takes its pixel's normal when it lies on the winner's surface.
+    scan.normals.assign(scan.size(), Eigen::Vector3d::Zero());
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+        const int pix = pixel_of[i];
+        if (pix < 0) continue;
+        const int w = winner[pix];
+        if ((scan.points[i] - scan.points[w]).norm() <= config_.max_gap * range[w]) {
+            scan.normals[i] = pixel_normal[pix];
+        }
+    }
+}
+
+}  // namespace lidarmesh

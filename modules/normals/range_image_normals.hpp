@@ -1,0 +1,39 @@
+#pragma once
+// normals: {type: range_image} - PUMA's normals (Vizzo et al. 2021, Sec. III-A): project the
+// scan to a W x H spherical range image (nearest point wins a pixel), then take the cross
+// product of the right neighbour (wrapping at the image seam) and the lower neighbour,
+// oriented towards the sensor.
+
+#include "normals/normal_estimator.hpp"
+
+namespace lidarmesh {
+
+class RangeImageNormals : public NormalEstimator {
+public:
+    struct Config : lidarmesh::Config<Config> {
+        int width = 1024;
+        int height = 64;
+        double fov_up = 3.0;      // degrees
+        double fov_down = -25.0;  // degrees
+        double max_range = 50.0;  // metres; farther points get no normal
+        // Neighbours farther apart than this (relative to range) are not the same surface.
+        double max_gap = 0.1;     // fraction of the range
+        template <class V>
+        void fields(V& v) {
+            v("width", width, "range image columns");
+            v("height", height, "range image rows (beams)");
+            v("fov_up", fov_up, "upper edge of the vertical field of view [deg]");
+            v("fov_down", fov_down, "lower edge of the vertical field of view [deg]");
+            v("max_range", max_range, "points beyond this range get no normal [m]");
+            v("max_gap", max_gap, "largest neighbour distance, as a fraction of the range");
+        }
+        void validate(const ConfigNode& node) const;
+    };
+    explicit RangeImageNormals(const Config& config) : config_(config) {}
+    void compute(Scan& scan) const override;
+
+private:
+    Config config_;
+};
+
+}  // namespace lidarmesh

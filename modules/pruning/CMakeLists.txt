@@ -1,0 +1,1 @@
+lidarmesh_module(pruning DEPENDS lidarmesh_core)

@@ -1,0 +1,1 @@
+lidarmesh_module(registration DEPENDS lidarmesh_core lidarmesh_association TBB::tbb)

@@ -1,0 +1,45 @@
+#include "registration/gauss_newton.hpp"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+namespace lidarmesh {
+
+RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
+                                const std::vector<Eigen::Vector3d>& normals,
+                                const Eigen::Vector3d& origin, const SE3& initial,
+                                const RegistrationStages& stages, const SolverConfig& config) {
+    RegistrationResult result;
+    result.pose = initial;
+    const bool with_normals = stages.metric.needsSourceNormals() && !normals.empty();
+    std::vector<Eigen::Vector3d> world(points.size());
+    std::vector<Eigen::Vector3d> world_normals(with_normals ? normals.size() : 0);
+    Correspondences pairs;
+    for (int it = 0; it < config.max_iterations; ++it) {
+        const SE3& T = result.pose;
+        for (std::size_t i = 0; i < points.size(); ++i) world[i] = T * points[i];
+        if (with_normals) {
+            for (std::size_t i = 0; i < normals.size(); ++i) {
+                world_normals[i] = T.rotation() * normals[i];
+            }
+        }
+        stages.association.associate(world, T * origin, pairs);
+        result.correspondences = pairs.size();
+        result.iterations = it + 1;
+        if (pairs.size() < 6) break;  // not enough constraints for 6 DoF
+        const LinearSystem sys =
+            stages.metric.linearize(world, world_normals, pairs, stages.kernel);
+        result.rmse = std::sqrt(sys.cost / static_cast<double>(pairs.size()));
+        const Vector6d dx = sys.H.ldlt().solve(-sys.b);
+        if (!dx.allFinite()) break;
+        result.pose = SE3::exp(dx) * result.pose;
+        if (dx.norm() < config.convergence) {
+            result.converged = true;
+            break;
+        }
+    }
+    return result;
+}
+
+}  // namespace lidarmesh

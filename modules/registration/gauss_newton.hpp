@@ -1,0 +1,52 @@
+#pragma once
+// Scan-to-target registration: Gauss-Newton on SE(3) with robust reweighting. Every iteration
+// re-associates the FULL scan under the current estimate (the source never shrinks to the
+// previous inliers, unlike the reference PUMA code).
+
+#include <cstddef>
+#include <vector>
+
+#include "association/association.hpp"
+#include "core/config.hpp"
+#include "core/se3.hpp"
+#include "registration/kernel.hpp"
+#include "registration/metric.hpp"
+
+namespace lidarmesh {
+
+struct SolverConfig : Config<SolverConfig> {
+    int max_iterations = 30;
+    double convergence = 1e-5;  // stop when |dx| (m and rad) falls below
+    template <class V>
+    void fields(V& v) {
+        v("max_iterations", max_iterations, "Gauss-Newton iteration cap");
+        v("convergence", convergence, "stop when the update norm falls below this");
+    }
+    void validate(const ConfigNode& node) const {
+        require(max_iterations >= 1, node, "max_iterations", ">= 1", max_iterations);
+        require(convergence > 0.0, node, "convergence", "> 0", convergence);
+    }
+};
+
+struct RegistrationResult {
+    SE3 pose;
+    int iterations = 0;
+    std::size_t correspondences = 0;  // in the last iteration
+    bool converged = false;
+    double rmse = 0.0;  // of the weighted residuals in the last iteration
+};
+
+struct RegistrationStages {
+    const Association& association;
+    const Metric& metric;
+    const Kernel& kernel;
+};
+
+// Aligns `points` (sensor frame, with `normals` when the metric needs them; `origin` the
+// sensor centre in that frame) to the association's current target, starting at `initial`.
+RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
+                                const std::vector<Eigen::Vector3d>& normals,
+                                const Eigen::Vector3d& origin, const SE3& initial,
+                                const RegistrationStages& stages, const SolverConfig& config);
+
+}  // namespace lidarmesh

@@ -1,0 +1,33 @@
+#include "sim/world.hpp"
+
+#include <cmath>
+
+#include "sim/mesh_builder.hpp"
+
+namespace lidarmesh::sim {
+
+SE3 MovingObject::poseAt(double t) const {
+    const double s = start + speed * t;
+    const Eigen::Vector3d forward = path->tangent(s);
+    const Eigen::Vector3d left = path->left(s);
+    Eigen::Matrix3d R;
+    R.col(0) = forward;
+    R.col(1) = left;
+    R.col(2) = forward.cross(left);
+    return SE3(R, path->position(s));
+}
+
+TriangleMesh World::movingMeshAt(double t) const {
+    TriangleMesh mesh;
+    MeshBuilder builder(mesh);
+    for (const MovingObject& object : moving) {
+        const SE3 pose = object.poseAt(t);
+        Eigen::Isometry3d iso = Eigen::Isometry3d::Identity();
+        iso.linear() = pose.rotation();
+        iso.translation() = pose.translation();
+        builder.addMesh(object.mesh, iso);
+    }
+    return mesh;
+}
+
+}  // namespace lidarmesh::sim

@@ -1,0 +1,31 @@
+# The odometry-and-mapping pipeline (a library, so tests drive it directly) and the CLI.
+file(GLOB pipeline_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(lidarmesh_pipeline STATIC ${pipeline_sources})
+target_include_directories(lidarmesh_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/modules
+                                                     ${PROJECT_SOURCE_DIR})
+target_link_libraries(lidarmesh_pipeline PUBLIC ${LIDARMESH_MODULES})
+target_compile_definitions(lidarmesh_pipeline PRIVATE
+  LIDARMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LIDARMESH_VERSION="${PROJECT_VERSION}")
+lidarmesh_warnings(lidarmesh_pipeline)
+
+# The CLI, with the Google Benchmark suite (pipelines/bench/*.cpp) behind `lidarmesh bench`.
+find_package(benchmark REQUIRED)
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+add_executable(lidarmesh ${cli_sources})
+target_include_directories(lidarmesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(lidarmesh SYSTEM PRIVATE ${CLI11_INCLUDE_DIRS})
+target_link_libraries(lidarmesh PRIVATE lidarmesh_pipeline CLI11::CLI11 benchmark::benchmark)
+lidarmesh_warnings(lidarmesh)
+
+# The git revision, regenerated at every build (see git_revision.cmake).
+set(revision_header ${CMAKE_BINARY_DIR}/generated/lidarmesh_git_revision.hpp)
+add_custom_target(lidarmesh_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${revision_header}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/git_revision.cmake
+  BYPRODUCTS ${revision_header}
+  COMMENT "Recording the git revision")
+add_dependencies(lidarmesh_pipeline lidarmesh_git_revision)
+target_include_directories(lidarmesh_pipeline PRIVATE ${CMAKE_BINARY_DIR}/generated)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(lidarmesh_pipeline PUBLIC nlohmann_json::nlohmann_json)

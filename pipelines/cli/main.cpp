@@ -1,0 +1,43 @@
+// lidarmesh: LiDAR odometry and mesh mapping. See README.md.
+
+#include <iostream>
+
+#include "cli/command.hpp"
+#include "core/error.hpp"
+
+namespace {
+std::string g_invocation;
+}
+
+const std::string& lidarmesh::cli::invocation() { return g_invocation; }
+
+int main(int argc, char** argv) {
+    using namespace lidarmesh;
+    for (int i = 0; i < argc; ++i) g_invocation += (i ? " " : "") + std::string(argv[i]);
+    CLI::App app{"lidarmesh: modular LiDAR odometry and mesh mapping (PUMA, PPM and baselines)"};
+    app.require_subcommand(1);
+    cli::Action action;
+    cli::addRunCommand(app, action);
+    cli::addSimulateCommand(app, action);
+    cli::addEvaluateCommand(app, action);
+    cli::addBenchCommand(app, action);
+    cli::addStagesCommand(app, action);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    }
+    try {
+        return action ? action() : 0;
+    } catch (const ConfigError& e) {
+        std::cerr << "lidarmesh: configuration error: " << e.what() << "\n";
+        return 2;
+    } catch (const DataError& e) {
+        std::cerr << "lidarmesh: data error: " << e.what() << "\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "lidarmesh: error: " << e.what() << "\n";
+        return 1;
+    }
+}

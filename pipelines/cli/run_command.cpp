@@ -1,0 +1,59 @@
+// lidarmesh run: odometry and mapping of one sequence with a YAML pipeline.
+
+#include <cstdio>
+#include <iostream>
+
+#include "cli/command.hpp"
+#include "pipelines/run_sequence.hpp"
+
+namespace lidarmesh::cli {
+
+void addRunCommand(CLI::App& app, Action& action) {
+    auto* cmd = app.add_subcommand("run", "Run a YAML pipeline over a sequence and write its results");
+    auto options = std::make_shared<RunOptions>();
+    auto frames = std::make_shared<std::string>();
+    cmd->add_option("-c,--config", options->config_file, "pipeline YAML (see configs/)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    cmd->add_option("-d,--data", options->data,
+                    "KITTI root (with sequences/NN), a KITTI sequence folder, or a folder of "
+                    ".bin/.ply/.pcd scans")
+        ->required()
+        ->check(CLI::ExistingPath);
+    cmd->add_option("-s,--sequence", options->sequence, "KITTI sequence, e.g. 00");
+    cmd->add_option("--poses", options->poses_file,
+                    "ground-truth poses for a folder of scans (KITTI 3x4 or TUM)");
+    cmd->add_option("-f,--frames", *frames, "frame range A:B (B exclusive), e.g. 0:100");
+    cmd->add_option("-o,--out", options->out_dir, "output folder")->capture_default_str();
+    cmd->footer(
+        "Writes into --out: poses.txt (KITTI 3x4, LiDAR frame), config.yaml (resolved), "
+        "timings.csv, memory.csv, run.json, and mesh.ply or map.ply.\n"
+        "Exit codes: 0 ok, 2 usage or configuration error, 1 data or runtime error.");
+    cmd->callback([&action, options, frames] {
+        action = [options, frames] {
+            if (!frames->empty()) options->frames = FrameRange::parse(*frames);
+            options->command_line = invocation();
+            const RunSummary s = runSequence(*options);
+            std::printf("%zu frames in %.2f s (%.2f Hz)", s.frames, s.wall_seconds,
+                        s.wall_seconds > 0 ? s.frames / s.wall_seconds : 0.0);
+            if (s.lost_frames) std::printf(", %zu frames lost track", s.lost_frames);
+            std::printf("\n");
+            if (s.errors) {
+                const auto& e = *s.errors;
+                if (e.segments > 0) {
+                    std::printf("KITTI t_err %.3f %%  r_err %.4f deg/100m  (%zu segments)\n",
+                                e.kitti_t_err, e.kitti_r_err, e.segments);
+                }
+                std::printf(
+                    "ATE %.4f m  RPE per frame: t %.4f m (max %.4f)  r %.4f deg (max %.4f)  "
+                    "over %.1f m\n",
+                    e.ate_rmse, e.rpe_t_mean, e.rpe_t_max, e.rpe_r_mean, e.rpe_r_max,
+                    e.path_length);
+            }
+            std::printf("results in %s\n", options->out_dir.c_str());
+            return 0;
+        };
+    });
+}
+
+}  // namespace lidarmesh::cli

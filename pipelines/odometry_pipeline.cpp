@@ -1,0 +1,192 @@
+#include "pipelines/odometry_pipeline.hpp"
+
+#include <algorithm>
+
+#include "core/error.hpp"
+#include "pipelines/preprocess.hpp"
+
+namespace lidarmesh {
+
+const char* toString(TrackStatus status) {
+    switch (status) {
+        case TrackStatus::First: return "first";
+        case TrackStatus::Tracked: return "tracked";
+        case TrackStatus::Bootstrap: return "bootstrap";
+        case TrackStatus::Fallback: return "fallback";
+        case TrackStatus::Lost: return "lost";
+    }
+    return "?";
+}
+
+namespace {
+
+std::string join(const std::vector<TargetKind>& kinds) {
+    std::string s;
+    for (const auto k : kinds) s += (s.empty() ? "" : ", ") + toString(k);
+    return s;
+}
+
+bool overlaps(const std::vector<TargetKind>& a, const std::vector<TargetKind>& b) {
+    return std::any_of(a.begin(), a.end(), [&](TargetKind k) {
+        return std::find(b.begin(), b.end(), k) != b.end();
+    });
+}
+
+// Whether pairs found by `association` carry target normals: from the mesh itself, or from
+// the point normals the normals stage computes.
+bool pairsHaveNormals(const Association& association, const NormalEstimator& normals) {
+    if (association.providesNormals()) return true;
+    const auto kinds = association.accepts();
+    const bool points = std::find(kinds.begin(), kinds.end(), TargetKind::Points) != kinds.end();
+    return points && normals.producesNormals();
+}
+
+std::string typeOf(const YAML::Node& resolved) { return resolved["type"].as<std::string>(); }
+
+}  // namespace
+
+const std::vector<std::string>& OdometryPipeline::stageNames() {
+    static const std::vector<std::string> names{"preprocess", "normals", "registration", "map"};
+    return names;
+}
+
+OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(config) {
+    using namespace default_stage;
+    normals_ = normalsRegistry().create(config.normals, default_stage::normals);
+    association_ = associationRegistry().create(config.association, default_stage::association);
+    metric_ = metricRegistry().create(config.metric, default_stage::metric);
+    kernel_ = kernelRegistry().create(config.kernel, default_stage::kernel);
+    frame_to_frame_ =
+        associationRegistry().create(config.bootstrap_association, bootstrap_association);
+    map_ = mapRegistry().create(config.map, default_stage::map);
+
+    resolved_ = YAML::Node(YAML::NodeType::Map);
+    resolved_["preprocess"] = config.preprocess.toYaml();
+    resolved_["normals"] = normalsRegistry().resolve(config.normals, default_stage::normals);
+    YAML::Node reg(YAML::NodeType::Map);
+    reg["association"] =
+        associationRegistry().resolve(config.association, default_stage::association);
+    reg["metric"] = metricRegistry().resolve(config.metric, default_stage::metric);
+    reg["kernel"] = kernelRegistry().resolve(config.kernel, default_stage::kernel);
+    reg["solver"] = config.solver.toYaml();
+    resolved_["registration"] = reg;
+    YAML::Node boot(YAML::NodeType::Map);
+    boot["scans"] = config.bootstrap_scans;
+    boot["association"] =
+        associationRegistry().resolve(config.bootstrap_association, bootstrap_association);
+    resolved_["bootstrap"] = boot;
+    resolved_["tracking"] = config.tracking.toYaml();
+    resolved_["map"] = mapRegistry().resolve(config.map, default_stage::map);
+
+    // Do the stages fit together? Each failure names both sides and what would fit.
+    const std::string assoc = typeOf(reg["association"]);
+    const std::string metric = typeOf(reg["metric"]);
+    const std::string map = typeOf(resolved_["map"]);
+    const std::string normals = typeOf(resolved_["normals"]);
+    if (!overlaps(map_->provides(), association_->accepts())) {
+        config.association["type"].fail(
+            "association '" + assoc + "' searches " + join(association_->accepts()) +
+            " targets, but map '" + map + "' provides " + join(map_->provides()) +
+            "; choose an association that accepts " + join(map_->provides()));
+    }
+    if (metric_->needsTargetNormals() && !pairsHaveNormals(*association_, *normals_)) {
+        config.metric["type"].fail(
+            "metric '" + metric + "' needs target normals, but association '" + assoc +
+            "' gets them only from point normals and normals.type is '" + normals +
+            "'; use normals range_image or pca, or metric point_to_point");
+    }
+    if (metric_->needsSourceNormals() && !normals_->producesNormals()) {
+        config.metric["type"].fail("metric '" + metric + "' needs source normals, but normals.type is '" +
+                                   normals + "'; use normals range_image or pca");
+    }
+    const auto f2f = frame_to_frame_->accepts();
+    if (std::find(f2f.begin(), f2f.end(), TargetKind::Points) == f2f.end()) {
+        config.bootstrap_association["type"].fail(
+            "the frame-to-frame association registers against the previous scan's points, but '" +
+            typeOf(boot["association"]) + "' searches " + join(f2f) + "; use point_map");
+    }
+    if (metric_->needsTargetNormals() && !pairsHaveNormals(*frame_to_frame_, *normals_)) {
+        config.metric["type"].fail("metric '" + metric +
+                                   "' needs target normals for frame-to-frame ICP, but normals.type is '" +
+                                   normals + "'; use normals range_image or pca");
+    }
+}
+
+bool OdometryPipeline::lost(const RegistrationResult& r, const SE3& prediction) const {
+    return r.correspondences < static_cast<std::size_t>(config_.tracking.min_correspondences) ||
+           (r.pose.translation() - prediction.translation()).norm() > config_.tracking.max_jump;
+}
+
+RegistrationResult OdometryPipeline::registerFrameToFrame(const Scan& source, const SE3& initial) {
+    frame_to_frame_->setTarget(previous_.target());
+    return registerScan(source.points, source.normals, source.origin, initial,
+                        {*frame_to_frame_, *metric_, *kernel_}, config_.solver);
+}
+
+FrameResult OdometryPipeline::processFrame(const Scan& input) {
+    FrameResult out;
+    Scan scan;
+    Scan source;
+    {
+        ScopedTimer t(out.timings, "preprocess");
+        scan = cropRange(input, config_.preprocess.min_range, config_.preprocess.max_range);
+    }
+    {
+        ScopedTimer t(out.timings, "normals");
+        normals_->compute(scan);
+    }
+    {
+        ScopedTimer t(out.timings, "preprocess");
+        source = voxelDownsample(scan, config_.preprocess.voxel);
+    }
+    {
+        ScopedTimer t(out.timings, "registration");
+        if (poses_.empty()) {
+            out.pose = SE3::identity();
+            out.status = TrackStatus::First;
+        } else {
+            // Constant-velocity prediction: the last motion repeated.
+            const SE3& last = poses_.back();
+            const SE3 motion =
+                poses_.size() > 1 ? poses_[poses_.size() - 2].inverse() * last : SE3::identity();
+            const SE3 prediction = last * motion;
+            const RegistrationTarget target = map_->target();
+            const std::vector<TargetKind> kinds = association_->accepts();
+            const bool bootstrap =
+                poses_.size() < static_cast<std::size_t>(config_.bootstrap_scans) ||
+                std::none_of(kinds.begin(), kinds.end(),
+                             [&](TargetKind k) { return target.has(k); });
+            RegistrationResult r;
+            if (bootstrap) {
+                r = registerFrameToFrame(source, prediction);
+                out.status = TrackStatus::Bootstrap;
+            } else {
+                association_->setTarget(target);
+                r = registerScan(source.points, source.normals, source.origin, prediction,
+                                 {*association_, *metric_, *kernel_}, config_.solver);
+                out.status = TrackStatus::Tracked;
+                if (lost(r, prediction)) {
+                    r = registerFrameToFrame(source, prediction);
+                    out.status = TrackStatus::Fallback;
+                }
+            }
+            if (lost(r, prediction)) {
+                // Nothing to trust: keep moving as before rather than jump.
+                r.pose = prediction;
+                out.status = TrackStatus::Lost;
+            }
+            out.pose = r.pose;
+            out.correspondences = r.correspondences;
+            out.iterations = r.iterations;
+        }
+    }
+    {
+        ScopedTimer t(out.timings, "map");
+        map_->integrate(scan, out.pose);
+        previous_.integrate(scan, out.pose);
+    }
+    poses_.push_back(out.pose);
+    return out;
+}
+
+}  // namespace lidarmesh

@@ -1,0 +1,70 @@
+#pragma once
+// LiDAR odometry and mapping, per scan as in PUMA (Vizzo et al. 2021, Fig. 2):
+// normals -> associate and solve against the map's target -> integrate into the map.
+// Every stage is picked by name from YAML; the pipeline only composes them.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "association/association.hpp"
+#include "core/point_cloud.hpp"
+#include "core/scan.hpp"
+#include "core/se3.hpp"
+#include "core/timings.hpp"
+#include "maps/last_scan_map.hpp"
+#include "maps/map.hpp"
+#include "normals/normal_estimator.hpp"
+#include "pipelines/pipeline_config.hpp"
+#include "registration/gauss_newton.hpp"
+#include "registration/kernel.hpp"
+#include "registration/metric.hpp"
+
+namespace lidarmesh {
+
+// How a frame's pose was obtained.
+enum class TrackStatus { First, Tracked, Bootstrap, Fallback, Lost };
+const char* toString(TrackStatus status);
+
+struct FrameResult {
+    SE3 pose;  // sensor to world; the first frame is the world origin
+    TrackStatus status = TrackStatus::First;
+    std::size_t correspondences = 0;
+    int iterations = 0;
+    FrameTimings timings;  // preprocess, normals, registration, map
+};
+
+class OdometryPipeline {
+public:
+    // Builds every stage and checks that they fit together; a ConfigError otherwise. No data
+    // is touched here.
+    explicit OdometryPipeline(const PipelineConfig& config);
+
+    FrameResult processFrame(const Scan& scan);
+
+    // The configuration with every default filled in, as it ran.
+    const YAML::Node& resolvedConfig() const { return resolved_; }
+    static const std::vector<std::string>& stageNames();
+    Map& map() { return *map_; }
+    const std::vector<SE3>& poses() const { return poses_; }
+
+private:
+    RegistrationResult registerFrameToFrame(const Scan& source, const SE3& initial);
+    bool lost(const RegistrationResult& r, const SE3& prediction) const;
+
+    PipelineConfig config_;
+    YAML::Node resolved_;
+    std::unique_ptr<NormalEstimator> normals_;
+    std::unique_ptr<Association> association_;
+    std::unique_ptr<Association> frame_to_frame_;
+    std::unique_ptr<Metric> metric_;
+    std::unique_ptr<Kernel> kernel_;
+    std::unique_ptr<Map> map_;
+    std::vector<SE3> poses_;
+    LastScanMap previous_{LastScanMap::Config{}};  // for frame-to-frame ICP
+};
+
+}  // namespace lidarmesh

@@ -1,0 +1,83 @@
+#pragma once
+// The YAML of a pipeline, checked key by key: the stage sections are kept as nodes (each is
+// read by its registry when the pipeline is built), the plain sections as Config structs.
+//
+//   preprocess:   {min_range, max_range, voxel}
+//   normals:      {type: range_image | pca | none, ...}
+//   registration: {association: {type, ...}, metric: {type, ...}, kernel: {type, ...},
+//                  solver: {max_iterations, convergence}}
+//   bootstrap:    {scans, association: {type, ...}}
+//   tracking:     {min_correspondences, max_jump}
+//   map:          {type: points | ..., ...}
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/config.hpp"
+#include "core/config_node.hpp"
+#include "registration/gauss_newton.hpp"
+
+namespace lidarmesh {
+
+struct PreprocessConfig : Config<PreprocessConfig> {
+    double min_range = 2.0;    // metres; drops returns from the vehicle itself
+    double max_range = 100.0;  // metres
+    double voxel = 0.0;        // metres; > 0 downsamples the registration source
+    template <class V>
+    void fields(V& v) {
+        v("min_range", min_range, "drop points closer than this [m]");
+        v("max_range", max_range, "drop points farther than this [m]");
+        v("voxel", voxel, "voxel size of the registration source [m], 0 = full scan");
+    }
+    void validate(const ConfigNode& node) const {
+        require(min_range >= 0.0, node, "min_range", ">= 0", min_range);
+        require(max_range > min_range, node, "max_range", "> min_range", max_range);
+        require(voxel >= 0.0, node, "voxel", ">= 0", voxel);
+    }
+};
+
+// Lost-track detection (PUMA's reference code): too few correspondences, or a pose that jumps
+// far from the constant-velocity prediction, falls back to frame-to-frame ICP.
+struct TrackingConfig : Config<TrackingConfig> {
+    int min_correspondences = 1000;
+    double max_jump = 0.4;  // metres from the prediction
+    template <class V>
+    void fields(V& v) {
+        v("min_correspondences", min_correspondences, "fewer pairs means the track is lost");
+        v("max_jump", max_jump, "a larger distance from the prediction means lost [m]");
+    }
+    void validate(const ConfigNode& node) const {
+        require(min_correspondences >= 6, node, "min_correspondences", ">= 6",
+                min_correspondences);
+        require(max_jump > 0.0, node, "max_jump", "> 0", max_jump);
+    }
+};
+
+struct PipelineConfig {
+    PreprocessConfig preprocess;
+    ConfigNode normals;
+    ConfigNode association;
+    ConfigNode metric;
+    ConfigNode kernel;
+    SolverConfig solver;
+    int bootstrap_scans = 0;  // frame-to-frame ICP for the first N scans
+    ConfigNode bootstrap_association;
+    TrackingConfig tracking;
+    ConfigNode map;
+
+    // Rejects unknown sections and keys (quoting file and line); stage types are checked when
+    // the pipeline is built.
+    static PipelineConfig fromYaml(const ConfigNode& root);
+    static PipelineConfig load(const std::string& file) { return fromYaml(ConfigNode::load(file)); }
+};
+
+// Stage types used when a section omits `type`.
+namespace default_stage {
+inline constexpr const char* normals = "range_image";
+inline constexpr const char* association = "point_map";
+inline constexpr const char* metric = "point_to_plane";
+inline constexpr const char* kernel = "huber";
+inline constexpr const char* bootstrap_association = "point_map";
+inline constexpr const char* map = "points";
+}  // namespace default_stage
+
+}  // namespace lidarmesh

@@ -1,0 +1,117 @@
+#include "pipelines/run_sequence.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "io/mesh_io.hpp"
+#include "io/point_cloud_io.hpp"
+#include "io/scan_source.hpp"
+#include "io/trajectory_io.hpp"
+#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/progress.hpp"
+#include "pipelines/run_writer.hpp"
+
+namespace lidarmesh {
+
+FrameRange FrameRange::parse(const std::string& text) {
+    const auto colon = text.find(':');
+    auto number = [&](const std::string& s) -> std::size_t {
+        char* end = nullptr;
+        const long long v = std::strtoll(s.c_str(), &end, 10);
+        if (s.empty() || *end != '\0' || v < 0) {
+            throw ConfigError("--frames '" + text +
+                              "': expected A:B with non-negative integers, e.g. 0:100 or 50:");
+        }
+        return static_cast<std::size_t>(v);
+    };
+    if (colon == std::string::npos) number("");  // throws with the usage
+    FrameRange r;
+    const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
+    if (!a.empty()) r.first = number(a);
+    if (!b.empty()) r.end = number(b);
+    if (r.end && *r.end <= r.first) {
+        throw ConfigError("--frames '" + text + "': the end must be greater than the start");
+    }
+    return r;
+}
+
+RunSummary runSequence(const RunOptions& options) {
+    // Everything that can be checked without data is checked first.
+    const PipelineConfig config = PipelineConfig::load(options.config_file);
+    OdometryPipeline pipeline(config);
+
+    const auto source = openScanSource(options.data, options.sequence, options.poses_file);
+    const std::size_t end = options.frames.end.value_or(source->size());
+    if (options.frames.first >= source->size() || end > source->size()) {
+        throw ConfigError("--frames " + std::to_string(options.frames.first) + ":" +
+                          std::to_string(end) + " is outside " + source->description() +
+                          "; valid: 0:" + std::to_string(source->size()));
+    }
+
+    RunWriter writer(options.out_dir, OdometryPipeline::stageNames());
+    writer.writeConfig(pipeline.resolvedConfig());
+    const auto start = std::chrono::steady_clock::now();
+    Progress progress("run", end - options.frames.first);
+    RunSummary summary;
+    Trajectory estimate;
+    for (std::size_t i = options.frames.first; i < end; ++i) {
+        const Frame frame = source->read(i);
+        const FrameResult result = pipeline.processFrame(frame.scan);
+        writer.addFrame(i, result.pose, result.timings, toString(result.status),
+                        pipeline.map().memoryBytes());
+        estimate.poses.push_back(result.pose);
+        if (result.status == TrackStatus::Lost) ++summary.lost_frames;
+        ++summary.frames;
+        if (options.progress) progress.update(summary.frames);
+    }
+    pipeline.map().finish();
+    progress.finish();
+    summary.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    if (const auto mesh = pipeline.map().mesh()) writePly(writer.path("mesh.ply"), *mesh);
+    if (const auto cloud = pipeline.map().cloud()) {
+        writePointCloudPly(writer.path("map.ply"), cloud->points,
+                           cloud->hasNormals() ? &cloud->normals : nullptr);
+    }
+
+    nlohmann::json info;
+    info["command"] = options.command_line;
+    info["config_file"] = options.config_file;
+    info["data"] = source->description();
+    info["data_path"] = options.data;
+    info["sequence"] = options.sequence;
+    info["frames"] = {options.frames.first, end};
+    info["num_frames"] = summary.frames;
+    info["wall_time_s"] = summary.wall_seconds;
+    info["mean_hz"] = summary.wall_seconds > 0 ? summary.frames / summary.wall_seconds : 0.0;
+    info["lost_frames"] = summary.lost_frames;
+    if (const auto& gt = source->groundTruth()) {
+        // Ground truth re-expressed relative to the first frame of the range, like the estimate.
+        Trajectory truth;
+        const SE3 origin_inv = gt->poses[options.frames.first].inverse();
+        for (std::size_t i = options.frames.first; i < end; ++i) {
+            truth.poses.push_back(origin_inv * gt->poses[i]);
+        }
+        writeKittiPoses(writer.path("ground_truth.txt"), truth);
+        const OdometryErrors e = evaluateOdometry(estimate, truth);
+        summary.errors = e;
+        info["metrics"] = {{"kitti_t_err_percent", e.kitti_t_err},
+                           {"kitti_r_err_deg_per_100m", e.kitti_r_err},
+                           {"kitti_segments", e.segments},
+                           {"ate_rmse_m", e.ate_rmse},
+                           {"rpe_t_mean_m", e.rpe_t_mean},
+                           {"rpe_r_mean_deg", e.rpe_r_mean},
+                           {"rpe_t_max_m", e.rpe_t_max},
+                           {"rpe_r_max_deg", e.rpe_r_max},
+                           {"path_length_m", e.path_length}};
+    }
+    writer.finish(info);
+    return summary;
+}
+
+}  // namespace lidarmesh

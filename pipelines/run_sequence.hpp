@@ -1,0 +1,40 @@
+#pragma once
+// `lidarmesh run` as a library call: build the pipeline from YAML (all checks before any data
+// is read), stream the frames through it, write the run folder (see run_writer.hpp).
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "eval/odometry_metrics.hpp"
+
+namespace lidarmesh {
+
+struct FrameRange {
+    std::size_t first = 0;
+    std::optional<std::size_t> end;  // exclusive; nullopt = to the last frame
+    // "A:B", "A:" or ":B" (half-open, like Python slices); ConfigError otherwise.
+    static FrameRange parse(const std::string& text);
+};
+
+struct RunOptions {
+    std::string config_file;
+    std::string data;
+    std::string sequence;
+    std::string poses_file;  // ground truth for a folder of scans
+    FrameRange frames;
+    std::string out_dir = "results/run";
+    bool progress = true;   // a progress line on an interactive terminal
+    std::string command_line;
+};
+
+struct RunSummary {
+    std::size_t frames = 0;
+    double wall_seconds = 0.0;
+    std::optional<OdometryErrors> errors;  // when the data has ground truth
+    std::size_t lost_frames = 0;
+};
+
+RunSummary runSequence(const RunOptions& options);
+
+}  // namespace lidarmesh

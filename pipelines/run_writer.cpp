@@ -1,0 +1,88 @@
+#include "pipelines/run_writer.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "lidarmesh_git_revision.hpp"
+
+namespace lidarmesh {
+
+std::string gitRevision() { return LIDARMESH_GIT_REVISION; }
+bool gitDirty() { return LIDARMESH_GIT_DIRTY; }
+
+namespace {
+std::ofstream openPartial(const std::string& path) {
+    std::ofstream out(path + ".partial", std::ios::trunc);
+    if (!out) throw DataError(path + ".partial: cannot create the file");
+    return out;
+}
+void promote(std::ofstream& out, const std::string& path) {
+    out.close();
+    if (!out) throw DataError(path + ".partial: write failed");
+    std::filesystem::rename(path + ".partial", path);
+}
+}  // namespace
+
+RunWriter::RunWriter(const std::string& out_dir, const std::vector<std::string>& stage_names)
+    : dir_(out_dir), stages_(stage_names) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir_, ec);
+    if (ec) throw DataError(dir_ + ": cannot create the output folder: " + ec.message());
+    poses_ = openPartial(path("poses.txt"));
+    timings_ = openPartial(path("timings.csv"));
+    memory_ = openPartial(path("memory.csv"));
+    timings_ << "frame,status";
+    for (const auto& s : stages_) timings_ << "," << s;
+    timings_ << ",total\n";
+    memory_ << "frame,map_bytes\n";
+}
+
+RunWriter::~RunWriter() = default;
+
+void RunWriter::writeConfig(const YAML::Node& resolved) {
+    AtomicFile f(path("config.yaml"));
+    YAML::Emitter e;
+    e << resolved;
+    f.stream() << "# Resolved lidarmesh configuration (every default filled in), revision "
+               << gitRevision() << (gitDirty() ? " with uncommitted changes" : "") << "\n"
+               << e.c_str() << "\n";
+    f.commit();
+}
+
+void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings& timings,
+                         const std::string& status, std::size_t map_bytes) {
+    const Eigen::Matrix4d T = pose.matrix();
+    char line[512];
+    int n = 0;
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 4; ++c) {
+            n += std::snprintf(line + n, sizeof(line) - static_cast<std::size_t>(n), "%s%.9e",
+                               (r == 0 && c == 0) ? "" : " ", T(r, c));
+        }
+    }
+    poses_ << line << "\n";
+    timings_ << index << "," << status;
+    for (const auto& s : stages_) timings_ << "," << timings.get(s);
+    timings_ << "," << timings.total() << "\n";
+    memory_ << index << "," << map_bytes << "\n";
+    poses_.flush();
+    timings_.flush();
+    memory_.flush();
+    if (!poses_ || !timings_ || !memory_) throw DataError(dir_ + ": writing results failed");
+}
+
+void RunWriter::finish(nlohmann::json run_info) {
+    promote(poses_, path("poses.txt"));
+    promote(timings_, path("timings.csv"));
+    promote(memory_, path("memory.csv"));
+    run_info["revision"] = gitRevision();
+    run_info["revision_dirty"] = gitDirty();
+    AtomicFile f(path("run.json"));
+    f.stream() << run_info.dump(2) << "\n";
+    f.commit();
+    finished_ = true;
+}
+
+}  // namespace lidarmesh

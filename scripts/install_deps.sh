@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages lidarmesh needs to build, test and plot. Idempotent: when
+# every package is present it returns in about a second without calling apt.
+# Run as root (or with sudo available).
+set -euo pipefail
+
+PACKAGES=(
+  cmake g++ make git pkg-config
+  libeigen3-dev libboost-dev libyaml-cpp-dev libtbb-dev nlohmann-json3-dev
+  libpcl-dev libflann-dev libnanoflann-dev
+  libembree-dev libopen3d-dev libopenvdb-dev
+  libcli11-dev catch2 libbenchmark-dev
+  python3-matplotlib python3-numpy
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install_deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

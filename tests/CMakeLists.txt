@@ -1,0 +1,19 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One test binary: every tests/unit/<module>/*.cpp and tests/integration/*.cpp, so a new test
+# is a new file. Tests that need ../shared/data report "skipped" when it is absent.
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(lidarmesh_tests ${test_sources})
+target_include_directories(lidarmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lidarmesh_tests PRIVATE lidarmesh_pipeline Catch2::Catch2)
+target_compile_definitions(lidarmesh_tests PRIVATE
+  LIDARMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+  LIDARMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LIDARMESH_CLI="$<TARGET_FILE:lidarmesh>")
+lidarmesh_warnings(lidarmesh_tests)
+add_dependencies(lidarmesh_tests lidarmesh)
+catch_discover_tests(lidarmesh_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,0 +1,38 @@
+#include "support/test_data.hpp"
+
+#include <array>
+#include <cstdio>
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+
+namespace lidarmesh::test {
+
+std::optional<std::filesystem::path> sharedData(const std::string& name) {
+    const std::filesystem::path p = std::filesystem::path(LIDARMESH_SHARED_DATA) / name;
+    if (std::filesystem::exists(p)) return p;
+    WARN("skipped: test data " << p.string()
+                               << " not found (it ships beside the repository, not in it)");
+    return std::nullopt;
+}
+
+std::filesystem::path scratchDir(const std::string& tag) {
+    const auto dir = std::filesystem::temp_directory_path() / ("lidarmesh_test_" + tag);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+int runCli(const std::string& args, std::string* output) {
+    const std::string cmd = std::string(LIDARMESH_CLI) + " " + args + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (!pipe) return -1;
+    std::array<char, 4096> buf{};
+    std::string out;
+    while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+    const int status = pclose(pipe);
+    if (output) *output = out;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace lidarmesh::test

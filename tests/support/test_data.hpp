@@ -1,0 +1,20 @@
+#pragma once
+// Where the tests find data: the real KITTI frames in ../shared/data (absent from a user's
+// clone: tests that need them report "skipped" and pass), and a scratch folder per test.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace lidarmesh::test {
+
+// ../shared/data/<name>, or nullopt after a WARN saying the test is skipped.
+std::optional<std::filesystem::path> sharedData(const std::string& name);
+
+// A fresh empty folder under the system temp dir, named after `tag`.
+std::filesystem::path scratchDir(const std::string& tag);
+
+// Runs the lidarmesh CLI with `args`, returns its exit code; stdout+stderr go to `output`.
+int runCli(const std::string& args, std::string* output = nullptr);
+
+}  // namespace lidarmesh::test

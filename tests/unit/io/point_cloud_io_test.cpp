@@ -1,0 +1,96 @@
+// Point cloud PLY round trips and PCD files written by PCL.
+#include <filesystem>
+
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+#include <catch2/catch.hpp>
+
+#include "io/point_cloud_io.hpp"
+#include "io/scan_file.hpp"
+#include "support/test_data.hpp"
+#include "unit/io/io_test_support.hpp"
+
+namespace fs = std::filesystem;
+using namespace lidarmesh;
+
+TEST_CASE("io: point cloud PLY round-trips positions in double precision", "[io][roundtrip]") {
+    const std::string path = (test::scratchDir("io_cloud") / "map.ply").string();
+    const Scan scan = test::helixScan(1000);
+    std::vector<Eigen::Vector3d> points = scan.points;
+    for (auto& p : points) p += Eigen::Vector3d(4321.0, -1234.0, 0.0);  // km-scale map
+    std::vector<Eigen::Vector3d> normals(points.size(), Eigen::Vector3d(0, 0, 1));
+    const std::map<std::string, std::vector<double>> attributes = {
+        {"intensity", std::vector<double>(points.size(), 0.5)}};
+    writePointCloudPly(path, points, &normals, &attributes);
+
+    CHECK(readPointCloud(path) == points);
+    const Scan back = readScanFile(path);
+    CHECK(back.points == points);
+    CHECK(back.normals == normals);
+    CHECK(back.intensities == std::vector<float>(points.size(), 0.5f));
+}
+
+TEST_CASE("io: point cloud PLY with mismatched normals is refused", "[io][errors]") {
+    const std::string path = (test::scratchDir("io_cloud_bad") / "map.ply").string();
+    const std::vector<Eigen::Vector3d> points(3, Eigen::Vector3d::Zero());
+    const std::vector<Eigen::Vector3d> normals(2, Eigen::Vector3d::UnitZ());
+    REQUIRE_DATA_ERROR(writePointCloudPly(path, points, &normals),
+                       Catch::Contains(path) && Catch::Contains("2 normals for 3 vertices"));
+}
+
+TEST_CASE("io: a PCD written by PCL is read with intensities and normals", "[io][pcd]") {
+    const fs::path dir = test::scratchDir("io_pcd");
+    pcl::PointCloud<pcl::PointXYZINormal> cloud;
+    for (int i = 0; i < 100; ++i) {
+        pcl::PointXYZINormal p;
+        p.x = 0.1f * i;
+        p.y = -0.2f * i;
+        p.z = 1.0f / (1 + i);
+        p.intensity = 0.01f * i;
+        p.normal_x = 0.0f;
+        p.normal_y = 0.6f;
+        p.normal_z = 0.8f;
+        cloud.push_back(p);
+    }
+    REQUIRE(pcl::io::savePCDFileBinary((dir / "binary.pcd").string(), cloud) == 0);
+    const Scan scan = readScanFile((dir / "binary.pcd").string());
+    REQUIRE(scan.size() == 100);
+    CHECK(scan.points[42] == Eigen::Vector3d(cloud[42].x, cloud[42].y, cloud[42].z));
+    CHECK(scan.intensities[42] == cloud[42].intensity);
+    CHECK(scan.normals[42] == Eigen::Vector3d(0.0f, 0.6f, 0.8f));
+
+    pcl::PointCloud<pcl::PointXYZ> plain;
+    plain.push_back(pcl::PointXYZ(1, 2, 3));
+    plain.push_back(pcl::PointXYZ(4, 5, 6));
+    REQUIRE(pcl::io::savePCDFileASCII((dir / "ascii.pcd").string(), plain) == 0);
+    const Scan ascii = readScanFile((dir / "ascii.pcd").string());
+    REQUIRE(ascii.size() == 2);
+    CHECK(ascii.points[1] == Eigen::Vector3d(4, 5, 6));
+    CHECK(ascii.intensities.empty());
+    CHECK(ascii.normals.empty());
+    CHECK(readPointCloud((dir / "ascii.pcd").string()).size() == 2);
+}
+
+TEST_CASE("io: a PCD with NaN points or a bad header is refused", "[io][pcd][errors]") {
+    const fs::path dir = test::scratchDir("io_pcd_bad");
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    cloud.push_back(pcl::PointXYZ(1, 2, 3));
+    cloud.push_back(pcl::PointXYZ(std::nanf(""), 0, 0));
+    cloud.is_dense = false;
+    REQUIRE(pcl::io::savePCDFileBinary((dir / "nan.pcd").string(), cloud) == 0);
+    REQUIRE_DATA_ERROR(readScanFile((dir / "nan.pcd").string()),
+                       Catch::Contains("nan.pcd") && Catch::Contains("1 of 2 points") &&
+                           Catch::Contains("point 1"));
+    // PCL 1.13 itself segfaults on these two (PCL issue #5854); readScanFile must not.
+    test::writeText(dir / "garbage.pcd", "not a pcd\n");
+    REQUIRE_DATA_ERROR(readScanFile((dir / "garbage.pcd").string()),
+                       Catch::Contains("garbage.pcd") && Catch::Contains("not a PCD file"));
+    test::writeText(dir / "empty.pcd", "");
+    REQUIRE_DATA_ERROR(readScanFile((dir / "empty.pcd").string()),
+                       Catch::Contains("empty.pcd") && Catch::Contains("not a PCD file"));
+    test::writeText(dir / "short.pcd",
+                    "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\n"
+                    "HEIGHT 1\nPOINTS 3\nDATA ascii\n1 2 3\n4 5 6\n");
+    REQUIRE_DATA_ERROR(readScanFile((dir / "short.pcd").string()),
+                       Catch::Contains("short.pcd") && Catch::Contains("PCL cannot read"));
+}
