@@ -30,8 +30,7 @@ void AtomicFile::commit() {
         throw DataError(path_ + ": writing failed (disk full or file system error)");
     }
     if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
-        throw DataError(path_ + ": cannot rename " + tmp_path_ + " to it: " +
-                        std::strerror(errno));
+        throw DataError(path_ + ": cannot rename " + tmp_path_ + " to it: " + std::strerror(errno));
     }
     committed_ = true;
 }

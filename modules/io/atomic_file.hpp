@@ -11,7 +11,7 @@
 namespace lidarmesh {
 
 class AtomicFile {
-public:
+  public:
     // Opens path + ".tmp" for binary writing; DataError naming it if it cannot be created.
     explicit AtomicFile(std::string path);
     AtomicFile(const AtomicFile&) = delete;
@@ -27,7 +27,7 @@ public:
     // naming the file if any write failed (e.g. the disk is full) or the rename fails.
     void commit();
 
-private:
+  private:
     std::string path_;
     std::string tmp_path_;
     std::ofstream out_;

@@ -34,8 +34,9 @@ FolderSource::FolderSource(const std::string& folder, const std::string& poses_f
     }
     std::sort(files_.begin(), files_.end());
     if (files_.empty()) {
-        throw DataError(folder + ": no scan files in the folder; expected .bin (KITTI), .ply or "
-                                 ".pcd files, or a KITTI layout (sequences/NN/velodyne)");
+        throw DataError(folder +
+                        ": no scan files in the folder; expected .bin (KITTI), .ply or "
+                        ".pcd files, or a KITTI layout (sequences/NN/velodyne)");
     }
     if (poses_file.empty()) return;
     Trajectory poses = readPoses(poses_file);

@@ -12,7 +12,7 @@
 namespace lidarmesh {
 
 class FolderSource : public ScanSource {
-public:
+  public:
     // `poses_file`: KITTI (12 columns) or TUM (8 columns) poses in the LiDAR frame, one per
     // scan. DataError if the folder holds no scans or the pose count differs from the scan count.
     explicit FolderSource(const std::string& folder, const std::string& poses_file = "");
@@ -22,7 +22,7 @@ public:
     const std::optional<Trajectory>& groundTruth() const override { return ground_truth_; }
     std::string description() const override;
 
-private:
+  private:
     std::string folder_;
     std::vector<std::string> files_;  // sorted by name
     std::optional<Trajectory> ground_truth_;

@@ -15,7 +15,8 @@ constexpr const char* kLayout = "x, y, z, reflectance float32";
 }  // namespace
 
 Scan readKittiBin(const std::string& path) {
-    const std::vector<float> values = io_detail::readRawArray<float>(path, kFloatsPerPoint, kLayout);
+    const std::vector<float> values =
+        io_detail::readRawArray<float>(path, kFloatsPerPoint, kLayout);
     const std::size_t n = values.size() / kFloatsPerPoint;
     Scan scan;
     scan.points.reserve(n);

@@ -21,7 +21,8 @@ void checkPerPoint(const std::string& what, std::size_t values, const Scan& scan
                    const fs::path& target) {
     if (values == 0 || values == scan.size()) return;
     throw DataError(target.string() + ": the scan has " + std::to_string(values) + " " + what +
-                    " for " + std::to_string(scan.size()) + " points; expected none or one per "
+                    " for " + std::to_string(scan.size()) +
+                    " points; expected none or one per "
                     "point");
 }
 
@@ -41,9 +42,9 @@ void writeImageSize(const fs::path& dir, const Scan& scan) {
     if (const auto existing = kitti::readImageSize(dir)) {
         if (existing->width == scan.width && existing->height == scan.height) return;
         throw DataError((dir / kitti::kImageSize).string() + ": the sequence is " +
-                        std::to_string(existing->width) + " x " +
-                        std::to_string(existing->height) + " pixels, the new scan " +
-                        std::to_string(scan.width) + " x " + std::to_string(scan.height));
+                        std::to_string(existing->width) + " x " + std::to_string(existing->height) +
+                        " pixels, the new scan " + std::to_string(scan.width) + " x " +
+                        std::to_string(scan.height));
     }
     AtomicFile file((dir / kitti::kImageSize).string());
     file.stream() << scan.width << ' ' << scan.height << '\n';

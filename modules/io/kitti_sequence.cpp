@@ -20,6 +20,13 @@ namespace {
 
 constexpr double kFramePeriod = 0.1;  // the HDL-64E of KITTI spins at 10 Hz
 
+// The absolute, normalised `path` without a trailing separator, so that filename() is the
+// folder's name and parent_path() its parent ("seq/00/", "." and "../00" all work).
+fs::path absoluteFolder(const fs::path& path) {
+    const fs::path p = fs::absolute(path).lexically_normal();
+    return p.has_filename() ? p : p.parent_path();
+}
+
 std::vector<std::string> sequencesIn(const fs::path& root) {
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(root / "sequences")) {
@@ -54,7 +61,8 @@ std::vector<std::string> scanFilesIn(const fs::path& velodyne) {
 
 // poses/NN.txt of a KITTI root; for a sequence folder ../../poses/NN.txt, then poses.txt.
 std::string defaultPosesFile(const fs::path& dir, const std::string& sequence) {
-    const fs::path beside_root = dir.parent_path().parent_path() / "poses" / (sequence + ".txt");
+    const fs::path beside_root =
+        absoluteFolder(dir).parent_path().parent_path() / "poses" / (sequence + ".txt");
     if (fs::exists(beside_root)) return beside_root.string();
     if (fs::exists(dir / "poses.txt")) return (dir / "poses.txt").string();
     return "";
@@ -69,8 +77,8 @@ KittiSequence::KittiSequence(const std::string& root, const std::string& sequenc
     if (fs::is_directory(r / "sequences")) {
         const auto available = sequencesIn(r);
         if (sequence.empty()) {
-            throw DataError(root + ": a KITTI root; choose a sequence, available: " +
-                            joined(available));
+            throw DataError(root +
+                            ": a KITTI root; choose a sequence, available: " + joined(available));
         }
         if (!fs::is_directory(r / "sequences" / sequence / kitti::kVelodyne)) {
             throw DataError(root + ": no sequence '" + sequence + "' (no sequences/" + sequence +
@@ -79,7 +87,7 @@ KittiSequence::KittiSequence(const std::string& root, const std::string& sequenc
         dir_ = (r / "sequences" / sequence).string();
     } else if (fs::is_directory(r / kitti::kVelodyne)) {
         dir_ = root;
-        if (sequence_.empty()) sequence_ = fs::weakly_canonical(r).filename().string();
+        if (sequence_.empty()) sequence_ = absoluteFolder(r).filename().string();
     } else {
         throw DataError(root + ": not a KITTI odometry folder; expected " + root +
                         "/sequences/NN/velodyne or " + root + "/velodyne");
@@ -105,8 +113,8 @@ void KittiSequence::loadStamps() {
         stamps_.push_back(row.values[0]);
     }
     if (stamps_.size() != size()) {
-        throw DataError(times.string() + ": " + std::to_string(stamps_.size()) +
-                        " stamps for " + std::to_string(size()) + " scans in " + dir_ +
+        throw DataError(times.string() + ": " + std::to_string(stamps_.size()) + " stamps for " +
+                        std::to_string(size()) + " scans in " + dir_ +
                         "/velodyne; expected one per scan");
     }
 }
@@ -168,10 +176,9 @@ Frame KittiSequence::read(std::size_t index) const {
         const auto bad = std::find_if(values.begin(), values.end(),
                                       [&](std::int32_t p) { return p < 0 || p >= pixel_count; });
         if (bad != values.end()) {
-            throw DataError(pixels.string() + ": point " +
-                            std::to_string(bad - values.begin()) + " has pixel " +
-                            std::to_string(*bad) + ", outside the " + std::to_string(width_) +
-                            " x " + std::to_string(height_) + " image");
+            throw DataError(pixels.string() + ": point " + std::to_string(bad - values.begin()) +
+                            " has pixel " + std::to_string(*bad) + ", outside the " +
+                            std::to_string(width_) + " x " + std::to_string(height_) + " image");
         }
         scan.pixels.assign(values.begin(), values.end());
         scan.width = width_;
@@ -181,8 +188,8 @@ Frame KittiSequence::read(std::size_t index) const {
 }
 
 std::string KittiSequence::description() const {
-    std::string d = "KITTI " + root_ + " sequence " + sequence_ + " (" +
-                    std::to_string(size()) + " frames";
+    std::string d =
+        "KITTI " + root_ + " sequence " + sequence_ + " (" + std::to_string(size()) + " frames";
     if (ground_truth_) d += ", ground truth " + poses_file_;
     return d + ")";
 }

@@ -35,7 +35,7 @@ SE3 readKittiCalibration(const std::string& calib_txt);
 Trajectory cameraToLidar(const Trajectory& camera_poses, const SE3& Tr);
 
 class KittiSequence : public ScanSource {
-public:
+  public:
     // `root` is a KITTI root (with sequences/) or one sequence folder (with velodyne/; its poses
     // are then looked for at ../../poses/NN.txt, then poses.txt beside velodyne/). `sequence`
     // is required for a root; for a sequence folder it defaults to the folder's name.
@@ -50,19 +50,19 @@ public:
 
     const std::string& sequenceDir() const { return dir_; }
 
-private:
+  private:
     void loadStamps();
     void loadGroundTruth(const std::string& poses_file);
     void loadImageSize();
 
     std::string root_;
     std::string sequence_;
-    std::string dir_;                       // the sequence folder
-    std::vector<std::string> scan_files_;   // velodyne/*.bin, sorted
-    std::vector<double> stamps_;            // one per scan
+    std::string dir_;                      // the sequence folder
+    std::vector<std::string> scan_files_;  // velodyne/*.bin, sorted
+    std::vector<double> stamps_;           // one per scan
     std::optional<Trajectory> ground_truth_;
-    std::string poses_file_;                // where the ground truth came from, or ""
-    int width_ = 0;                         // from image_size.txt, or 0
+    std::string poses_file_;  // where the ground truth came from, or ""
+    int width_ = 0;           // from image_size.txt, or 0
     int height_ = 0;
 };
 

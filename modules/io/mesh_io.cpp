@@ -18,8 +18,9 @@ std::vector<Eigen::Vector3i> readFaces(const std::string& path, const io_detail:
         if (it != face.lists.end()) list = &it->second;
     }
     if (!list) {
-        throw DataError(path + ": the face element has no 'vertex_indices' (or 'vertex_index') "
-                               "list property");
+        throw DataError(path +
+                        ": the face element has no 'vertex_indices' (or 'vertex_index') "
+                        "list property");
     }
     std::vector<Eigen::Vector3i> triangles;
     triangles.reserve(face.count);
@@ -40,7 +41,8 @@ std::vector<Eigen::Vector3i> readFaces(const std::string& path, const io_detail:
             }
         }
         const auto at = [&](std::size_t k) { return static_cast<int>(list->values[begin + k]); };
-        for (std::size_t k = 1; k + 1 < corners; ++k) triangles.emplace_back(at(0), at(k), at(k + 1));
+        for (std::size_t k = 1; k + 1 < corners; ++k)
+            triangles.emplace_back(at(0), at(k), at(k + 1));
     }
     return triangles;
 }

@@ -16,7 +16,8 @@ Scan readScanFile(const std::string& path) {
     } else if (ext == ".pcd") {
         scan = io_detail::readPcdScan(path);
     } else {
-        const std::string what = ext.empty() ? "no file extension" : "unknown extension '" + ext + "'";
+        const std::string what =
+            ext.empty() ? "no file extension" : "unknown extension '" + ext + "'";
         throw DataError(path + ": " + what + "; valid scan files: .bin (KITTI), .ply, .pcd");
     }
     io_detail::checkScan(scan, path);

@@ -14,8 +14,9 @@ std::unique_ptr<ScanSource> openScanSource(const std::string& path, const std::s
                                            const std::string& poses_file) {
     if (!fs::exists(path)) throw DataError(path + ": no such folder");
     if (!fs::is_directory(path)) {
-        throw DataError(path + ": expected a folder (a KITTI root, a KITTI sequence folder, or "
-                               "a folder of .bin/.ply/.pcd scans)");
+        throw DataError(path +
+                        ": expected a folder (a KITTI root, a KITTI sequence folder, or "
+                        "a folder of .bin/.ply/.pcd scans)");
     }
     if (fs::is_directory(fs::path(path) / "sequences") ||
         fs::is_directory(fs::path(path) / "velodyne")) {

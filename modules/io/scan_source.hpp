@@ -21,12 +21,13 @@ struct Frame {
 };
 
 class ScanSource {
-public:
+  public:
     virtual ~ScanSource() = default;
 
     virtual std::size_t size() const = 0;  // number of frames
     // Reads frame `index` (0 <= index < size(), else std::out_of_range) from disk; DataError
-    // for a bad file.
+    // for a bad file. The built-in sources keep no state in read(), so frames may be read from
+    // several threads at once (e.g. prefetching the next scan).
     virtual Frame read(std::size_t index) const = 0;
     // LiDAR-frame poses, one per frame, or nullopt.
     virtual const std::optional<Trajectory>& groundTruth() const = 0;

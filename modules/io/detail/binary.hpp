@@ -25,7 +25,7 @@ T loadLittleEndian(const char* bytes) {
 // Collects records in memory and hands them to the stream in large blocks, so writing a
 // million vertices is not a million ostream::write calls.
 class BinaryWriter {
-public:
+  public:
     explicit BinaryWriter(std::ostream& out) : out_(out) {}
     ~BinaryWriter() { flush(); }
 
@@ -42,7 +42,7 @@ public:
         buffer_.clear();
     }
 
-private:
+  private:
     static constexpr std::size_t kBlockBytes = 1 << 20;
     std::ostream& out_;
     std::string buffer_;

@@ -22,7 +22,8 @@ std::string readFileBytes(const std::string& path) {
     std::string bytes(static_cast<std::size_t>(fs::file_size(path, ec)), '\0');
     in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     if (static_cast<std::size_t>(in.gcount()) != bytes.size()) {
-        throw DataError(path + ": read error after " + withThousands(static_cast<std::size_t>(in.gcount())) + " of " +
+        throw DataError(path + ": read error after " +
+                        withThousands(static_cast<std::size_t>(in.gcount())) + " of " +
                         withThousands(bytes.size()) + " bytes");
     }
     return bytes;
@@ -47,8 +48,8 @@ std::vector<T> readRawArray(const std::string& path, std::size_t per_record,
     const std::string bytes = readFileBytes(path);
     const std::size_t record = per_record * sizeof(T);
     if (bytes.size() % record != 0) {
-        throw DataError(path + ": " + withThousands(bytes.size()) +
-                        " bytes is not a multiple of " + std::to_string(record) + " (" + layout +
+        throw DataError(path + ": " + withThousands(bytes.size()) + " bytes is not a multiple of " +
+                        std::to_string(record) + " (" + layout +
                         "); the file is truncated or not in this format");
     }
     std::vector<T> values(bytes.size() / sizeof(T));

@@ -26,8 +26,9 @@ std::optional<ImageSize> readImageSize(const std::filesystem::path& dir) {
     std::string extra;
     if (!(in >> size.width >> size.height) || size.width <= 0 || size.height <= 0 ||
         (in >> extra)) {
-        throw DataError(path.string() + ": expected \"W H\", two positive integers (the image "
-                                        "width and height in pixels)");
+        throw DataError(path.string() +
+                        ": expected \"W H\", two positive integers (the image "
+                        "width and height in pixels)");
     }
     return size;
 }

@@ -20,7 +20,7 @@ namespace {
 
 // One named field of every point of the cloud, converted to double.
 class FieldReader {
-public:
+  public:
     FieldReader(const pcl::PCLPointCloud2& cloud, const pcl::PCLPointField& field)
         : cloud_(cloud), field_(field) {}
 
@@ -47,7 +47,7 @@ public:
         }
     }
 
-private:
+  private:
     template <class T>
     static double load(const std::uint8_t* p) {
         T v;
@@ -79,8 +79,9 @@ std::size_t checkPcdHeader(const std::string& path) {
             return points < 0 ? 1 : static_cast<std::size_t>(points);  // PCL derives it
         }
     }
-    throw DataError(path + ": not a PCD file (no DATA line; a PCD header has VERSION, FIELDS, "
-                           "SIZE, TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS, DATA)");
+    throw DataError(path +
+                    ": not a PCD file (no DATA line; a PCD header has VERSION, FIELDS, "
+                    "SIZE, TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS, DATA)");
 }
 
 std::optional<FieldReader> field(const pcl::PCLPointCloud2& cloud, const std::string& name) {
@@ -99,10 +100,10 @@ Scan readPcdScan(const std::string& path) {
     if (pcl::io::loadPCDFile(path, cloud) < 0) {
         throw DataError(path + ": PCL cannot read this PCD file (bad header or truncated data)");
     }
-    const std::size_t needed =
-        cloud.height == 0 ? 0
-                          : (cloud.height - 1) * std::size_t{cloud.row_step} +
-                                std::size_t{cloud.width} * cloud.point_step;
+    const std::size_t needed = cloud.height == 0
+                                   ? 0
+                                   : (cloud.height - 1) * std::size_t{cloud.row_step} +
+                                         std::size_t{cloud.width} * cloud.point_step;
     if (cloud.data.size() < needed) {
         throw DataError(path + ": the PCD data is shorter than its header's " +
                         std::to_string(cloud.width) + " x " + std::to_string(cloud.height) +

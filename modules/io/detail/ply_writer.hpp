@@ -18,7 +18,7 @@ namespace lidarmesh::io_detail {
 
 struct PlyVertices {
     const std::vector<Eigen::Vector3d>& positions;
-    const std::vector<Eigen::Vector3d>* normals = nullptr;                // or one per vertex
+    const std::vector<Eigen::Vector3d>* normals = nullptr;                   // or one per vertex
     const std::map<std::string, std::vector<double>>* attributes = nullptr;  // each one per vertex
 };
 

@@ -50,10 +50,11 @@ inline void copyWritable(const std::filesystem::path& from, const std::filesyste
     }
 }
 
-// `p` as stored in float32. (Not p.cast<float>().cast<double>(): with Eigen 3.4 and GCC 12 at
-// -O3 the vectorised double -> float -> double cast skips the rounding of the first lanes.)
-inline Eigen::Vector3d roundedToFloat(const Eigen::Vector3d& p) {
-    return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
+// True if `a` and `b` are the same point once stored as float32. (Compared as floats: with
+// GCC 12.2 at -O2, (double)(float)x pairs are vectorised into a plain copy, so rounding a
+// double through float and back is not reliable in test code.)
+inline bool equalAsFloat(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return a.cast<float>() == b.cast<float>();
 }
 
 // `n` points on a helix, with coordinates that are not exact in float32 (so a test can tell

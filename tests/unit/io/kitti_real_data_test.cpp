@@ -53,7 +53,8 @@ TEST_CASE("io: KITTI frames are read on demand, one file per read", "[io][kitti]
     const fs::path copy = test::scratchDir("io_kitti_lazy");
     test::copyWritable(*root, copy);
     for (int i = 0; i < 7; ++i) {
-        const fs::path bin = copy / "sequences/00/velodyne" / ("00000" + std::to_string(i) + ".bin");
+        const fs::path bin =
+            copy / "sequences/00/velodyne" / ("00000" + std::to_string(i) + ".bin");
         fs::resize_file(bin, 7);
     }
     const auto source = openScanSource(copy.string(), "00");
@@ -71,8 +72,9 @@ TEST_CASE("io: KITTI frames are read on demand, one file per read", "[io][kitti]
 TEST_CASE("io: openScanSource accepts the KITTI sequence folder itself", "[io][kitti]") {
     const auto root = test::sharedData("kitti00_frames0-7");
     if (!root) return;
-    // sequences/00 holds velodyne/ and calib.txt; its poses are at ../../poses/00.txt.
-    const auto source = openScanSource((*root / "sequences" / "00").string());
+    // sequences/00 holds velodyne/ and calib.txt; its poses are at ../../poses/00.txt (found
+    // also when the folder is given with a trailing slash).
+    const auto source = openScanSource((*root / "sequences" / "00").string() + "/");
     REQUIRE(source->size() == 8);
     REQUIRE(source->groundTruth());
     CHECK(source->groundTruth()->poses[7].translation().x() > 5.0);

@@ -44,9 +44,9 @@ TEST_CASE("io: writeKittiScan round-trips points, times and pixels", "[io][kitti
     const Scan back = source->read(0).scan;
     REQUIRE(back.size() == organised.size());
     for (std::size_t i = 0; i < back.size(); ++i) {
-        CHECK(back.points[i] == test::roundedToFloat(organised.points[i]));
+        CHECK(test::equalAsFloat(back.points[i], organised.points[i]));
         CHECK(back.intensities[i] == organised.intensities[i]);
-        CHECK(back.times[i] == static_cast<double>(static_cast<float>(organised.times[i])));
+        CHECK(static_cast<float>(back.times[i]) == static_cast<float>(organised.times[i]));
     }
     CHECK(back.pixels == organised.pixels);
     CHECK(back.width == 8);
@@ -59,7 +59,7 @@ TEST_CASE("io: writeKittiScan round-trips points, times and pixels", "[io][kitti
     CHECK_FALSE(second.scan.hasTimes());
     CHECK_FALSE(second.scan.isOrganised());
     CHECK(second.scan.stamp == Approx(0.1));
-    CHECK(second.scan.points[29] == test::roundedToFloat(plain.points[29]));
+    CHECK(test::equalAsFloat(second.scan.points[29], plain.points[29]));
 }
 
 TEST_CASE("io: rewriting a frame without sidecars removes the stale ones", "[io][kitti]") {
@@ -77,9 +77,9 @@ TEST_CASE("io: a scan of another image size than the sequence is refused", "[io]
     writeKittiScan(seq.string(), 0, organisedScan());
     Scan other = organisedScan();
     other.width = 16;
-    REQUIRE_DATA_ERROR(writeKittiScan(seq.string(), 1, other),
-                       Catch::Contains("image_size.txt") && Catch::Contains("8 x 4") &&
-                           Catch::Contains("16 x 4"));
+    REQUIRE_DATA_ERROR(writeKittiScan(seq.string(), 1, other), Catch::Contains("image_size.txt") &&
+                                                                   Catch::Contains("8 x 4") &&
+                                                                   Catch::Contains("16 x 4"));
 }
 
 TEST_CASE("io: times.txt gives the frame stamps", "[io][kitti]") {
@@ -99,6 +99,6 @@ TEST_CASE("io: writeKittiBin -> readKittiBin keeps float32 values", "[io][roundt
     CHECK(fs::file_size(bin) == 100 * 16);
     const Scan back = readScanFile(bin.string());
     REQUIRE(back.size() == 100);
-    CHECK(back.points[42] == test::roundedToFloat(scan.points[42]));
+    CHECK(test::equalAsFloat(back.points[42], scan.points[42]));
     CHECK(back.intensities[42] == 0.0f);
 }

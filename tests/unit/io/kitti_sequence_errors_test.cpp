@@ -18,7 +18,8 @@ namespace {
 // ROOT/sequences/00 with `scans` small scans, and optionally poses and a calibration.
 fs::path makeKittiRoot(const std::string& tag, int scans, int poses, bool calib) {
     const fs::path root = test::scratchDir(tag);
-    for (int i = 0; i < scans; ++i) writeKittiScan((root / "sequences/00").string(), i, test::helixScan(50));
+    for (int i = 0; i < scans; ++i)
+        writeKittiScan((root / "sequences/00").string(), i, test::helixScan(50));
     if (poses > 0) {
         std::string text;
         for (int i = 0; i < poses; ++i) text += test::kittiPoseLine(0.5 * i);
@@ -64,10 +65,11 @@ TEST_CASE("io: a KITTI calibration converts camera poses to the LiDAR frame", "[
 
 TEST_CASE("io: bad KITTI calibration files are refused", "[io][errors][kitti]") {
     const fs::path dir = test::scratchDir("io_bad_calib");
-    test::writeText(dir / "no_tr.txt", "P0: 1 0 0 0 0 1 0 0 0 0 1 0\nP1: 1 0 0 0 0 1 0 0 0 0 1 0\n");
-    REQUIRE_DATA_ERROR(readKittiCalibration((dir / "no_tr.txt").string()),
-                       Contains("no_tr.txt") && Contains("no 'Tr:' line") &&
-                           Contains("found only P0, P1"));
+    test::writeText(dir / "no_tr.txt",
+                    "P0: 1 0 0 0 0 1 0 0 0 0 1 0\nP1: 1 0 0 0 0 1 0 0 0 0 1 0\n");
+    REQUIRE_DATA_ERROR(
+        readKittiCalibration((dir / "no_tr.txt").string()),
+        Contains("no_tr.txt") && Contains("no 'Tr:' line") && Contains("found only P0, P1"));
     test::writeText(dir / "short_tr.txt", "P0: 1 0 0 0 0 1 0 0 0 0 1 0\nTr: 1 0 0 0 0 1 0 0 0\n");
     REQUIRE_DATA_ERROR(readKittiCalibration((dir / "short_tr.txt").string()),
                        Contains("short_tr.txt:2") && Contains("has 9 numbers; expected 12"));
@@ -81,8 +83,10 @@ TEST_CASE("io: a bad KITTI pose line is refused with file and line", "[io][error
     test::writeText(path, test::kittiPoseLine(0) + "1 0 0 0 0 1 0 0 0 0 1\n");
     REQUIRE_DATA_ERROR(readKittiPoses(path),
                        Contains(path + ":2:") && Contains("11 numbers; a KITTI pose line is 12"));
-    test::writeText(path, test::kittiPoseLine(0) + test::kittiPoseLine(1) + "1 0 0 x 0 1 0 0 0 0 1 0\n");
-    REQUIRE_DATA_ERROR(readKittiPoses(path), Contains(path + ":3:") && Contains("'x' is not a number"));
+    test::writeText(path,
+                    test::kittiPoseLine(0) + test::kittiPoseLine(1) + "1 0 0 x 0 1 0 0 0 0 1 0\n");
+    REQUIRE_DATA_ERROR(readKittiPoses(path),
+                       Contains(path + ":3:") && Contains("'x' is not a number"));
 }
 
 TEST_CASE("io: sidecars must have one value per point", "[io][errors][kitti]") {
@@ -105,8 +109,8 @@ TEST_CASE("io: times.txt must have one stamp per scan", "[io][errors][kitti]") {
 TEST_CASE("io: a folder that is no scan source says what was expected", "[io][errors]") {
     const fs::path dir = test::scratchDir("io_no_scans");
     test::writeText(dir / "notes.txt", "nothing here\n");
-    REQUIRE_DATA_ERROR(openScanSource(dir.string()),
-                       Contains(dir.string()) && Contains("no scan files") &&
-                           Contains("sequences/NN/velodyne"));
+    REQUIRE_DATA_ERROR(openScanSource(dir.string()), Contains(dir.string()) &&
+                                                         Contains("no scan files") &&
+                                                         Contains("sequences/NN/velodyne"));
     REQUIRE_DATA_ERROR(openScanSource((dir / "absent").string()), Contains("no such folder"));
 }

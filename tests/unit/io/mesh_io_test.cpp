@@ -22,7 +22,7 @@ TriangleMesh sampleMesh() {
                      {1234.5673, -875.5437, 12.0003},
                      {1235.5674, -875.5438, 12.0009}};
     mesh.triangles = {{0, 1, 2}, {2, 1, 3}};
-    // Normals and attributes as float32 values, the precision they are stored with.
+    // Normals are stored as float32; attributes too, so these are exact in float32.
     mesh.vertex_normals = {{0, 0, 1}, {0, 0.6, 0.8}, {0.5, 0.5, 0.5}, {-1, 0, 0}};
     mesh.vertex_attributes["density"] = {0.25, 1.5, 3.0, -2.0};
     mesh.vertex_attributes["observations"] = {1, 2, 30, 4000};
@@ -33,13 +33,15 @@ TriangleMesh sampleMesh() {
 
 TEST_CASE("io: mesh PLY with normals and attributes round-trips exactly", "[io][mesh][roundtrip]") {
     const std::string path = (test::scratchDir("io_mesh") / "mesh.ply").string();
-    TriangleMesh mesh = sampleMesh();
-    for (auto& n : mesh.vertex_normals) n = test::roundedToFloat(n);
+    const TriangleMesh mesh = sampleMesh();
     writePly(path, mesh);
     const TriangleMesh back = readPly(path);
     CHECK(back.vertices == mesh.vertices);
     CHECK(back.triangles == mesh.triangles);
-    CHECK(back.vertex_normals == mesh.vertex_normals);
+    REQUIRE(back.vertex_normals.size() == mesh.vertex_normals.size());
+    for (std::size_t i = 0; i < mesh.vertex_normals.size(); ++i) {
+        CHECK(test::equalAsFloat(back.vertex_normals[i], mesh.vertex_normals[i]));
+    }
     CHECK(back.vertex_attributes == mesh.vertex_attributes);
     CHECK_FALSE(fs::exists(path + ".tmp"));
 }
@@ -84,7 +86,8 @@ TEST_CASE("io: a big-endian float32 PLY is read", "[io][mesh]") {
     }
     test::writeText(path,
                     "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\n"
-                    "property float y\nproperty float z\nend_header\n" + body);
+                    "property float y\nproperty float z\nend_header\n" +
+                        body);
     const TriangleMesh mesh = readPly(path);
     REQUIRE(mesh.vertices.size() == 1);
     CHECK(mesh.vertices[0] == Eigen::Vector3d(1.5, -2.0, 3.25));
@@ -95,15 +98,17 @@ TEST_CASE("io: truncated and inconsistent mesh PLY files are refused", "[io][mes
     const std::string path = (dir / "mesh.ply").string();
     writePly(path, sampleMesh());
     fs::resize_file(path, fs::file_size(path) - 3);
-    REQUIRE_DATA_ERROR(readPly(path), Catch::Contains(path) &&
-                                          Catch::Contains("ends inside element 'face' (item 1 of 2)"));
+    REQUIRE_DATA_ERROR(
+        readPly(path),
+        Catch::Contains(path) && Catch::Contains("ends inside element 'face' (item 1 of 2)"));
 
     test::writeText(dir / "index.ply",
                     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                     "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                     "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
     REQUIRE_DATA_ERROR(readPly((dir / "index.ply").string()),
-                       Catch::Contains("index.ply") && Catch::Contains("face 0 references vertex 3") &&
+                       Catch::Contains("index.ply") &&
+                           Catch::Contains("face 0 references vertex 3") &&
                            Catch::Contains("valid indices are 0..2"));
 
     test::writeText(dir / "novertex.ply", "ply\nformat ascii 1.0\nelement face 0\nend_header\n");
@@ -111,7 +116,8 @@ TEST_CASE("io: truncated and inconsistent mesh PLY files are refused", "[io][mes
                        Catch::Contains("no 'vertex' element"));
 }
 
-TEST_CASE("io: a mesh that cannot be written is a DataError naming the file", "[io][mesh][errors]") {
+TEST_CASE("io: a mesh that cannot be written is a DataError naming the file",
+          "[io][mesh][errors]") {
     const fs::path dir = test::scratchDir("io_mesh_unwritable");
     TriangleMesh mesh = sampleMesh();
     mesh.vertex_attributes["bad name"] = {1, 2, 3, 4};

@@ -19,10 +19,10 @@ TEST_CASE("io: a truncated KITTI scan names its size and the record layout", "[i
     fs::copy_file(*root / "sequences/00/velodyne/000000.bin", bin);
     fs::permissions(bin, fs::perms::owner_write, fs::perm_options::add);
     fs::resize_file(bin, 1994688 - 7);
-    REQUIRE_DATA_ERROR(readKittiBin(bin.string()),
-                       Contains(bin.string()) &&
-                           Contains("1,994,681 bytes is not a multiple of 16 (x, y, z, "
-                                    "reflectance float32)"));
+    REQUIRE_DATA_ERROR(
+        readKittiBin(bin.string()),
+        Contains(bin.string()) && Contains("1,994,681 bytes is not a multiple of 16 (x, y, z, "
+                                           "reflectance float32)"));
 }
 
 TEST_CASE("io: a .bin whose size is not a multiple of 16 is refused", "[io][errors]") {
@@ -32,16 +32,15 @@ TEST_CASE("io: a .bin whose size is not a multiple of 16 is refused", "[io][erro
                        Contains(bin.string()) && Contains("20 bytes is not a multiple of 16"));
 }
 
-TEST_CASE("io: NaN and Inf points are refused with the first index and the count",
-          "[io][errors]") {
+TEST_CASE("io: NaN and Inf points are refused with the first index and the count", "[io][errors]") {
     const fs::path dir = test::scratchDir("io_nan");
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float inf = std::numeric_limits<float>::infinity();
-    test::writeFloats(dir / "scan.bin", {1, 2, 3, 0,  //
-                                         4, 5, 6, 0,  //
-                                         7, nan, 9, 0,  //
-                                         1, 1, 1, 0,  //
-                                         2, 2, inf, 0});
+    test::writeFloats(dir / "scan.bin", {1, 2,   3,   0,  //
+                                         4, 5,   6,   0,  //
+                                         7, nan, 9,   0,  //
+                                         1, 1,   1,   0,  //
+                                         2, 2,   inf, 0});
     const std::string path = (dir / "scan.bin").string();
     REQUIRE_DATA_ERROR(readKittiBin(path),
                        Contains(path) && Contains("2 of 5 points have NaN or Inf coordinates") &&
@@ -64,9 +63,9 @@ TEST_CASE("io: a missing scan file is refused", "[io][errors]") {
 TEST_CASE("io: an unknown scan extension lists the valid ones", "[io][errors]") {
     const fs::path xyz = test::scratchDir("io_ext") / "scan.xyz";
     test::writeText(xyz, "1 2 3\n");
-    REQUIRE_DATA_ERROR(readScanFile(xyz.string()),
-                       Contains(xyz.string()) && Contains("unknown extension '.xyz'") &&
-                           Contains(".bin (KITTI), .ply, .pcd"));
+    REQUIRE_DATA_ERROR(readScanFile(xyz.string()), Contains(xyz.string()) &&
+                                                       Contains("unknown extension '.xyz'") &&
+                                                       Contains(".bin (KITTI), .ply, .pcd"));
 }
 
 TEST_CASE("io: a PLY scan with a bad header or truncated body is refused", "[io][errors]") {
@@ -75,8 +74,9 @@ TEST_CASE("io: a PLY scan with a bad header or truncated body is refused", "[io]
         "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
         "property float x\nproperty float y\nproperty float z\nend_header\n";
     test::writeText(dir / "short.ply", header + std::string(2 * 12 + 5, '\0'));
-    REQUIRE_DATA_ERROR(readScanFile((dir / "short.ply").string()),
-                       Contains("short.ply") && Contains("ends inside element 'vertex' (item 2 of 3)"));
+    REQUIRE_DATA_ERROR(
+        readScanFile((dir / "short.ply").string()),
+        Contains("short.ply") && Contains("ends inside element 'vertex' (item 2 of 3)"));
 
     test::writeText(dir / "type.ply",
                     "ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n1\n");
