@@ -5,10 +5,10 @@
 #include <limits>
 #include <string>
 
-#include <Eigen/Geometry>
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <Eigen/Geometry>
 
 #include "core/error.hpp"
 #include "raycast/embree_device.hpp"
@@ -51,8 +51,8 @@ struct EmbreeScene::Impl {
     }
 
     void castStream(const Eigen::Vector3d* origins, bool shared_origin,
-                    const Eigen::Vector3d* directions, std::size_t count, float t_near,
-                    float t_far, RayHit* hits) const;
+                    const Eigen::Vector3d* directions, std::size_t count, float t_near, float t_far,
+                    RayHit* hits) const;
     double refineDistance(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                           int triangle, float embree_t, double t_near, double t_far) const;
 };
@@ -66,8 +66,7 @@ EmbreeScene::EmbreeScene(const TriangleMesh& mesh) : impl_(std::make_unique<Impl
     for (std::size_t i = 0; i < n; ++i) {
         const auto& tri = mesh.triangles[i];
         const Eigen::Vector3d& v0 = mesh.vertices[tri[0]];
-        const Eigen::Vector3d c =
-            (mesh.vertices[tri[1]] - v0).cross(mesh.vertices[tri[2]] - v0);
+        const Eigen::Vector3d c = (mesh.vertices[tri[1]] - v0).cross(mesh.vertices[tri[2]] - v0);
         const double len = c.norm();
         s.normals[i] = len > 0.0 ? Eigen::Vector3d(c / len) : Eigen::Vector3d::Zero();
         s.plane_offsets[i] = s.normals[i].dot(v0);
@@ -78,9 +77,9 @@ EmbreeScene::EmbreeScene(const TriangleMesh& mesh) : impl_(std::make_unique<Impl
     s.offset = boundingBoxCentre(mesh.vertices);
 
     RTCGeometry geometry = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-        mesh.vertices.size()));
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), mesh.vertices.size()));
     auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
         geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
     raycast_detail::throwOnDeviceError(s.device, "allocating the mesh buffers");
@@ -89,7 +88,8 @@ EmbreeScene::EmbreeScene(const TriangleMesh& mesh) : impl_(std::make_unique<Impl
         std::copy(v.data(), v.data() + 3, vertices + 3 * i);
     }
     for (std::size_t i = 0; i < n; ++i) {
-        for (int k = 0; k < 3; ++k) indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
+        for (int k = 0; k < 3; ++k)
+            indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
     }
     rtcCommitGeometry(geometry);
 
@@ -124,26 +124,25 @@ void EmbreeScene::intersect(const std::vector<Eigen::Vector3d>& origins,
 
     const bool shared = origins.size() == 1;
     const auto near_f = static_cast<float>(std::max(t_near, 0.0));
-    const float far_f = std::isfinite(t_far) ? static_cast<float>(t_far)
-                                             : std::numeric_limits<float>::infinity();
+    const float far_f =
+        std::isfinite(t_far) ? static_cast<float>(t_far) : std::numeric_limits<float>::infinity();
     const Impl& s = *impl_;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kTaskSize),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t i = range.begin(); i < range.end(); i += kStreamSize) {
-                              const std::size_t m = std::min(kStreamSize, range.end() - i);
-                              s.castStream(shared ? origins.data() : origins.data() + i, shared,
-                                           directions.data() + i, m, near_f, far_f,
-                                           hits.data() + i);
-                              for (std::size_t k = 0; k < m; ++k) {
-                                  RayHit& h = hits[i + k];
-                                  if (!h.hit()) continue;
-                                  h.t = s.refineDistance(origins[shared ? 0 : i + k],
-                                                         directions[i + k], h.triangle,
-                                                         static_cast<float>(h.t), std::max(t_near, 0.0),
-                                                         t_far);
-                              }
-                          }
-                      });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n, kTaskSize),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t i = range.begin(); i < range.end(); i += kStreamSize) {
+                const std::size_t m = std::min(kStreamSize, range.end() - i);
+                s.castStream(shared ? origins.data() : origins.data() + i, shared,
+                             directions.data() + i, m, near_f, far_f, hits.data() + i);
+                for (std::size_t k = 0; k < m; ++k) {
+                    RayHit& h = hits[i + k];
+                    if (!h.hit()) continue;
+                    h.t =
+                        s.refineDistance(origins[shared ? 0 : i + k], directions[i + k], h.triangle,
+                                         static_cast<float>(h.t), std::max(t_near, 0.0), t_far);
+                }
+            }
+        });
 }
 
 void EmbreeScene::Impl::castStream(const Eigen::Vector3d* origins, bool shared_origin,

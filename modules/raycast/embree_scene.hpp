@@ -18,8 +18,8 @@
 namespace lidarmesh {
 
 struct RayHit {
-    double t = -1.0;     // ray parameter of the hit, in units of |direction|; -1 = no hit
-    int triangle = -1;   // index into the mesh's triangles; -1 = no hit
+    double t = -1.0;    // ray parameter of the hit, in units of |direction|; -1 = no hit
+    int triangle = -1;  // index into the mesh's triangles; -1 = no hit
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit geometric normal, as wound
     bool hit() const { return triangle >= 0; }
 };

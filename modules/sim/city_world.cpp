@@ -26,8 +26,8 @@ void CityConfig::validate(const ConfigNode& node) const {
             "street_width + 2 sidewalk_width)",
             std::min(block_length, block_depth));
     require(min_floors >= 1, node, "min_floors", ">= 1", min_floors);
-    require(max_floors >= min_floors && max_floors <= 30, node, "max_floors",
-            "in [min_floors, 30]", max_floors);
+    require(max_floors >= min_floors && max_floors <= 30, node, "max_floors", "in [min_floors, 30]",
+            max_floors);
     require(parked_cars >= 0.0 && parked_cars <= 1.0, node, "parked_cars", "in [0, 1]",
             parked_cars);
     require(tree_spacing == 0.0 || tree_spacing >= 4.0, node, "tree_spacing", "0 or >= 4",
@@ -36,8 +36,7 @@ void CityConfig::validate(const ConfigNode& node) const {
             lamp_spacing);
     require(corner_radius >= 3.0 && corner_radius <= 0.5 * street_width + 4.0, node,
             "corner_radius", "in [3, street_width / 2 + 4]", corner_radius);
-    require(moving_cars >= 0 && moving_cars <= 60, node, "moving_cars", "in [0, 60]",
-            moving_cars);
+    require(moving_cars >= 0 && moving_cars <= 60, node, "moving_cars", "in [0, 60]", moving_cars);
     require(moving_car_speed > 0.0 && moving_car_speed <= 30.0, node, "moving_car_speed",
             "in (0, 30]", moving_car_speed);
 }
@@ -134,7 +133,8 @@ private:
             if (row_end - (u + width) < 8.0) width = row_end - u;  // the last one fills the row
             const double setback = rng_.chance(0.25) ? rng_.uniform(0.3, 1.5) : 0.0;
             Building building;
-            const Eigen::Vector2d a = side.at(u, -sw - setback), bb = side.at(u + width, -sw - depth);
+            const Eigen::Vector2d a = side.at(u, -sw - setback),
+                                  bb = side.at(u + width, -sw - depth);
             building.min = a.cwiseMin(bb);
             building.max = a.cwiseMax(bb);
             building.base = c_.curb_height;

@@ -22,11 +22,11 @@ struct CityConfig : lidarmesh::Config<CityConfig> {
     double building_depth = 14.0;
     int min_floors = 2;
     int max_floors = 6;
-    double parked_cars = 0.5;     // fraction of the parking lanes of the loop's streets in use
-    double tree_spacing = 16.0;   // m between street trees (0 = none)
-    double lamp_spacing = 30.0;   // m between street lamps (0 = none)
-    double corner_radius = 7.0;   // of the vehicle's path through the turns
-    int moving_cars = 0;          // cars driving the opposite lane (dynamic objects)
+    double parked_cars = 0.5;    // fraction of the parking lanes of the loop's streets in use
+    double tree_spacing = 16.0;  // m between street trees (0 = none)
+    double lamp_spacing = 30.0;  // m between street lamps (0 = none)
+    double corner_radius = 7.0;  // of the vehicle's path through the turns
+    int moving_cars = 0;         // cars driving the opposite lane (dynamic objects)
     double moving_car_speed = 8.0;
 
     template <class V>

@@ -63,9 +63,9 @@ void addWallWithHoles(MeshBuilder& b, const FacadeFrame& f, double width, double
 void addRecess(MeshBuilder& b, const FacadeFrame& f, const Opening& o, double depth) {
     const double w = -depth;
     b.addQuad(f(o.u0, o.v0, w), f(o.u1, o.v0, w), f(o.u1, o.v1, w), f(o.u0, o.v1, w));  // pane
-    b.addQuad(f(o.u0, o.v0), f(o.u1, o.v0), f(o.u1, o.v0, w), f(o.u0, o.v0, w));  // sill, up
-    b.addQuad(f(o.u0, o.v1, w), f(o.u1, o.v1, w), f(o.u1, o.v1), f(o.u0, o.v1));  // lintel
-    b.addQuad(f(o.u0, o.v0), f(o.u0, o.v0, w), f(o.u0, o.v1, w), f(o.u0, o.v1));  // left jamb
+    b.addQuad(f(o.u0, o.v0), f(o.u1, o.v0), f(o.u1, o.v0, w), f(o.u0, o.v0, w));        // sill, up
+    b.addQuad(f(o.u0, o.v1, w), f(o.u1, o.v1, w), f(o.u1, o.v1), f(o.u0, o.v1));        // lintel
+    b.addQuad(f(o.u0, o.v0), f(o.u0, o.v0, w), f(o.u0, o.v1, w), f(o.u0, o.v1));        // left jamb
     b.addQuad(f(o.u1, o.v0, w), f(o.u1, o.v0), f(o.u1, o.v1), f(o.u1, o.v1, w));  // right jamb
 }
 
@@ -144,4 +144,3 @@ void addFacade(MeshBuilder& b, const Eigen::Vector3d& origin, const Eigen::Vecto
 }
 
 }  // namespace lidarmesh::sim
-

@@ -14,8 +14,8 @@ struct FacadeStyle {
     double column_spacing = 3.0;  // centre-to-centre distance of window columns
     double window_width = 1.3;
     double window_height = 1.6;
-    double sill_height = 0.9;     // above each floor
-    double recess = 0.25;         // depth of windows and doors behind the wall
+    double sill_height = 0.9;          // above each floor
+    double recess = 0.25;              // depth of windows and doors behind the wall
     double balcony_probability = 0.0;  // per window column, on every upper floor
 
     static FacadeStyle random(Rng& rng);

@@ -9,19 +9,16 @@ FrameScene::FrameScene(const EmbreeScene& static_scene, const World& world, doub
     if (!world.moving.empty()) moving_ = std::make_unique<EmbreeScene>(world.movingMeshAt(t));
 }
 
-void FrameScene::intersect(const std::vector<Eigen::Vector3d>& origins,
-                           const std::vector<Eigen::Vector3d>& directions, double t_near,
-                           double t_far, std::vector<SceneHit>& hits) const {
-    std::vector<RayHit> fixed;
-    static_.intersect(origins, directions, t_near, t_far, fixed);
-    hits.resize(fixed.size());
-    for (std::size_t i = 0; i < fixed.size(); ++i) hits[i] = {fixed[i], false};
+void FrameScene::intersect(RayBatch& batch, double t_near, double t_far) const {
+    static_.intersect(batch.origins, batch.directions, t_near, t_far, batch.hits);
+    batch.moving.assign(batch.hits.size(), 0);
     if (!moving_) return;
-    std::vector<RayHit> moving;
-    moving_->intersect(origins, directions, t_near, t_far, moving);
-    for (std::size_t i = 0; i < moving.size(); ++i) {
-        if (moving[i].hit() && (!hits[i].hit() || moving[i].t < hits[i].ray.t)) {
-            hits[i] = {moving[i], true};
+    moving_->intersect(batch.origins, batch.directions, t_near, t_far, batch.moving_hits);
+    for (std::size_t i = 0; i < batch.hits.size(); ++i) {
+        const RayHit& m = batch.moving_hits[i];
+        if (m.hit() && (!batch.hits[i].hit() || m.t < batch.hits[i].t)) {
+            batch.hits[i] = m;
+            batch.moving[i] = 1;
         }
     }
 }

@@ -1,8 +1,9 @@
 #pragma once
 // The world as a sensor sees it during one frame: the static BVH, built once, and the moving
 // objects at the frame's time, in a small BVH rebuilt per frame. A ray's hit is the nearer of
-// the two, and says which it came from (moving objects stay out of the ground truth).
+// the two, flagged when it is on a moving object (those stay out of the ground truth).
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -13,10 +14,19 @@
 
 namespace lidarmesh::sim {
 
-struct SceneHit {
-    RayHit ray;           // triangle indexes the static mesh, or the moving mesh if `moving`
-    bool moving = false;
-    bool hit() const { return ray.hit(); }
+// One frame's rays (world frame) and their hits. Kept and reused from frame to frame: a scan's
+// buffers are megabytes, and on these machines fresh memory costs more to fault in than the
+// ray casting itself.
+struct RayBatch {
+    std::vector<Eigen::Vector3d> origins;     // one, or one per direction
+    std::vector<Eigen::Vector3d> directions;  // unit
+    std::vector<RayHit> hits;                 // triangle of the static or the moving mesh
+    std::vector<std::uint8_t> moving;         // per hit: 1 if on a moving object
+    std::vector<RayHit> moving_hits;          // scratch
+
+    const Eigen::Vector3d& origin(std::size_t i) const {
+        return origins.size() == 1 ? origins[0] : origins[i];
+    }
 };
 
 class FrameScene {
@@ -25,9 +35,8 @@ public:
     FrameScene(const EmbreeScene& static_scene, const World& world, double t);
     explicit FrameScene(const EmbreeScene& static_scene);
 
-    void intersect(const std::vector<Eigen::Vector3d>& origins,
-                   const std::vector<Eigen::Vector3d>& directions, double t_near, double t_far,
-                   std::vector<SceneHit>& hits) const;
+    // Casts batch.origins/directions, fills batch.hits and batch.moving.
+    void intersect(RayBatch& batch, double t_near, double t_far) const;
 
     const EmbreeScene& staticScene() const { return static_; }
 

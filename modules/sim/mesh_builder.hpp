@@ -32,8 +32,8 @@ public:
     void addCylinder(const Eigen::Vector3d& base_centre, double radius, double height,
                      int segments);
     // A cylinder along `axis` (unit) centred at `centre`, both caps (wheels).
-    void addCylinderAlong(const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
-                          double radius, double length, int segments);
+    void addCylinderAlong(const Eigen::Vector3d& centre, const Eigen::Vector3d& axis, double radius,
+                          double length, int segments);
     // An icosphere (subdivided icosahedron) scaled per axis: tree crowns, bushes.
     void addEllipsoid(const Eigen::Vector3d& centre, const Eigen::Vector3d& radii,
                       int subdivisions);

@@ -20,12 +20,11 @@ TriangleMesh makeCar(Rng& rng) {
     const double roof = rng.uniform(1.38, 1.55);
     b.addBox({0.0, 0.0, clearance}, {length, width, body_top - clearance}, 0.0, true);
     // The cabin: a hexahedron narrowing to the roof, set back from the bonnet.
-    const double x0 = -0.38 * length, x1 = 0.18 * length;   // cabin base
-    const double r0 = -0.30 * length, r1 = 0.02 * length;   // roof
+    const double x0 = -0.38 * length, x1 = 0.18 * length;  // cabin base
+    const double r0 = -0.30 * length, r1 = 0.02 * length;  // roof
     const double wb = 0.5 * width - 0.05, wr = 0.5 * width - 0.18;
-    const Eigen::Vector3d cabin[8] = {{x0, -wb, body_top}, {x1, -wb, body_top},
-                                      {x1, wb, body_top},  {x0, wb, body_top},
-                                      {r0, -wr, roof},     {r1, -wr, roof},
+    const Eigen::Vector3d cabin[8] = {{x0, -wb, body_top}, {x1, -wb, body_top}, {x1, wb, body_top},
+                                      {x0, wb, body_top},  {r0, -wr, roof},     {r1, -wr, roof},
                                       {r1, wr, roof},      {r0, wr, roof}};
     b.addHexahedron(cabin);
     const double wheel_r = 0.32, axle = 0.33 * length;
@@ -74,15 +73,13 @@ void addStreetLamp(MeshBuilder& b, const Eigen::Vector3d& ground, double heading
 void addSign(MeshBuilder& b, const Eigen::Vector3d& ground, double heading) {
     b.addCylinder(ground, 0.04, 2.6, 6);
     // The plate: 0.7 m square, 3 cm thick, its face towards `heading`.
-    b.addBox(ground + Eigen::Vector3d(0, 0, 2.0) + 0.06 * headingVector(heading),
-             {0.03, 0.7, 0.7}, heading, true);
+    b.addBox(ground + Eigen::Vector3d(0, 0, 2.0) + 0.06 * headingVector(heading), {0.03, 0.7, 0.7},
+             heading, true);
 }
 
-void addUtilityPole(MeshBuilder& b, const Eigen::Vector3d& ground, double heading,
-                    double height) {
+void addUtilityPole(MeshBuilder& b, const Eigen::Vector3d& ground, double heading, double height) {
     b.addCylinder(ground - Eigen::Vector3d(0, 0, 0.3), 0.14, height + 0.3, 6);
-    b.addBox(ground + Eigen::Vector3d(0, 0, height - 0.6), {0.12, 2.2, 0.12},
-             heading, true);
+    b.addBox(ground + Eigen::Vector3d(0, 0, height - 0.6), {0.12, 2.2, 0.12}, heading, true);
 }
 
 void addFence(MeshBuilder& b, const Eigen::Vector3d& from, const Eigen::Vector3d& to,

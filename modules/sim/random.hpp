@@ -25,11 +25,11 @@ class Rng {
 public:
     explicit Rng(std::uint64_t seed) : engine_(seed) {}
 
-    double uniform();                        // [0, 1), 53 random bits
-    double uniform(double lo, double hi);    // [lo, hi)
-    int uniformInt(int lo, int hi);          // [lo, hi], inclusive
-    bool chance(double probability);         // true with the given probability
-    double normal();                         // standard normal (Box-Muller)
+    double uniform();                      // [0, 1), 53 random bits
+    double uniform(double lo, double hi);  // [lo, hi)
+    int uniformInt(int lo, int hi);        // [lo, hi], inclusive
+    bool chance(double probability);       // true with the given probability
+    double normal();                       // standard normal (Box-Muller)
     double normal(double sigma) { return sigma * normal(); }
 
 private:

@@ -91,7 +91,8 @@ double RoadPath::wrap(double s) const {
 
 std::size_t RoadPath::segmentAt(double s) const {
     const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
-    const auto i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - cumulative_.begin() - 1, 0));
+    const auto i =
+        static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - cumulative_.begin() - 1, 0));
     return std::min(i, points_.size() - 2);
 }
 

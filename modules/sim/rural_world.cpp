@@ -15,14 +15,12 @@ namespace lidarmesh::sim {
 
 void RuralConfig::validate(const ConfigNode& node) const {
     require(length >= 200.0 && length <= 50000.0, node, "length", "in [200, 50000]", length);
-    require(road_width >= 4.0 && road_width <= 20.0, node, "road_width", "in [4, 20]",
-            road_width);
+    require(road_width >= 4.0 && road_width <= 20.0, node, "road_width", "in [4, 20]", road_width);
     require(min_curve_radius >= 2.0 * corridor_half_width, node, "min_curve_radius",
-            ">= 2 corridor_half_width (the terrain corridor must not fold over)",
-            min_curve_radius);
+            ">= 2 corridor_half_width (the terrain corridor must not fold over)", min_curve_radius);
     require(max_grade >= 0.0 && max_grade <= 0.12, node, "max_grade", "in [0, 0.12]", max_grade);
-    require(terrain_relief >= 0.0 && terrain_relief <= 30.0, node, "terrain_relief",
-            "in [0, 30]", terrain_relief);
+    require(terrain_relief >= 0.0 && terrain_relief <= 30.0, node, "terrain_relief", "in [0, 30]",
+            terrain_relief);
     require(corridor_half_width >= road_width + 20.0, node, "corridor_half_width",
             ">= road_width + 20", corridor_half_width);
     require(trees >= 0.0 && trees <= 200.0, node, "trees", "in [0, 200]", trees);
@@ -173,10 +171,13 @@ private:
         }
     }
 
-    // A random spot beside the road: arc length and signed lateral offset.
+    // A random spot beside the road: arc length and signed lateral offset, more often near
+    // the road than far from it (hedgerows, tree-lined verges).
     Eigen::Vector2d spot(double min_lateral, double max_lateral) {
         const double s = rng_.uniform(20.0, c_.length - 20.0);
-        const double l = rng_.uniform(min_lateral, max_lateral) * (rng_.chance(0.5) ? 1.0 : -1.0);
+        const double u = rng_.uniform();
+        const double l =
+            (min_lateral + (max_lateral - min_lateral) * u * u) * (rng_.chance(0.5) ? 1.0 : -1.0);
         return {s, l};
     }
 
@@ -184,7 +185,9 @@ private:
         const double r = 0.5 * c_.road_width;
         // Woods: the density of trees rises and falls along the road.
         const double phase = rng_.uniform(0.0, 2.0 * kPi);
-        auto woods = [&](double s) { return 0.25 + 0.75 * std::max(0.0, std::sin(s / 60.0 + phase)); };
+        auto woods = [&](double s) {
+            return 0.25 + 0.75 * std::max(0.0, std::sin(s / 60.0 + phase));
+        };
         const int candidates = static_cast<int>(2.0 * c_.trees * c_.length / 100.0);
         for (int i = 0; i < candidates; ++i) {
             const Eigen::Vector2d p = spot(r + 6.0, c_.corridor_half_width - 6.0);

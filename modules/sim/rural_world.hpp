@@ -12,16 +12,16 @@
 namespace lidarmesh::sim {
 
 struct RuralConfig : lidarmesh::Config<RuralConfig> {
-    double length = 3000.0;           // of the road, m
+    double length = 3000.0;  // of the road, m
     double road_width = 7.0;
     double min_curve_radius = 300.0;  // m
     double max_grade = 0.04;          // of the road
     double terrain_relief = 4.0;      // amplitude of the hills beside the road, m
     double corridor_half_width = 80.0;
-    double trees = 10.0;              // per 100 m of road
-    double bushes = 6.0;              // per 100 m of road
-    double house_spacing = 350.0;     // m between farm houses (0 = none)
-    double pole_spacing = 50.0;       // m between utility poles (0 = none)
+    double trees = 25.0;           // per 100 m of road
+    double bushes = 12.0;          // per 100 m of road
+    double house_spacing = 350.0;  // m between farm houses (0 = none)
+    double pole_spacing = 50.0;    // m between utility poles (0 = none)
 
     template <class V>
     void fields(V& v) {
@@ -30,7 +30,8 @@ struct RuralConfig : lidarmesh::Config<RuralConfig> {
         v("min_curve_radius", min_curve_radius, "[m]");
         v("max_grade", max_grade, "steepest road grade (rise / run)");
         v("terrain_relief", terrain_relief, "amplitude of the hills beside the road [m]");
-        v("corridor_half_width", corridor_half_width, "terrain modelled this far from the road [m]");
+        v("corridor_half_width", corridor_half_width,
+          "terrain modelled this far from the road [m]");
         v("trees", trees, "trees per 100 m of road");
         v("bushes", bushes, "bushes per 100 m of road");
         v("house_spacing", house_spacing, "m between farm houses, 0 = none");

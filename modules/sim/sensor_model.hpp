@@ -23,8 +23,12 @@ struct SurfaceHit {
 };
 
 struct Measurement {
-    Scan scan;                          // sensor frame at the frame's start time
-    std::vector<SurfaceHit> observed;   // static hits only
+    Scan scan;                         // sensor frame at the frame's start time
+    std::vector<SurfaceHit> observed;  // static hits only
+    RayBatch rays;                     // the rays cast, in world coordinates, and their hits
+
+    // Empties everything but keeps the memory, for the next frame.
+    void clear();
 };
 
 // Sensor to world at time t (seconds).
@@ -37,11 +41,13 @@ public:
     // Seconds per frame (a LiDAR sweep, a camera frame).
     virtual double period() const = 0;
     virtual double maxRange() const = 0;
-    // The frame starting at t0; noise, dropouts and the like are drawn from `rng`.
-    virtual Measurement measure(const FrameScene& scene, const PoseAtTime& pose_at, double t0,
-                                Rng& rng) const = 0;
+    // The frame starting at t0 into `out` (cleared first; pass the same one frame after frame
+    // to allocate nothing); noise, dropouts and the like are drawn from `rng`.
+    virtual void measure(const FrameScene& scene, const PoseAtTime& pose_at, double t0, Rng& rng,
+                         Measurement& out) const = 0;
     // The same sensor `factor` times denser in each direction, without noise or dropouts: it
-    // finds the surfaces the sensor sees, for the ground-truth cloud.
+    // finds the surfaces the sensor sees, for the ground-truth cloud, and so records only
+    // Measurement::observed (its scan stays empty).
     virtual std::unique_ptr<SensorModel> densePass(int factor) const = 0;
 };
 

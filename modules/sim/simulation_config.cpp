@@ -18,6 +18,10 @@ void SimulationConfig::validate(const ConfigNode& node) const {
             std::string("motion_distortion: true"));
 }
 
+SimulationConfig readSimulationConfig(const ConfigNode& node) {
+    return SimulationConfig::fromYaml(node, {"summary"});
+}
+
 YAML::Node SimulationConfig::resolvedYaml() const {
     YAML::Node all = toYaml();
     YAML::Node out(YAML::NodeType::Map);

@@ -79,4 +79,7 @@ struct SimulationConfig : lidarmesh::Config<SimulationConfig> {
     YAML::Node resolvedYaml() const;
 };
 
+// A configuration file or a simulation.yaml (whose `summary` section is skipped).
+SimulationConfig readSimulationConfig(const ConfigNode& node);
+
 }  // namespace lidarmesh::sim

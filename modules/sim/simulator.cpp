@@ -36,9 +36,9 @@ namespace {
 VehicleTrajectory makeTrajectory(const World& world, const SimulationConfig& config,
                                  double duration) {
     if (!world.route) return VehicleTrajectory::stationary(world.static_sensor_pose);
-    return VehicleTrajectory(world.route, world.route_start + config.trajectory.start,
-                             config.trajectory, duration,
-                             deriveSeed(static_cast<std::uint64_t>(config.seed), kTrajectoryStream));
+    return VehicleTrajectory(
+        world.route, world.route_start + config.trajectory.start, config.trajectory, duration,
+        deriveSeed(static_cast<std::uint64_t>(config.seed), kTrajectoryStream));
 }
 }  // namespace
 
@@ -50,15 +50,24 @@ Simulator::Simulator(const SimulationConfig& config)
       dense_sensor_(sensor_->densePass(config.ground_truth.dense_factor)),
       trajectory_(makeTrajectory(world_, config, (config.frames + 1) * sensor_->period())) {}
 
-Measurement Simulator::measure(const SensorModel& sensor, std::size_t i) const {
+void Simulator::measure(const SensorModel& sensor, std::size_t i, Measurement& out) const {
     const double t0 = frameTime(i);
     const FrameScene scene(*scene_, world_, t0);
     Rng rng(deriveSeed(static_cast<std::uint64_t>(config_.seed), kSensorNoiseStream, i));
-    return sensor.measure(scene, [this](double t) { return trajectory_.poseAt(t); }, t0, rng);
+    sensor.measure(
+        scene, [this](double t) { return trajectory_.poseAt(t); }, t0, rng, out);
 }
 
-Measurement Simulator::frame(std::size_t i) const { return measure(*sensor_, i); }
+Measurement Simulator::frame(std::size_t i) const {
+    Measurement m;
+    frame(i, m);
+    return m;
+}
 
-Measurement Simulator::densePass(std::size_t i) const { return measure(*dense_sensor_, i); }
+void Simulator::frame(std::size_t i, Measurement& out) const { measure(*sensor_, i, out); }
+
+void Simulator::densePass(std::size_t i, Measurement& out) const {
+    measure(*dense_sensor_, i, out);
+}
 
 }  // namespace lidarmesh::sim

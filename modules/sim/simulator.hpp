@@ -37,11 +37,13 @@ public:
 
     // Frame i as the sensor records it (noise, dropouts, motion distortion as configured).
     Measurement frame(std::size_t i) const;
+    // The same into `out`, reusing its memory (see SensorModel::measure).
+    void frame(std::size_t i, Measurement& out) const;
     // Frame i's noise-free dense pass (ground_truth.dense_factor times finer).
-    Measurement densePass(std::size_t i) const;
+    void densePass(std::size_t i, Measurement& out) const;
 
 private:
-    Measurement measure(const SensorModel& sensor, std::size_t i) const;
+    void measure(const SensorModel& sensor, std::size_t i, Measurement& out) const;
 
     SimulationConfig config_;
     World world_;

@@ -11,8 +11,8 @@ void LidarConfig::validate(const ConfigNode& node) const {
     require(beams >= 1 && beams <= 1024, node, "beams", "in [1, 1024]", beams);
     require(fov_up <= 90.0 && fov_up > fov_down && fov_down >= -90.0, node, "fov_up",
             "in (fov_down, 90] with fov_down >= -90", fov_up);
-    require(azimuth_steps >= 4 && azimuth_steps <= 100000, node, "azimuth_steps",
-            "in [4, 100000]", azimuth_steps);
+    require(azimuth_steps >= 4 && azimuth_steps <= 100000, node, "azimuth_steps", "in [4, 100000]",
+            azimuth_steps);
     require(rate > 0.0 && rate <= 100.0, node, "rate", "in (0, 100] Hz", rate);
     require(min_range >= 0.0, node, "min_range", ">= 0", min_range);
     require(max_range > min_range, node, "max_range", "> min_range", max_range);
@@ -49,59 +49,50 @@ SpinningLidar::SpinningLidar(std::vector<double> elevations_deg, const LidarConf
     }
 }
 
-Measurement SpinningLidar::measure(const FrameScene& scene, const PoseAtTime& pose_at, double t0,
-                                   Rng& rng) const {
+void SpinningLidar::measure(const FrameScene& scene, const PoseAtTime& pose_at, double t0, Rng& rng,
+                            Measurement& m) const {
     const std::size_t beams = elevations_.size();
     const int steps = config_.azimuth_steps;
     const bool distort = config_.motion_distortion;
     const SE3 start_pose = pose_at(t0);
 
     // World-frame rays: one origin for the sweep, or one per firing.
-    std::vector<Eigen::Vector3d> origins, world_dirs(directions_.size());
-    std::vector<double> firing_time(steps, 0.0);
-    if (distort) origins.resize(directions_.size());
+    RayBatch& rays = m.rays;
+    rays.directions.resize(directions_.size());
+    rays.origins.assign(1, start_pose.translation());
+    if (distort) rays.origins.resize(directions_.size());
     for (int c = 0; c < steps; ++c) {
-        SE3 pose = start_pose;
-        if (distort) {
-            firing_time[c] = period() * c / steps;
-            pose = pose_at(t0 + firing_time[c]);
-        }
+        const SE3 pose = distort ? pose_at(t0 + firingTime(c)) : start_pose;
         for (std::size_t b = 0; b < beams; ++b) {
             const std::size_t k = c * beams + b;
-            world_dirs[k] = pose.rotation() * directions_[k];
-            if (distort) origins[k] = pose.translation();
+            rays.directions[k] = pose.rotation() * directions_[k];
+            if (distort) rays.origins[k] = pose.translation();
         }
     }
-    if (!distort) origins = {start_pose.translation()};
+    scene.intersect(rays, 0.0, config_.max_range);
 
-    std::vector<SceneHit> hits;
-    scene.intersect(origins, world_dirs, 0.0, config_.max_range, hits);
-
-    Measurement m;
+    m.clear();
     Scan& scan = m.scan;
     scan.stamp = t0;
-    scan.points.reserve(hits.size());
-    scan.intensities.reserve(hits.size());
-    if (distort) scan.times.reserve(hits.size());
-    m.observed.reserve(hits.size());
     const SE3 world_to_start = start_pose.inverse();
-    for (std::size_t k = 0; k < hits.size(); ++k) {
-        const SceneHit& h = hits[k];
-        if (!h.hit() || h.ray.t < config_.min_range) continue;
-        const Eigen::Vector3d& o = origins[distort ? k : 0];
-        if (!h.moving) m.observed.push_back({o + h.ray.t * world_dirs[k], o, h.ray.triangle});
+    for (std::size_t k = 0; k < rays.hits.size(); ++k) {
+        const RayHit& h = rays.hits[k];
+        if (!h.hit() || h.t < config_.min_range) continue;
+        const Eigen::Vector3d& o = rays.origin(k);
+        const Eigen::Vector3d& d = rays.directions[k];
+        if (!rays.moving[k]) m.observed.push_back({o + h.t * d, o, h.triangle});
+        if (observed_only_) continue;
         if (config_.dropout > 0.0 && rng.chance(config_.dropout)) continue;
         const double range =
-            config_.range_noise > 0.0 ? h.ray.t + rng.normal(config_.range_noise) : h.ray.t;
+            config_.range_noise > 0.0 ? h.t + rng.normal(config_.range_noise) : h.t;
         if (range <= 0.0) continue;
         // Without motion the point is exactly range * direction in the sensor frame.
-        scan.points.push_back(distort ? Eigen::Vector3d(world_to_start * (o + range * world_dirs[k]))
+        scan.points.push_back(distort ? Eigen::Vector3d(world_to_start * (o + range * d))
                                       : Eigen::Vector3d(range * directions_[k]));
-        if (distort) scan.times.push_back(firing_time[k / beams]);
+        if (distort) scan.times.push_back(firingTime(static_cast<int>(k / beams)));
         // Lambertian remission, a stand-in for KITTI's reflectance channel.
-        scan.intensities.push_back(static_cast<float>(std::abs(h.ray.normal.dot(world_dirs[k]))));
+        scan.intensities.push_back(static_cast<float>(std::abs(h.normal.dot(d))));
     }
-    return m;
 }
 
 std::unique_ptr<SensorModel> SpinningLidar::densePass(int factor) const {
@@ -112,7 +103,9 @@ std::unique_ptr<SensorModel> SpinningLidar::densePass(int factor) const {
     dense.motion_distortion = false;
     const auto [lo, hi] = std::minmax_element(elevations_.begin(), elevations_.end());
     const int beams = static_cast<int>(elevations_.size()) * factor;
-    return std::make_unique<SpinningLidar>(uniformElevations(beams, *hi, *lo), dense);
+    auto pass = std::make_unique<SpinningLidar>(uniformElevations(beams, *hi, *lo), dense);
+    pass->observed_only_ = true;
+    return pass;
 }
 
 }  // namespace lidarmesh::sim

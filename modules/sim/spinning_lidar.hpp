@@ -15,15 +15,15 @@
 namespace lidarmesh::sim {
 
 struct LidarConfig : lidarmesh::Config<LidarConfig> {
-    int beams = 64;            // sensor: lidar only (hdl64 has its own 64 angles)
-    double fov_up = 2.0;       // deg, sensor: lidar only
-    double fov_down = -24.9;   // deg, sensor: lidar only
-    int azimuth_steps = 2000;  // firings a turn
-    double rate = 10.0;        // turns a second
-    double min_range = 1.0;    // m, closer returns are discarded
-    double max_range = 120.0;  // m
-    double range_noise = 0.02; // m, Gaussian, along the beam
-    double dropout = 0.01;     // probability that a return is lost
+    int beams = 64;             // sensor: lidar only (hdl64 has its own 64 angles)
+    double fov_up = 2.0;        // deg, sensor: lidar only
+    double fov_down = -24.9;    // deg, sensor: lidar only
+    int azimuth_steps = 2000;   // firings a turn
+    double rate = 10.0;         // turns a second
+    double min_range = 1.0;     // m, closer returns are discarded
+    double max_range = 120.0;   // m
+    double range_noise = 0.02;  // m, Gaussian, along the beam
+    double dropout = 0.01;      // probability that a return is lost
     bool motion_distortion = false;
 
     template <class V>
@@ -56,15 +56,18 @@ public:
 
     double period() const override { return 1.0 / config_.rate; }
     double maxRange() const override { return config_.max_range; }
-    Measurement measure(const FrameScene& scene, const PoseAtTime& pose_at, double t0,
-                        Rng& rng) const override;
+    void measure(const FrameScene& scene, const PoseAtTime& pose_at, double t0, Rng& rng,
+                 Measurement& out) const override;
     std::unique_ptr<SensorModel> densePass(int factor) const override;
 
     std::size_t raysPerSweep() const { return directions_.size(); }
 
 private:
+    double firingTime(int c) const { return period() * c / config_.azimuth_steps; }
+
     std::vector<double> elevations_;
     LidarConfig config_;
+    bool observed_only_ = false;               // a dense pass
     std::vector<Eigen::Vector3d> directions_;  // sensor frame, firing-major, unit
 };
 

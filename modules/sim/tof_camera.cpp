@@ -10,8 +10,8 @@ namespace lidarmesh::sim {
 void TofConfig::validate(const ConfigNode& node) const {
     require(width >= 2 && width <= 4096, node, "width", "in [2, 4096]", width);
     require(height >= 2 && height <= 4096, node, "height", "in [2, 4096]", height);
-    require(fov_horizontal > 0.0 && fov_horizontal < 170.0, node, "fov_horizontal",
-            "in (0, 170)", fov_horizontal);
+    require(fov_horizontal > 0.0 && fov_horizontal < 170.0, node, "fov_horizontal", "in (0, 170)",
+            fov_horizontal);
     require(fov_vertical > 0.0 && fov_vertical < 170.0, node, "fov_vertical", "in (0, 170)",
             fov_vertical);
     require(rate > 0.0 && rate <= 1000.0, node, "rate", "in (0, 1000] Hz", rate);
@@ -39,25 +39,31 @@ TofCamera::TofCamera(const TofConfig& config) : config_(config) {
     }
 }
 
-Measurement TofCamera::measure(const FrameScene& scene, const PoseAtTime& pose_at, double t0,
-                               Rng& rng) const {
+void TofCamera::measure(const FrameScene& scene, const PoseAtTime& pose_at, double t0, Rng& rng,
+                        Measurement& m) const {
     const int w = config_.width, h = config_.height;
     const SE3 pose = pose_at(t0);
-    std::vector<Eigen::Vector3d> world_dirs(directions_.size());
-    for (std::size_t k = 0; k < directions_.size(); ++k) world_dirs[k] = pose.rotation() * directions_[k];
-    std::vector<SceneHit> hits;
-    scene.intersect({pose.translation()}, world_dirs, 0.0, config_.max_range, hits);
+    RayBatch& rays = m.rays;
+    rays.origins.assign(1, pose.translation());
+    rays.directions.resize(directions_.size());
+    for (std::size_t k = 0; k < directions_.size(); ++k) {
+        rays.directions[k] = pose.rotation() * directions_[k];
+    }
+    scene.intersect(rays, 0.0, config_.max_range);
 
-    Measurement m;
-    std::vector<double> range(hits.size(), -1.0);
-    for (std::size_t k = 0; k < hits.size(); ++k) {
-        if (!hits[k].hit() || hits[k].ray.t < config_.min_range) continue;
-        range[k] = hits[k].ray.t;
-        if (!hits[k].moving) {
-            m.observed.push_back({pose.translation() + range[k] * world_dirs[k],
-                                  pose.translation(), hits[k].ray.triangle});
+    m.clear();
+    std::vector<double> range(rays.hits.size(), -1.0);
+    for (std::size_t k = 0; k < rays.hits.size(); ++k) {
+        const RayHit& hit = rays.hits[k];
+        if (!hit.hit() || hit.t < config_.min_range) continue;
+        range[k] = hit.t;
+        if (!rays.moving[k]) {
+            m.observed.push_back({pose.translation() + hit.t * rays.directions[k],
+                                  pose.translation(), hit.triangle});
         }
     }
+
+    if (observed_only_) return;
 
     // Flying pixels: a pixel beside a depth jump mixes the two surfaces' returns, and reports
     // a distance anywhere between them.
@@ -99,7 +105,6 @@ Measurement TofCamera::measure(const FrameScene& scene, const PoseAtTime& pose_a
         scan.points.push_back(r * directions_[k]);
         scan.pixels.push_back(static_cast<int>(k));
     }
-    return m;
 }
 
 std::unique_ptr<SensorModel> TofCamera::densePass(int factor) const {
@@ -109,7 +114,9 @@ std::unique_ptr<SensorModel> TofCamera::densePass(int factor) const {
     dense.relative_noise = 0.0;
     dense.dropout = 0.0;
     dense.flying_pixels = 0.0;
-    return std::make_unique<TofCamera>(dense);
+    auto pass = std::make_unique<TofCamera>(dense);
+    pass->observed_only_ = true;
+    return pass;
 }
 
 }  // namespace lidarmesh::sim

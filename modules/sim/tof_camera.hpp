@@ -50,12 +50,13 @@ public:
 
     double period() const override { return 1.0 / config_.rate; }
     double maxRange() const override { return config_.max_range; }
-    Measurement measure(const FrameScene& scene, const PoseAtTime& pose_at, double t0,
-                        Rng& rng) const override;
+    void measure(const FrameScene& scene, const PoseAtTime& pose_at, double t0, Rng& rng,
+                 Measurement& out) const override;
     std::unique_ptr<SensorModel> densePass(int factor) const override;
 
 private:
     TofConfig config_;
+    bool observed_only_ = false;               // a dense pass
     std::vector<Eigen::Vector3d> directions_;  // sensor frame, row-major pixels, unit
 };
 

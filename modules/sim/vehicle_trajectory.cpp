@@ -37,9 +37,9 @@ void TrajectoryConfig::validate(const ConfigNode& node) const {
 
 namespace {
 
-constexpr double kStep = 0.5;          // m between states
-constexpr int kSmoothing = 8;          // states each side: the body reacts over ~8 m
-constexpr double kEndMargin = 10.0;    // m kept clear of an open route's end
+constexpr double kStep = 0.5;        // m between states
+constexpr int kSmoothing = 8;        // states each side: the body reacts over ~8 m
+constexpr double kEndMargin = 10.0;  // m kept clear of an open route's end
 
 std::vector<double> movingAverage(const std::vector<double>& x, int half) {
     std::vector<double> out(x.size());
@@ -93,7 +93,8 @@ VehicleTrajectory::VehicleTrajectory(std::shared_ptr<const RoadPath> route, doub
     std::vector<double> v(n);
     v[0] = std::min(config.start_speed, limit[0]);
     for (std::size_t k = 1; k < n; ++k) {
-        v[k] = std::min(limit[k], std::sqrt(v[k - 1] * v[k - 1] + 2.0 * config.acceleration * kStep));
+        v[k] =
+            std::min(limit[k], std::sqrt(v[k - 1] * v[k - 1] + 2.0 * config.acceleration * kStep));
     }
     for (std::size_t k = n - 1; k-- > 0;) {
         v[k] = std::min(v[k], std::sqrt(v[k + 1] * v[k + 1] + 2.0 * config.deceleration * kStep));
@@ -135,7 +136,8 @@ VehicleTrajectory::VehicleTrajectory(std::shared_ptr<const RoadPath> route, doub
 std::size_t VehicleTrajectory::stateAt(double t) const {
     const auto it = std::upper_bound(states_.begin(), states_.end(), t,
                                      [](double x, const State& s) { return x < s.t; });
-    const std::size_t i = it == states_.begin() ? 0 : static_cast<std::size_t>(it - states_.begin()) - 1;
+    const std::size_t i =
+        it == states_.begin() ? 0 : static_cast<std::size_t>(it - states_.begin()) - 1;
     return std::min(i, states_.size() - 2);
 }
 
@@ -170,16 +172,14 @@ SE3 VehicleTrajectory::poseAt(double t) const {
     const double grade = std::atan2(tangent.z(), tangent.head<2>().norm());
     const double vib = config_.vibration;
     // Nose up when climbing and when accelerating (squat), rolled to the outside of a turn.
-    const double pitch =
-        grade + deg2rad(config_.pitch_per_acceleration * a_long +
-                        vib * std::sin(2.0 * kPi * 1.7 * t + vibration_phase_[0]));
+    const double pitch = grade + deg2rad(config_.pitch_per_acceleration * a_long +
+                                         vib * std::sin(2.0 * kPi * 1.7 * t + vibration_phase_[0]));
     const double roll = deg2rad(config_.roll_per_acceleration * a_lat +
                                 vib * std::sin(2.0 * kPi * 2.3 * t + vibration_phase_[1]));
-    const Eigen::Matrix3d R =
-        (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-            .toRotationMatrix();
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
     const Eigen::Vector3d road = route_->position(start_ + s);
     return SE3(R, road + R * Eigen::Vector3d(0.0, 0.0, config_.sensor_height));
 }

@@ -16,23 +16,24 @@
 namespace lidarmesh::sim {
 
 struct TrajectoryConfig : lidarmesh::Config<TrajectoryConfig> {
-    double max_speed = 12.0;             // m/s
-    double start_speed = 8.0;            // m/s at frame 0
-    double speed_variation = 0.3;        // cruise speed per stretch in [(1 - v) max, max]
-    double acceleration = 1.5;           // m/s^2, most the car speeds up
-    double deceleration = 2.5;           // m/s^2, most it brakes
-    double lateral_acceleration = 2.0;   // m/s^2 in turns
-    double sensor_height = 1.73;         // m above the road
-    double start = 0.0;                  // m along the route from the world's start point
-    double roll_per_acceleration = 0.5;  // deg per m/s^2 of lateral acceleration
-    double pitch_per_acceleration = 0.4; // deg per m/s^2 of longitudinal acceleration
-    double vibration = 0.1;              // deg, amplitude of road-induced pitch and roll
+    double max_speed = 12.0;              // m/s
+    double start_speed = 8.0;             // m/s at frame 0
+    double speed_variation = 0.3;         // cruise speed per stretch in [(1 - v) max, max]
+    double acceleration = 1.5;            // m/s^2, most the car speeds up
+    double deceleration = 2.5;            // m/s^2, most it brakes
+    double lateral_acceleration = 2.0;    // m/s^2 in turns
+    double sensor_height = 1.73;          // m above the road
+    double start = 0.0;                   // m along the route from the world's start point
+    double roll_per_acceleration = 0.5;   // deg per m/s^2 of lateral acceleration
+    double pitch_per_acceleration = 0.4;  // deg per m/s^2 of longitudinal acceleration
+    double vibration = 0.1;               // deg, amplitude of road-induced pitch and roll
 
     template <class V>
     void fields(V& v) {
         v("max_speed", max_speed, "[m/s]");
         v("start_speed", start_speed, "speed at frame 0 [m/s]");
-        v("speed_variation", speed_variation, "cruise speeds vary in [(1 - x) max_speed, max_speed]");
+        v("speed_variation", speed_variation,
+          "cruise speeds vary in [(1 - x) max_speed, max_speed]");
         v("acceleration", acceleration, "[m/s^2]");
         v("deceleration", deceleration, "braking [m/s^2]");
         v("lateral_acceleration", lateral_acceleration, "most in turns [m/s^2]");
@@ -54,7 +55,7 @@ public:
     // A sensor that stands still at `pose`.
     static VehicleTrajectory stationary(const SE3& pose);
 
-    SE3 poseAt(double t) const;       // sensor to world
+    SE3 poseAt(double t) const;         // sensor to world
     double distanceAt(double t) const;  // along the route since t = 0
     double speedAt(double t) const;
 

@@ -14,7 +14,7 @@ struct WallConfig : lidarmesh::Config<WallConfig> {
     double distance = 1.3;  // m, sensor to wall along the optical axis
     double width = 4.0;
     double height = 3.0;
-    double tilt = 0.0;      // degrees about the vertical axis (0 = facing the sensor)
+    double tilt = 0.0;  // degrees about the vertical axis (0 = facing the sensor)
 
     template <class V>
     void fields(V& v) {

@@ -13,7 +13,8 @@ using namespace lidarmesh;
 
 namespace {
 
-TriangleMesh quad(const Eigen::Vector3d& corner, const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+TriangleMesh quad(const Eigen::Vector3d& corner, const Eigen::Vector3d& u,
+                  const Eigen::Vector3d& v) {
     TriangleMesh m;
     m.vertices = {corner, corner + u, corner + u + v, corner + v};
     m.triangles = {{0, 1, 2}, {0, 2, 3}};
@@ -42,8 +43,7 @@ double mollerTrumbore(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const 
 
 TEST_CASE("a ray onto a triangle returns the exact distance and the wound normal", "[raycast]") {
     // The plane x = 3.25, wound so that its normal points to -x (towards the origin).
-    const TriangleMesh wall =
-        quad({3.25, -2.0, -2.0}, {0.0, 0.0, 4.0}, {0.0, 4.0, 0.0});
+    const TriangleMesh wall = quad({3.25, -2.0, -2.0}, {0.0, 0.0, 4.0}, {0.0, 4.0, 0.0});
     const EmbreeScene scene(wall);
     REQUIRE(scene.numTriangles() == 2);
 
@@ -63,7 +63,8 @@ TEST_CASE("a ray onto a triangle returns the exact distance and the wound normal
 TEST_CASE("distances stay exact far from the origin", "[raycast]") {
     // A kilometre-scale scene: float alone would be off by millimetres here.
     const Eigen::Vector3d far(5123.4, -3777.7, 211.1);
-    TriangleMesh mesh = quad(far + Eigen::Vector3d(10.0, -5.0, -5.0), {0.0, 10.0, 0.0}, {0.0, 0.0, 10.0});
+    TriangleMesh mesh =
+        quad(far + Eigen::Vector3d(10.0, -5.0, -5.0), {0.0, 10.0, 0.0}, {0.0, 0.0, 10.0});
     mesh.append(quad(Eigen::Vector3d(-5123.4, 0.0, 0.0), {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}));
     const EmbreeScene scene(mesh);
     std::vector<RayHit> hits;
@@ -76,11 +77,10 @@ TEST_CASE("distances stay exact far from the origin", "[raycast]") {
 TEST_CASE("misses, ray segments and an empty scene return no hit", "[raycast]") {
     const EmbreeScene scene(quad({2.0, -1.0, -1.0}, {0.0, 2.0, 0.0}, {0.0, 0.0, 2.0}));
     std::vector<RayHit> hits;
-    const std::vector<Eigen::Vector3d> dirs = {
-        {-1.0, 0.0, 0.0},  // away from the quad
-        {1.0, 5.0, 0.0},   // beside it
-        {1.0, 0.0, 0.0},   // hits at t = 2 ...
-        {0.0, 0.0, 0.0}};  // no direction, no ray
+    const std::vector<Eigen::Vector3d> dirs = {{-1.0, 0.0, 0.0},       // away from the quad
+                                               {1.0, 5.0, 0.0},        // beside it
+                                               {1.0, 0.0, 0.0},        // hits at t = 2 ...
+                                               {0.0, 0.0, 0.0}};       // no direction, no ray
     scene.intersect({Eigen::Vector3d::Zero()}, dirs, 0.0, 1.5, hits);  // ... but t_far = 1.5
     for (const RayHit& h : hits) {
         CHECK_FALSE(h.hit());
@@ -95,16 +95,18 @@ TEST_CASE("misses, ray segments and an empty scene return no hit", "[raycast]") 
     REQUIRE(hits.size() == dirs.size());
     CHECK_FALSE(hits[2].hit());
 
-    CHECK_THROWS_AS(scene.intersect({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}, dirs, 0.0,
-                                    1.0, hits),
-                    DataError);
+    CHECK_THROWS_AS(
+        scene.intersect({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}, dirs, 0.0, 1.0, hits),
+        DataError);
 }
 
 TEST_CASE("100k rays agree with brute-force Moller-Trumbore, shared or per-ray origins",
           "[raycast]") {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    auto randomPoint = [&](double s) { return Eigen::Vector3d(s * unit(rng), s * unit(rng), s * unit(rng)); };
+    auto randomPoint = [&](double s) {
+        return Eigen::Vector3d(s * unit(rng), s * unit(rng), s * unit(rng));
+    };
 
     TriangleMesh mesh;
     for (int i = 0; i < 150; ++i) {
