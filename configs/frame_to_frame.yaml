@@ -1,6 +1,6 @@
 # Frame-to-frame ICP: point-to-plane against the previous scan only (the weakest baseline of
 # PUMA's Table II).
-preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.0}
+preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.25}
 normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 100.0}
 registration:
   association: {type: point_map, max_distance: 1.0}
@@ -8,4 +8,4 @@ registration:
   kernel: {type: huber, scale: 0.5}
   solver: {max_iterations: 30, convergence: 1.0e-5}
 tracking: {min_correspondences: 1000, max_jump: 0.4}
-map: {type: last_scan}
+map: {type: last_scan, voxel_size: 0.25}

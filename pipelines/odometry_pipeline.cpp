@@ -3,17 +3,22 @@
 #include <algorithm>
 
 #include "core/error.hpp"
-#include "pipelines/preprocess.hpp"
+#include "core/scan_filters.hpp"
 
 namespace lidarmesh {
 
 const char* toString(TrackStatus status) {
     switch (status) {
-        case TrackStatus::First: return "first";
-        case TrackStatus::Tracked: return "tracked";
-        case TrackStatus::Bootstrap: return "bootstrap";
-        case TrackStatus::Fallback: return "fallback";
-        case TrackStatus::Lost: return "lost";
+        case TrackStatus::First:
+            return "first";
+        case TrackStatus::Tracked:
+            return "tracked";
+        case TrackStatus::Bootstrap:
+            return "bootstrap";
+        case TrackStatus::Fallback:
+            return "fallback";
+        case TrackStatus::Lost:
+            return "lost";
     }
     return "?";
 }
@@ -27,9 +32,8 @@ std::string join(const std::vector<TargetKind>& kinds) {
 }
 
 bool overlaps(const std::vector<TargetKind>& a, const std::vector<TargetKind>& b) {
-    return std::any_of(a.begin(), a.end(), [&](TargetKind k) {
-        return std::find(b.begin(), b.end(), k) != b.end();
-    });
+    return std::any_of(a.begin(), a.end(),
+                       [&](TargetKind k) { return std::find(b.begin(), b.end(), k) != b.end(); });
 }
 
 // Whether pairs found by `association` carry target normals: from the mesh itself, or from
@@ -96,8 +100,9 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
             "'; use normals range_image or pca, or metric point_to_point");
     }
     if (metric_->needsSourceNormals() && !normals_->producesNormals()) {
-        config.metric["type"].fail("metric '" + metric + "' needs source normals, but normals.type is '" +
-                                   normals + "'; use normals range_image or pca");
+        config.metric["type"].fail("metric '" + metric +
+                                   "' needs source normals, but normals.type is '" + normals +
+                                   "'; use normals range_image or pca");
     }
     const auto f2f = frame_to_frame_->accepts();
     if (std::find(f2f.begin(), f2f.end(), TargetKind::Points) == f2f.end()) {
@@ -106,14 +111,19 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
             typeOf(boot["association"]) + "' searches " + join(f2f) + "; use point_map");
     }
     if (metric_->needsTargetNormals() && !pairsHaveNormals(*frame_to_frame_, *normals_)) {
-        config.metric["type"].fail("metric '" + metric +
-                                   "' needs target normals for frame-to-frame ICP, but normals.type is '" +
-                                   normals + "'; use normals range_image or pca");
+        config.metric["type"].fail(
+            "metric '" + metric +
+            "' needs target normals for frame-to-frame ICP, but normals.type is '" + normals +
+            "'; use normals range_image or pca");
     }
 }
 
 bool OdometryPipeline::lost(const RegistrationResult& r, const SE3& prediction) const {
-    return r.correspondences < static_cast<std::size_t>(config_.tracking.min_correspondences) ||
+    if (r.correspondences < static_cast<std::size_t>(config_.tracking.min_correspondences)) {
+        return true;
+    }
+    // The second frame has no velocity to predict with, so its jump says nothing.
+    return poses_.size() >= 2 &&
            (r.pose.translation() - prediction.translation()).norm() > config_.tracking.max_jump;
 }
 

@@ -46,8 +46,7 @@ struct TrackingConfig : Config<TrackingConfig> {
         v("max_jump", max_jump, "a larger distance from the prediction means lost [m]");
     }
     void validate(const ConfigNode& node) const {
-        require(min_correspondences >= 6, node, "min_correspondences", ">= 6",
-                min_correspondences);
+        require(min_correspondences >= 6, node, "min_correspondences", ">= 6", min_correspondences);
         require(max_jump > 0.0, node, "max_jump", "> 0", max_jump);
     }
 };

@@ -1,8 +1,8 @@
 #include "pipelines/progress.hpp"
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
-#include <unistd.h>
 
 namespace lidarmesh {
 

@@ -100,15 +100,12 @@ RunSummary runSequence(const RunOptions& options) {
         writeKittiPoses(writer.path("ground_truth.txt"), truth);
         const OdometryErrors e = evaluateOdometry(estimate, truth);
         summary.errors = e;
-        info["metrics"] = {{"kitti_t_err_percent", e.kitti_t_err},
-                           {"kitti_r_err_deg_per_100m", e.kitti_r_err},
-                           {"kitti_segments", e.segments},
-                           {"ate_rmse_m", e.ate_rmse},
-                           {"rpe_t_mean_m", e.rpe_t_mean},
-                           {"rpe_r_mean_deg", e.rpe_r_mean},
-                           {"rpe_t_max_m", e.rpe_t_max},
-                           {"rpe_r_max_deg", e.rpe_r_max},
-                           {"path_length_m", e.path_length}};
+        info["metrics"] = {
+            {"kitti_t_err_percent", e.kitti_t_err}, {"kitti_r_err_deg_per_100m", e.kitti_r_err},
+            {"kitti_segments", e.segments},         {"ate_rmse_m", e.ate_rmse},
+            {"rpe_t_mean_m", e.rpe_t_mean},         {"rpe_r_mean_deg", e.rpe_r_mean},
+            {"rpe_t_max_m", e.rpe_t_max},           {"rpe_r_max_deg", e.rpe_r_max},
+            {"path_length_m", e.path_length}};
     }
     writer.finish(info);
     return summary;

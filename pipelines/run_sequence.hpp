@@ -24,7 +24,7 @@ struct RunOptions {
     std::string poses_file;  // ground truth for a folder of scans
     FrameRange frames;
     std::string out_dir = "results/run";
-    bool progress = true;   // a progress line on an interactive terminal
+    bool progress = true;  // a progress line on an interactive terminal
     std::string command_line;
 };
 

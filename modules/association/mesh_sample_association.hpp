@@ -12,8 +12,8 @@ namespace lidarmesh {
 class MeshSampleAssociation : public Association {
 public:
     struct Config : lidarmesh::Config<Config> {
-        double max_distance = 1.0;         // sigma_d, metres
-        double samples_per_m2 = 100.0;     // sampling density on the surface
+        double max_distance = 1.0;      // sigma_d, metres
+        double samples_per_m2 = 100.0;  // sampling density on the surface
         int seed = 0;
         template <class V>
         void fields(V& v) {

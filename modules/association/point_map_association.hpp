@@ -1,12 +1,13 @@
 #pragma once
-// association: {type: point_map} - nearest neighbour among the map's points, searched in a
-// voxel hash whose cell equals the gate, so the 27 cells around a point hold every candidate
-// (the search of KISS-ICP, Vizzo et al. 2023). For frame-to-frame and frame-to-map ICP.
+// association: {type: point_map} - the nearest point of a point map (frame-to-frame and
+// frame-to-map ICP), by an exact kd-tree search over the target's points, rebuilt only when
+// the target changes. The target normals are those of the map's points, which exist when the
+// pipeline computes scan normals (the pipeline checks that case before running).
 
-#include <unordered_map>
+#include <memory>
 
 #include "association/association.hpp"
-#include "association/voxel_hash.hpp"
+#include "core/kdtree.hpp"
 
 namespace lidarmesh {
 
@@ -25,8 +26,6 @@ public:
     explicit PointMapAssociation(const Config& config) : config_(config) {}
 
     std::vector<TargetKind> accepts() const override { return {TargetKind::Points}; }
-    // The normals are those of the map's points, which exist only when the pipeline computes
-    // scan normals; the pipeline checks that case.
     bool providesNormals() const override { return false; }
     void setTarget(const RegistrationTarget& target) override;
     void associate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
@@ -36,7 +35,7 @@ private:
     Config config_;
     std::shared_ptr<const PointCloud> cloud_;
     std::uint64_t version_ = 0;
-    std::unordered_map<Voxel, std::vector<int>, VoxelHash> grid_;
+    std::unique_ptr<KdTree3d> tree_;
 };
 
 }  // namespace lidarmesh

@@ -122,8 +122,8 @@ void FieldReader::finish() const {
     }
 }
 
-void FieldDescriber::operator()(const char* key, const std::string& value,
-                                const Choices& choices, const char* help) {
+void FieldDescriber::operator()(const char* key, const std::string& value, const Choices& choices,
+                                const char* help) {
     std::string type;
     for (const auto& c : choices) type += (type.empty() ? "" : "|") + c;
     fields.push_back({key, type, value, help});

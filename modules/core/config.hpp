@@ -106,8 +106,7 @@ public:
     void operator()(const char* key, const T& value, const char* /*help*/ = "") {
         node[key] = write(value);
     }
-    void operator()(const char* key, const std::string& value, const Choices&,
-                    const char* = "") {
+    void operator()(const char* key, const std::string& value, const Choices&, const char* = "") {
         node[key] = value;
     }
     YAML::Node node{YAML::NodeType::Map};

@@ -16,7 +16,8 @@ class KdTree3d {
 public:
     explicit KdTree3d(const std::vector<Eigen::Vector3d>& points)
         : adaptor_{points},
-          index_(std::make_unique<Index>(3, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(10))) {
+          index_(
+              std::make_unique<Index>(3, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(10))) {
         index_->buildIndex();
     }
 

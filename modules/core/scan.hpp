@@ -10,17 +10,17 @@
 namespace lidarmesh {
 
 struct Scan {
-    std::vector<Eigen::Vector3d> points;      // metres, sensor frame
-    std::vector<Eigen::Vector3d> normals;     // empty, or one per point; zero = no valid normal
-    std::vector<double> times;                // empty, or per point, seconds relative to the sweep start
-    std::vector<float> intensities;           // empty, or per point (KITTI reflectance)
+    std::vector<Eigen::Vector3d> points;   // metres, sensor frame
+    std::vector<Eigen::Vector3d> normals;  // empty, or one per point; zero = no valid normal
+    std::vector<double> times;       // empty, or per point, seconds relative to the sweep start
+    std::vector<float> intensities;  // empty, or per point (KITTI reflectance)
     // Organised sensors (a ToF camera, a range image): the row-major pixel of each point in a
     // width x height image; empty for unorganised scans.
     std::vector<int> pixels;
     int width = 0;
     int height = 0;
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // sensor centre in this frame
-    double stamp = 0.0;                       // seconds
+    double stamp = 0.0;                                // seconds
 
     std::size_t size() const { return points.size(); }
     bool empty() const { return points.empty(); }

@@ -40,8 +40,7 @@ Eigen::Matrix3d leftJacobianInverse(const Eigen::Vector3d& phi) {
     if (theta < 1e-6) return Eigen::Matrix3d::Identity() - 0.5 * W + W * W / 12.0;
     const double half = 0.5 * theta;
     const double cot = std::cos(half) / std::sin(half);
-    return Eigen::Matrix3d::Identity() - 0.5 * W +
-           (1.0 - half * cot) / (theta * theta) * W * W;
+    return Eigen::Matrix3d::Identity() - 0.5 * W + (1.0 - half * cot) / (theta * theta) * W * W;
 }
 }  // namespace
 
@@ -61,6 +60,11 @@ Vector6d SE3::log() const {
     xi.head<3>() = leftJacobianInverse(phi) * t_;
     xi.tail<3>() = phi;
     return xi;
+}
+
+SE3 SE3::operator*(const SE3& o) const {
+    const Eigen::Quaterniond q(R_ * o.R_);
+    return SE3(q.normalized().toRotationMatrix(), R_ * o.t_ + t_);
 }
 
 Eigen::Matrix4d SE3::matrix() const {

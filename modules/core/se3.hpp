@@ -33,7 +33,9 @@ public:
     Eigen::Matrix4d matrix() const;
 
     SE3 inverse() const { return SE3(R_.transpose(), -(R_.transpose() * t_)); }
-    SE3 operator*(const SE3& o) const { return SE3(R_ * o.R_, R_ * o.t_ + t_); }
+    // Re-orthonormalises the product: rounding in long chains of compositions (a trajectory,
+    // a constant-velocity prediction) would otherwise grow into a visible non-rotation.
+    SE3 operator*(const SE3& o) const;
     Eigen::Vector3d operator*(const Eigen::Vector3d& p) const { return R_ * p + t_; }
 
     // Rotation angle in radians, in [0, pi].

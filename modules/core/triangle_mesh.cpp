@@ -73,12 +73,13 @@ void TriangleMesh::removeUnreferencedVertices() {
 void TriangleMesh::append(const TriangleMesh& other) {
     const int offset = static_cast<int>(vertices.size());
     const std::size_t n_before = vertices.size();
-    const bool normals_ok = vertex_normals.size() == n_before &&
-                            other.vertex_normals.size() == other.vertices.size();
+    const bool normals_ok =
+        vertex_normals.size() == n_before && other.vertex_normals.size() == other.vertices.size();
     const bool tri_normals_ok = triangle_normals.size() == triangles.size() &&
                                 other.triangle_normals.size() == other.triangles.size();
     vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
-    for (const auto& t : other.triangles) triangles.push_back(t + Eigen::Vector3i::Constant(offset));
+    for (const auto& t : other.triangles)
+        triangles.push_back(t + Eigen::Vector3i::Constant(offset));
     if (normals_ok) {
         vertex_normals.insert(vertex_normals.end(), other.vertex_normals.begin(),
                               other.vertex_normals.end());
@@ -132,8 +133,7 @@ void TriangleMesh::validate(const std::string& what) const {
     }
     if (!triangle_normals.empty() && triangle_normals.size() != triangles.size()) {
         throw DataError(what + ": " + std::to_string(triangle_normals.size()) +
-                        " triangle normals for " + std::to_string(triangles.size()) +
-                        " triangles");
+                        " triangle normals for " + std::to_string(triangles.size()) + " triangles");
     }
     for (const auto& [name, values] : vertex_attributes) {
         if (values.size() != vertices.size()) {

@@ -15,8 +15,8 @@ namespace lidarmesh {
 struct TriangleMesh {
     std::vector<Eigen::Vector3d> vertices;
     std::vector<Eigen::Vector3i> triangles;
-    std::vector<Eigen::Vector3d> vertex_normals;    // empty, or one per vertex
-    std::vector<Eigen::Vector3d> triangle_normals;  // empty, or one per triangle
+    std::vector<Eigen::Vector3d> vertex_normals;                   // empty, or one per vertex
+    std::vector<Eigen::Vector3d> triangle_normals;                 // empty, or one per triangle
     std::map<std::string, std::vector<double>> vertex_attributes;  // each one value per vertex
 
     bool empty() const { return triangles.empty(); }

@@ -1,5 +1,5 @@
 #pragma once
-// Integer voxel coordinates and their hash, shared by the voxel point map and its search.
+// Integer voxel coordinates and their hash, shared by the voxel maps and filters.
 
 #include <cmath>
 #include <cstddef>

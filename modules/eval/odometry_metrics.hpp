@@ -16,25 +16,26 @@ namespace lidarmesh {
 
 struct KittiSegmentError {
     std::size_t first = 0;
-    double length = 0.0;        // metres
-    double t_err = 0.0;         // fraction of the length
-    double r_err = 0.0;         // radians per metre
+    double length = 0.0;  // metres
+    double t_err = 0.0;   // fraction of the length
+    double r_err = 0.0;   // radians per metre
 };
 
 struct OdometryErrors {
-    std::size_t segments = 0;   // KITTI segments that fit in the sequence
-    double kitti_t_err = 0.0;   // percent
-    double kitti_r_err = 0.0;   // degrees per 100 m
-    double ate_rmse = 0.0;      // metres
-    double rpe_t_mean = 0.0;    // metres per frame
-    double rpe_r_mean = 0.0;    // degrees per frame
+    std::size_t segments = 0;  // KITTI segments that fit in the sequence
+    double kitti_t_err = 0.0;  // percent
+    double kitti_r_err = 0.0;  // degrees per 100 m
+    double ate_rmse = 0.0;     // metres
+    double rpe_t_mean = 0.0;   // metres per frame
+    double rpe_r_mean = 0.0;   // degrees per frame
     double rpe_t_max = 0.0;
     double rpe_r_max = 0.0;
-    double path_length = 0.0;   // metres of ground truth
+    double path_length = 0.0;  // metres of ground truth
 };
 
 // Throws DataError if the trajectories differ in length.
-std::vector<KittiSegmentError> kittiSegmentErrors(const Trajectory& estimate, const Trajectory& truth);
+std::vector<KittiSegmentError> kittiSegmentErrors(const Trajectory& estimate,
+                                                  const Trajectory& truth);
 double ateRmse(const Trajectory& estimate, const Trajectory& truth);
 OdometryErrors evaluateOdometry(const Trajectory& estimate, const Trajectory& truth);
 

@@ -1,1 +1,1 @@
-lidarmesh_module(fusion DEPENDS lidarmesh_core)
+lidarmesh_module(fusion DEPENDS lidarmesh_core TBB::tbb)

@@ -10,12 +10,12 @@ namespace lidarmesh {
 class Fuser {
 public:
     virtual ~Fuser() = default;
-    // Scans between two fusions (M).
+    // Scans between two fusions (M); 0 = never.
     virtual int every() const = 0;
     virtual void fuse(TriangleMesh& global, const TriangleMesh& window) const = 0;
 };
 
-// The built-in fusers. The mesh-window fuser arrives with the mesh-map work.
+// The built-in fusers (mesh_window, none).
 Registry<Fuser>& fuserRegistry();
 
 }  // namespace lidarmesh

@@ -5,6 +5,8 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/point_cloud.hpp"
@@ -26,6 +28,11 @@ public:
     virtual RegistrationTarget target() const = 0;
     // Bytes of the map structure as stored (for the memory-over-time plots, PUMA Fig. 4).
     virtual std::size_t memoryBytes() const = 0;
+    // memoryBytes() by part, adding up to it: e.g. the mesh map's window of scans, its local
+    // mesh and its global mesh, so a plot can show the mesh alone (PUMA Fig. 4 counts only it).
+    virtual std::vector<std::pair<std::string, std::size_t>> memoryParts() const {
+        return {{"map", memoryBytes()}};
+    }
     // Waits for background work; called once after the last scan.
     virtual void finish() {}
     // The map as a mesh (written to mesh.ply) or as points (written to map.ply), if it is one.

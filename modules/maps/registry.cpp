@@ -1,5 +1,7 @@
 // The built-in maps: one line each.
 #include "maps/last_scan_map.hpp"
+#include "maps/mesh_map.hpp"
+#include "maps/ppm_map.hpp"
 #include "maps/voxel_point_map.hpp"
 
 namespace lidarmesh {
@@ -9,6 +11,8 @@ Registry<Map>& mapRegistry() {
         Registry<Map> r("map");
         r.add<LastScanMap>("last_scan", "the previous scan only (frame-to-frame ICP)");
         r.add<VoxelPointMap>("points", "voxel-hashed raw points (frame-to-map ICP, Fig. 4 baseline)");
+        r.add<MeshMap>("mesh", "sliding-window Poisson mesh and global mesh (PUMA)");
+        r.add<PpmMap>("ppm", "probabilistic polygonal mesh, refined online (Cahier et al. 2011)");
         return r;
     }();
     return registry;

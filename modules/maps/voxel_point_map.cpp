@@ -11,8 +11,9 @@ void VoxelPointMap::integrate(const Scan& scan, const SE3& pose) {
         if (cell.points.size() >= cap) continue;
         cell.points.push_back(p);
         if (with_normals_) {
-            cell.normals.push_back(scan.hasNormals() ? Eigen::Vector3d(pose.rotation() * scan.normals[i])
-                                                     : Eigen::Vector3d::Zero());
+            cell.normals.push_back(scan.hasNormals()
+                                       ? Eigen::Vector3d(pose.rotation() * scan.normals[i])
+                                       : Eigen::Vector3d::Zero());
         }
     }
     if (config_.max_range > 0.0) {

@@ -6,7 +6,7 @@
 
 #include <unordered_map>
 
-#include "association/voxel_hash.hpp"
+#include "core/voxel_hash.hpp"
 #include "maps/map.hpp"
 
 namespace lidarmesh {
@@ -14,9 +14,9 @@ namespace lidarmesh {
 class VoxelPointMap : public Map {
 public:
     struct Config : lidarmesh::Config<Config> {
-        double voxel_size = 0.5;       // metres
+        double voxel_size = 0.5;  // metres
         int max_points_per_voxel = 20;
-        double max_range = 100.0;      // metres around the sensor, 0 = keep all
+        double max_range = 100.0;  // metres around the sensor, 0 = keep all
         template <class V>
         void fields(V& v) {
             v("voxel_size", voxel_size, "voxel edge [m]");

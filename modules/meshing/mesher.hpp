@@ -21,7 +21,8 @@ public:
     virtual TriangleMesh reconstruct(const PointCloud& points) const = 0;
 };
 
-// The built-in meshers. The Poisson and PPM meshers arrive with the mesh-map work.
+// The built-in meshers (poisson). PPM updates its mesh scan by scan, so it is a map stage:
+// map: {type: ppm}.
 Registry<Mesher>& mesherRegistry();
 
 }  // namespace lidarmesh

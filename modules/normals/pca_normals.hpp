@@ -10,7 +10,7 @@ class PcaNormals : public NormalEstimator {
 public:
     struct Config : lidarmesh::Config<Config> {
         int k = 20;
-        double radius = 0.5;   // metres; neighbours beyond are ignored (0 = no limit)
+        double radius = 0.5;  // metres; neighbours beyond are ignored (0 = no limit)
         int min_neighbors = 5;
         template <class V>
         void fields(V& v) {

@@ -17,7 +17,7 @@ public:
         double fov_down = -25.0;  // degrees
         double max_range = 50.0;  // metres; farther points get no normal
         // Neighbours farther apart than this (relative to range) are not the same surface.
-        double max_gap = 0.1;     // fraction of the range
+        double max_gap = 0.1;  // fraction of the range
         template <class V>
         void fields(V& v) {
             v("width", width, "range image columns");

@@ -12,7 +12,8 @@ class Kernel {
 public:
     virtual ~Kernel() = default;
     // weights[i] = w(residuals[i]) = rho'(r) / r for the residual magnitudes r >= 0.
-    virtual void weights(const std::vector<double>& residuals, std::vector<double>& weights) const = 0;
+    virtual void weights(const std::vector<double>& residuals,
+                         std::vector<double>& weights) const = 0;
 };
 
 Registry<Kernel>& kernelRegistry();
@@ -38,7 +39,8 @@ public:
     void weights(const std::vector<double>& residuals, std::vector<double>& w) const override {
         w.resize(residuals.size());
         const double inv = 1.0 / config_.scale;
-        for (std::size_t i = 0; i < residuals.size(); ++i) w[i] = WeightOfScaled{}(residuals[i] * inv);
+        for (std::size_t i = 0; i < residuals.size(); ++i)
+            w[i] = WeightOfScaled{}(residuals[i] * inv);
     }
 
 private:

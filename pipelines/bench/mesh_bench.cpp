@@ -6,18 +6,23 @@
 //   BM_MeshMapPipeline - the odometry with map: {type: mesh}, async: false vs true: per-frame
 //                        odometry (registration) ms and map-update ms.
 //   BM_MeshWindowFuse  - fusing a local mesh into a global mesh it overlaps.
+//   BM_PpmWall         - the PPM paper's wall: plane-fit RMS over 200 ToF frames, ms a frame.
 //   lidarmesh bench --benchmark_filter=Poisson
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
+
+#include <Eigen/Eigenvalues>
 
 #include "fusion/detail/surface_index.hpp"
 #include "fusion/mesh_window_fuser.hpp"
 #include "maps/detail/window_cloud.hpp"
 #include "maps/mesh_map.hpp"
 #include "meshing/poisson_mesher.hpp"
+#include "meshing/ppm_mesh.hpp"
 #include "normals/range_image_normals.hpp"
 #include "pipelines/odometry_pipeline.hpp"
 #include "pruning/density_pruners.hpp"
@@ -68,7 +73,8 @@ double fractionWithin5cm(const TriangleMesh& mesh, const TriangleMesh& reference
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     std::vector<Eigen::Vector3d> samples;
     for (const auto& t : mesh.triangles) {
-        const Eigen::Vector3d a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
+        const Eigen::Vector3d a = mesh.vertices[t[0]], b = mesh.vertices[t[1]],
+                              c = mesh.vertices[t[2]];
         const double expected = 0.5 * (b - a).cross(c - a).norm() / 0.04;
         int n = static_cast<int>(expected) + (u01(rng) < expected - static_cast<int>(expected));
         for (int k = 0; k < n; ++k) {
@@ -85,8 +91,12 @@ double fractionWithin5cm(const TriangleMesh& mesh, const TriangleMesh& reference
     std::vector<int> ids;
     for (std::size_t i = 0; i < reference.triangles.size(); ++i) {
         const auto& t = reference.triangles[i];
-        const Eigen::Vector3d tlo = reference.vertices[t[0]].cwiseMin(reference.vertices[t[1]]).cwiseMin(reference.vertices[t[2]]);
-        const Eigen::Vector3d thi = reference.vertices[t[0]].cwiseMax(reference.vertices[t[1]]).cwiseMax(reference.vertices[t[2]]);
+        const Eigen::Vector3d tlo = reference.vertices[t[0]]
+                                        .cwiseMin(reference.vertices[t[1]])
+                                        .cwiseMin(reference.vertices[t[2]]);
+        const Eigen::Vector3d thi = reference.vertices[t[0]]
+                                        .cwiseMax(reference.vertices[t[1]])
+                                        .cwiseMax(reference.vertices[t[2]]);
         if ((tlo.array() <= hi.array()).all() && (thi.array() >= lo.array()).all()) {
             ids.push_back(static_cast<int>(i));
         }
@@ -101,9 +111,15 @@ double fractionWithin5cm(const TriangleMesh& mesh, const TriangleMesh& reference
     return static_cast<double>(near) / static_cast<double>(samples.size());
 }
 
-// Args: backend (0 = open3d, 1 = pcl), depth, threads (0 = all cores), max_distance [cm].
+// Args: backend (0 = open3d, 1 = pcl), depth, threads (0 = all cores), max_distance [cm],
+// voxel [cm] (the map's downsampling of the window, timed with the meshing).
 void BM_PoissonWindow(benchmark::State& state) {
     const CityWindow& w = cityWindow();
+    maps_detail::WindowSnapshot snapshot;
+    for (std::size_t k = 0; k < 30; ++k) {
+        snapshot.push_back(maps_detail::WindowScan::from(w.scans[k], w.poses[k], true));
+    }
+    const double voxel = 0.01 * static_cast<double>(state.range(4));
     PoissonMesher::Config c;
     c.backend = state.range(0) == 0 ? "open3d" : "pcl";
     c.depth = static_cast<int>(state.range(1));
@@ -111,24 +127,39 @@ void BM_PoissonWindow(benchmark::State& state) {
     c.max_distance = 0.01 * static_cast<double>(state.range(3));
     const PoissonMesher mesher(c);
     TriangleMesh mesh;
+    std::size_t points = w.cloud.size();
     for (auto _ : state) {
-        mesh = mesher.reconstruct(w.cloud);
+        if (voxel > 0.0) {
+            const PointCloud cloud = maps_detail::windowCloud(snapshot, voxel);
+            points = cloud.size();
+            mesh = mesher.reconstruct(cloud);
+        } else {
+            mesh = mesher.reconstruct(w.cloud);
+        }
         benchmark::DoNotOptimize(mesh.vertices.data());
     }
     DensityQuantilePruner(DensityQuantilePruner::Config{}).prune(mesh);
     state.SetLabel(c.backend);
-    state.counters["points"] = double(w.cloud.size());
+    state.counters["points"] = double(points);
     state.counters["vertices"] = double(mesh.vertices.size());
     state.counters["MB"] = double(mesh.memoryBytes()) / 1e6;
     state.counters["within_5cm"] = fractionWithin5cm(mesh, w.world);
 }
 BENCHMARK(BM_PoissonWindow)
-    ->ArgNames({"pcl", "depth", "threads", "trim_cm"})
-    ->Args({0, 9, 1, 0})->Args({1, 9, 1, 0})
-    ->Args({0, 10, 1, 0})->Args({1, 10, 1, 0})
-    ->Args({0, 10, 0, 0})->Args({1, 10, 0, 0})
-    ->Args({0, 10, 1, 30})->Args({1, 10, 1, 30})
-    ->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->ArgNames({"pcl", "depth", "threads", "trim_cm", "voxel_cm"})
+    ->Args({0, 9, 1, 0, 0})
+    ->Args({1, 9, 1, 0, 0})
+    ->Args({0, 10, 1, 0, 0})
+    ->Args({1, 10, 1, 0, 0})
+    ->Args({0, 10, 0, 0, 0})
+    ->Args({1, 10, 0, 0, 0})
+    ->Args({0, 10, 1, 30, 0})
+    ->Args({1, 10, 1, 30, 0})
+    ->Args({0, 10, 1, 30, 10})
+    ->Args({0, 10, 1, 30, 5})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The odometry on 60 simulated frames with the mesh map (window 30, Poisson depth 9, 10 %
 // pruning, fused every 30). Arg: async (0 / 1). Per-frame registration and map-update ms.
@@ -149,7 +180,8 @@ map:
   mesher: {type: poisson, depth: 9, threads: 1}
   pruner: {type: density_quantile, quantile: 0.1}
   fuser: {type: mesh_window, every: 30}
-  async: )") + (async ? "true" : "false") + "\n";
+  async: )") + (async ? "true" : "false") +
+                             "\n";
     double registration = 0.0, map = 0.0, total = 0.0;
     std::size_t frames = 0, meshes = 0;
     for (auto _ : state) {
@@ -173,8 +205,13 @@ map:
     state.counters["frame_ms"] = 1e3 * total / n;
     state.counters["local_meshes"] = double(meshes) / double(state.iterations());
 }
-BENCHMARK(BM_MeshMapPipeline)->ArgName("async")->Arg(0)->Arg(1)->Iterations(1)
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MeshMapPipeline)
+    ->ArgName("async")
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Fusing the mesh of frames 30-59 into the global mesh of frames 0-29 (they overlap for tens
 // of metres). Arg: merge (0 = nearest_view, 1 = none).
@@ -213,7 +250,68 @@ void BM_MeshWindowFuse(benchmark::State& state) {
         double(windows.first.triangles.size() + windows.second.triangles.size());
     state.counters["triangles_out"] = double(global.triangles.size());
 }
-BENCHMARK(BM_MeshWindowFuse)->ArgName("none")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_MeshWindowFuse)
+    ->ArgName("none")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+}  // namespace
+
+namespace {
+
+// RMS distance of the points to their least-squares plane.
+double planeRms(const std::vector<Eigen::Vector3d>& points) {
+    if (points.size() < 3) return 0.0;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : points) mean += p;
+    mean /= static_cast<double>(points.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
+    cov /= static_cast<double>(points.size());
+    const double lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvalues()[0];
+    return std::sqrt(std::max(0.0, lambda));
+}
+
+// The PPM paper's experiment (Cahier et al. 2011, Fig. 3): 200 frames of a static ToF camera
+// 1.3 m from a wall. Plane-fit RMS of the PPM's vertices after 10, 50 and 200 frames, against
+// raw per-frame triangulation; ms per frame of PpmMesh::integrate.
+void BM_PpmWall(benchmark::State& state) {
+    sim::SimulationConfig c;
+    c.world = "wall";
+    c.sensor = "tof";
+    c.frames = 200;
+    c.ground_truth.enabled = false;
+    const sim::Simulator sim(c);
+    const SE3 pose = sim.sensorPose(0.0);
+    std::vector<Scan> frames;
+    for (std::size_t i = 0; i < 200; ++i) frames.push_back(sim.frame(i).scan);
+    std::vector<double> rms;
+    double raw = 0.0;
+    for (auto _ : state) {
+        PpmMesh ppm{PpmMesh::Config{}};
+        rms.clear();
+        for (const Scan& f : frames) {
+            ppm.integrate(f, pose);
+            state.PauseTiming();
+            rms.push_back(planeRms(ppm.mesh().vertices));
+            state.ResumeTiming();
+        }
+        state.PauseTiming();
+        PpmMesh single{PpmMesh::Config{}};
+        single.integrate(frames.back(), pose);
+        raw = planeRms(single.mesh().vertices);
+        state.ResumeTiming();
+    }
+    state.counters["ms_per_frame"] =
+        benchmark::Counter(200.0 * double(state.iterations()),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["raw_rms_mm"] = 1e3 * raw;
+    state.counters["ppm_rms_mm@10"] = 1e3 * rms[9];
+    state.counters["ppm_rms_mm@50"] = 1e3 * rms[49];
+    state.counters["ppm_rms_mm@200"] = 1e3 * rms[199];
+}
+BENCHMARK(BM_PpmWall)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -16,8 +16,9 @@ void addBenchCommand(CLI::App& app, Action& action) {
         "bench", "Run the benchmarks (Google Benchmark; pass --benchmark_* flags through)");
     cmd->allow_extras();
     cmd->prefix_command();
-    cmd->footer("Examples: lidarmesh bench --benchmark_filter=Registration "
-                "--benchmark_repetitions=5 --benchmark_report_aggregates_only=true");
+    cmd->footer(
+        "Examples: lidarmesh bench --benchmark_filter=Registration "
+        "--benchmark_repetitions=5 --benchmark_report_aggregates_only=true");
     cmd->callback([&action, cmd] {
         auto args = std::make_shared<std::vector<std::string>>(cmd->remaining());
         action = [args] {

@@ -1,5 +1,7 @@
 // lidarmesh: LiDAR odometry and mesh mapping. See README.md.
 
+#include <malloc.h>
+
 #include <iostream>
 
 #include "cli/command.hpp"
@@ -13,6 +15,10 @@ const std::string& lidarmesh::cli::invocation() { return g_invocation; }
 
 int main(int argc, char** argv) {
     using namespace lidarmesh;
+    // Fresh pages cost about 7 us each on these VMs: keep freed memory in the heap for reuse
+    // instead of returning large blocks to the kernel after every scan.
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
     for (int i = 0; i < argc; ++i) g_invocation += (i ? " " : "") + std::string(argv[i]);
     CLI::App app{"lidarmesh: modular LiDAR odometry and mesh mapping (PUMA, PPM and baselines)"};
     app.require_subcommand(1);

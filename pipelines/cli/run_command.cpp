@@ -9,7 +9,8 @@
 namespace lidarmesh::cli {
 
 void addRunCommand(CLI::App& app, Action& action) {
-    auto* cmd = app.add_subcommand("run", "Run a YAML pipeline over a sequence and write its results");
+    auto* cmd =
+        app.add_subcommand("run", "Run a YAML pipeline over a sequence and write its results");
     auto options = std::make_shared<RunOptions>();
     auto frames = std::make_shared<std::string>();
     cmd->add_option("-c,--config", options->config_file, "pipeline YAML (see configs/)")

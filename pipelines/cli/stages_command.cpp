@@ -8,10 +8,12 @@
 namespace lidarmesh::cli {
 
 void addStagesCommand(CLI::App& app, Action& action) {
-    auto* cmd = app.add_subcommand("stages", "List the stages a pipeline YAML can name, with their settings");
+    auto* cmd = app.add_subcommand("stages",
+                                   "List the stages a pipeline YAML can name, with their settings");
     auto kind = std::make_shared<std::string>();
-    cmd->add_option("kind", *kind,
-                    "only this kind: normals, association, metric, kernel, mesher, pruner, fuser, map");
+    cmd->add_option(
+        "kind", *kind,
+        "only this kind: normals, association, metric, kernel, mesher, pruner, fuser, map");
     cmd->callback([&action, kind] {
         action = [kind] {
             bool found = false;

@@ -39,7 +39,8 @@ map: {type: points, voxel_size: 0.25}
 tracking: {min_correspondences: 500}
 )";
     OdometryPipeline pipeline(PipelineConfig::fromYaml(ConfigNode::parse(yaml, "example.yaml")));
-    CHECK(pipeline.resolvedConfig()["registration"]["kernel"]["type"].as<std::string>() == "welsch");
+    CHECK(pipeline.resolvedConfig()["registration"]["kernel"]["type"].as<std::string>() ==
+          "welsch");
     CHECK(pipeline.resolvedConfig()["registration"]["kernel"]["scale"].as<double>() == 0.3);
 
     std::mt19937 rng(1);

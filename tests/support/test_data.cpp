@@ -1,8 +1,9 @@
 #include "support/test_data.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
-#include <sys/wait.h>
 
 #include <catch2/catch.hpp>
 
@@ -17,7 +18,9 @@ std::optional<std::filesystem::path> sharedData(const std::string& name) {
 }
 
 std::filesystem::path scratchDir(const std::string& tag) {
-    const auto dir = std::filesystem::temp_directory_path() / ("lidarmesh_test_" + tag);
+    // The process id keeps test cases that ctest runs in parallel out of each other's way.
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("lidarmesh_test_" + tag + "_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

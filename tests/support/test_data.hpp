@@ -11,7 +11,7 @@ namespace lidarmesh::test {
 // ../shared/data/<name>, or nullopt after a WARN saying the test is skipped.
 std::optional<std::filesystem::path> sharedData(const std::string& name);
 
-// A fresh empty folder under the system temp dir, named after `tag`.
+// A fresh empty folder under the system temp dir, named after `tag` and the process.
 std::filesystem::path scratchDir(const std::string& tag);
 
 // Runs the lidarmesh CLI with `args`, returns its exit code; stdout+stderr go to `output`.

@@ -27,8 +27,8 @@ LinearSystem PlaneToPlane::linearize(const std::vector<Eigen::Vector3d>& points,
     for (std::size_t i = 0; i < n; ++i) {
         const Eigen::Vector3d source_normal =
             normals.empty() ? Eigen::Vector3d::Zero() : normals[pairs.source[i]];
-        const Eigen::Matrix3d C = discCovariance(pairs.normal[i], eps) +
-                                  discCovariance(source_normal, eps);
+        const Eigen::Matrix3d C =
+            discCovariance(pairs.normal[i], eps) + discCovariance(source_normal, eps);
         const Eigen::Matrix3d info = C.inverse();
         whiten[i] = Eigen::LLT<Eigen::Matrix3d>(info).matrixL().transpose();
         // The kernel sees the Mahalanobis distance scaled back to metres of plane distance:

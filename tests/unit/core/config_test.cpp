@@ -71,9 +71,9 @@ TEST_CASE("Config rejects unknown keys, naming the key, line and valid keys", "[
 }
 
 TEST_CASE("Config rejects wrong types with the line", "[core][config]") {
-    REQUIRE_THROWS_WITH(parse("stage:\n  scale: fast\n"),
-                        Catch::Contains("test.yaml:2") && Catch::Contains("stage.scale") &&
-                            Catch::Contains("number"));
+    REQUIRE_THROWS_WITH(parse("stage:\n  scale: fast\n"), Catch::Contains("test.yaml:2") &&
+                                                              Catch::Contains("stage.scale") &&
+                                                              Catch::Contains("number"));
     REQUIRE_THROWS_WITH(parse("stage:\n  iterations: 2.5\n"), Catch::Contains("integer"));
     REQUIRE_THROWS_WITH(parse("stage:\n  enabled: maybe\n"), Catch::Contains("boolean"));
     REQUIRE_THROWS_WITH(parse("stage:\n  scale: [1, 2]\n"), Catch::Contains("got a list"));

@@ -57,3 +57,19 @@ TEST_CASE("SE3 log near a half turn stays accurate", "[core][se3]") {
     xi << 0.5, -0.2, 0.1, 0.0, M_PI - 1e-7, 0.0;
     CHECK((SE3::exp(xi).log() - xi).norm() < 1e-6);
 }
+
+TEST_CASE("SE3 stays a rotation over long chains of compositions", "[core][se3]") {
+    std::mt19937 rng(11);
+    Vector6d step;
+    step << 0.86, 0.01, 0.0, 0.001, -0.002, 0.03;
+    SE3 a, b = SE3::exp(step);
+    // Constant-velocity extrapolation, as the odometry's prediction does every frame.
+    for (int i = 0; i < 5000; ++i) {
+        const SE3 next = b * (a.inverse() * b);
+        a = b;
+        b = next;
+    }
+    const Eigen::Matrix3d R = b.rotation();
+    CHECK((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-12);
+    CHECK(R.determinant() == Approx(1.0).epsilon(1e-12));
+}

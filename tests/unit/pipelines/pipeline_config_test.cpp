@@ -47,10 +47,12 @@ TEST_CASE("Stages that do not fit together are refused at build time", "[pipelin
     REQUIRE_THROWS_WITH(
         build("normals: {type: none}\nregistration:\n  metric: {type: plane_to_plane}\n"),
         Catch::Contains("needs"));
-    REQUIRE_THROWS_WITH(build("registration:\n  association: {type: ray_cast}\nmap: {type: points}\n"),
-                        Catch::Contains("association 'ray_cast' searches mesh targets") &&
-                            Catch::Contains("map 'points' provides points"));
+    REQUIRE_THROWS_WITH(
+        build("registration:\n  association: {type: ray_cast}\nmap: {type: points}\n"),
+        Catch::Contains("association 'ray_cast' searches mesh targets") &&
+            Catch::Contains("map 'points' provides points"));
     REQUIRE_THROWS_WITH(build("bootstrap: {association: {type: nearest_neighbor}}\n"),
                         Catch::Contains("previous scan") && Catch::Contains("point_map"));
-    CHECK_NOTHROW(build("normals: {type: none}\nregistration:\n  metric: {type: point_to_point}\n"));
+    CHECK_NOTHROW(
+        build("normals: {type: none}\nregistration:\n  metric: {type: point_to_point}\n"));
 }

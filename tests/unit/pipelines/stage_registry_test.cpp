@@ -43,8 +43,8 @@ TEST_CASE("Unknown stage type lists the valid names", "[registry]") {
 }
 
 TEST_CASE("Unknown key and wrong type of a stage are errors", "[registry]") {
-    const ConfigNode root =
-        ConfigNode::parse("a:\n  type: huber\n  sigma: 1\nb:\n  type: huber\n  scale: big\n", "k.yaml");
+    const ConfigNode root = ConfigNode::parse(
+        "a:\n  type: huber\n  sigma: 1\nb:\n  type: huber\n  scale: big\n", "k.yaml");
     REQUIRE_THROWS_WITH(kernelRegistry().create(root["a"]),
                         Catch::Contains("k.yaml:3") && Catch::Contains("a.sigma") &&
                             Catch::Contains("valid keys here: scale, type"));

@@ -1,9 +1,9 @@
-#include "pipelines/preprocess.hpp"
+#include "core/scan_filters.hpp"
 
-#include <unordered_set>
+#include <unordered_map>
 #include <vector>
 
-#include "association/voxel_hash.hpp"
+#include "core/voxel_hash.hpp"
 
 namespace lidarmesh {
 
@@ -41,13 +41,35 @@ Scan cropRange(const Scan& scan, double min_range, double max_range) {
 
 Scan voxelDownsample(const Scan& scan, double voxel) {
     if (voxel <= 0.0) return scan;
-    std::unordered_set<Voxel, VoxelHash> seen;
-    seen.reserve(scan.size());
+    // The first point of each voxel keeps its per-point data; its position (and normal)
+    // becomes the mean over the voxel, which averages the range noise away.
+    std::unordered_map<Voxel, std::size_t, VoxelHash> slot;
+    slot.reserve(scan.size());
     std::vector<std::size_t> keep;
+    std::vector<Eigen::Vector3d> sum, normal_sum;
+    std::vector<int> count;
+    const bool normals = scan.hasNormals();
     for (std::size_t i = 0; i < scan.size(); ++i) {
-        if (seen.insert(voxelOf(scan.points[i], voxel)).second) keep.push_back(i);
+        const auto [it, inserted] = slot.try_emplace(voxelOf(scan.points[i], voxel), keep.size());
+        if (inserted) {
+            keep.push_back(i);
+            sum.push_back(Eigen::Vector3d::Zero());
+            normal_sum.push_back(Eigen::Vector3d::Zero());
+            count.push_back(0);
+        }
+        sum[it->second] += scan.points[i];
+        if (normals) normal_sum[it->second] += scan.normals[i];
+        ++count[it->second];
     }
-    return select(scan, keep);
+    Scan out = select(scan, keep);
+    for (std::size_t k = 0; k < keep.size(); ++k) {
+        out.points[k] = sum[k] / count[k];
+        if (normals) {
+            const double len = normal_sum[k].norm();
+            out.normals[k] = len > 0.0 ? Eigen::Vector3d(normal_sum[k] / len) : Eigen::Vector3d::Zero();
+        }
+    }
+    return out;
 }
 
 }  // namespace lidarmesh

@@ -1,5 +1,5 @@
 #pragma once
-// Per-scan preparation before registration: range crop, and a voxel filter for the source.
+// Scan filters: range crop and voxel downsampling, keeping every per-point array in step.
 
 #include "core/scan.hpp"
 
@@ -9,8 +9,8 @@ namespace lidarmesh {
 // per-point array (normals, times, intensities, pixels) kept in step.
 Scan cropRange(const Scan& scan, double min_range, double max_range);
 
-// One point per voxel of size `voxel` (the first one seen, as KISS-ICP does), with its per-point
-// data. voxel <= 0 returns the scan unchanged.
+// One point per voxel of size `voxel`: the mean of the voxel's points (and normals), with the
+// other per-point data of the first point seen. voxel <= 0 returns the scan unchanged.
 Scan voxelDownsample(const Scan& scan, double voxel);
 
 }  // namespace lidarmesh

@@ -1,0 +1,20 @@
+# ../puma.yaml with pcl::Poisson (density = input points within two finest cells). At depth 10
+# on a 30-scan window it is about 1.5x slower than Open3D's and, pruned the same way, about as
+# accurate as Open3D trimmed at 30 cm (see the README's meshing figures).
+preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.0}
+normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0}
+registration:
+  association: {type: ray_cast, max_distance: 1.0}
+  metric: {type: point_to_plane}
+  kernel: {type: huber, scale: 0.5}
+  solver: {max_iterations: 30, convergence: 1.0e-5}
+bootstrap: {scans: 30, association: {type: point_map, max_distance: 1.0}}
+tracking: {min_correspondences: 1000, max_jump: 0.4}
+map:
+  type: mesh
+  window: 30
+  min_scans: 30
+  remesh_every: 1
+  mesher: {type: poisson, backend: pcl, depth: 10, threads: 1, density_radius: 0.0, max_distance: 0.0}
+  pruner: {type: density_quantile, quantile: 0.1}
+  fuser: {type: mesh_window, every: 30, merge: nearest_view}

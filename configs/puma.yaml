@@ -1,0 +1,33 @@
+# PUMA: frame-to-mesh LiDAR odometry on Poisson meshes (Vizzo et al., ICRA 2021), with every
+# parameter of the paper and its reference code (docs/METHOD.md, section 1):
+#   range-image normals, ray-cast association, point-to-plane + Huber (0.5 m), 30 ICP
+#   iterations; frame-to-frame bootstrap for the first N = 30 scans; a local map of the last
+#   N = 30 scans meshed after every scan by Poisson at depth 10, the lowest 10 % of densities
+#   pruned; every M = 30 scans the local mesh joins the global mesh.
+# Two fixes of the reference's known weaknesses change the global mesh, not the odometry:
+#   - mesher.max_distance: surface farther than 30 cm from every scan point is trimmed (the
+#     reference keeps Poisson's extrapolated membranes that the 10 % pruning misses);
+#   - fuser.merge: nearest_view merges a wall seen by two windows into one sheet (the
+#     reference removes bit-identical duplicates only, so overlapping walls stay doubled).
+# configs/ablations/puma_reference.yaml is the reference exactly; puma_async.yaml meshes in
+# the background (odometry at the sensor's rate).
+preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.0}
+normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0}
+registration:
+  association: {type: ray_cast, max_distance: 1.0}
+  metric: {type: point_to_plane}
+  kernel: {type: huber, scale: 0.5}
+  solver: {max_iterations: 30, convergence: 1.0e-5}
+bootstrap: {scans: 30, association: {type: point_map, max_distance: 1.0}}
+tracking: {min_correspondences: 1000, max_jump: 0.4}
+map:
+  type: mesh
+  window: 30            # N: scans in the local map
+  min_scans: 30         # the first mesh is of the first N scans, when the bootstrap ends
+  remesh_every: 1       # k: re-mesh after every scan, as the reference
+  async: false          # true: re-mesh in the background, register on the latest mesh
+  voxel: 0.0            # no downsampling of the window before Poisson
+  mesher: {type: poisson, backend: open3d, depth: 10, scale: 1.1, linear_fit: false, threads: 1,
+           max_distance: 0.3}
+  pruner: {type: density_quantile, quantile: 0.1}
+  fuser: {type: mesh_window, every: 30, merge: nearest_view, distance: 0.1, normal_angle: 45.0}

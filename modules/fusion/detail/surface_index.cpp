@@ -1,0 +1,103 @@
+#include "fusion/detail/surface_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lidarmesh::fusion_detail {
+
+Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0.0 && d2 <= 0.0) return a;
+    const Eigen::Vector3d bp = p - b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0.0 && d4 <= d3) return b;
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+    const Eigen::Vector3d cp = p - c;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0.0 && d5 <= d6) return c;
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+        return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    }
+    const double denom = va + vb + vc;
+    if (!(std::abs(denom) > 0.0)) return a;  // degenerate triangle
+    const double v = vb / denom, w = vc / denom;
+    return a + v * ab + w * ac;
+}
+
+std::size_t SurfaceIndex::KeyHash::operator()(const Eigen::Vector3i& v) const {
+    const auto x = static_cast<std::uint32_t>(v.x());
+    const auto y = static_cast<std::uint32_t>(v.y());
+    const auto z = static_cast<std::uint32_t>(v.z());
+    return static_cast<std::size_t>((x * 73856093u) ^ (y * 19349669u) ^ (z * 83492791u));
+}
+
+Eigen::Vector3i SurfaceIndex::cellOf(const Eigen::Vector3d& p) const {
+    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell_)),
+                           static_cast<int>(std::floor(p.y() / cell_)),
+                           static_cast<int>(std::floor(p.z() / cell_)));
+}
+
+SurfaceIndex::SurfaceIndex(const TriangleMesh& mesh, const std::vector<int>& ids, double distance,
+                           const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
+    : mesh_(mesh), distance_(distance), cell_(std::max(2.0 * distance, 0.5)) {
+    const Eigen::Vector3i box_lo = cellOf(lo), box_hi = cellOf(hi);
+    for (const int id : ids) {
+        const auto& t = mesh.triangles[id];
+        Eigen::Vector3d t_lo = mesh.vertices[t[0]], t_hi = t_lo;
+        for (int k = 1; k < 3; ++k) {
+            t_lo = t_lo.cwiseMin(mesh.vertices[t[k]]);
+            t_hi = t_hi.cwiseMax(mesh.vertices[t[k]]);
+        }
+        const Eigen::Vector3i a = cellOf(t_lo.array() - distance).cwiseMax(box_lo);
+        const Eigen::Vector3i b = cellOf(t_hi.array() + distance).cwiseMin(box_hi);
+        for (int x = a.x(); x <= b.x(); ++x) {
+            for (int y = a.y(); y <= b.y(); ++y) {
+                for (int z = a.z(); z <= b.z(); ++z) cells_[Eigen::Vector3i(x, y, z)].push_back(id);
+            }
+        }
+    }
+}
+
+void SurfaceIndex::forEachNear(const Eigen::Vector3d& p,
+                               const std::function<void(int)>& visit) const {
+    const auto it = cells_.find(cellOf(p));
+    if (it == cells_.end()) return;
+    const double d2 = distance_ * distance_;
+    for (const int id : it->second) {
+        const auto& t = mesh_.triangles[id];
+        const Eigen::Vector3d q = closestPointOnTriangle(
+            p, mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]]);
+        if ((q - p).squaredNorm() <= d2) visit(id);
+    }
+}
+
+int SurfaceIndex::nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& normal, double min_cos,
+                          double max_lateral) const {
+    const auto it = cells_.find(cellOf(p));
+    if (it == cells_.end()) return -1;
+    double best = distance_ * distance_;
+    int best_id = -1;
+    for (const int id : it->second) {
+        if (mesh_.triangle_normals[id].dot(normal) < min_cos) continue;
+        const auto& t = mesh_.triangles[id];
+        const Eigen::Vector3d q = closestPointOnTriangle(
+            p, mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]]);
+        const Eigen::Vector3d offset = p - q;
+        const double d2 = offset.squaredNorm();
+        const double along = offset.dot(mesh_.triangle_normals[id]);
+        if (d2 - along * along > max_lateral * max_lateral) continue;
+        if (d2 <= best) {
+            best = d2;
+            best_id = id;
+        }
+    }
+    return best_id;
+}
+
+}  // namespace lidarmesh::fusion_detail

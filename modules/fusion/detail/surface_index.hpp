@@ -1,0 +1,50 @@
+#pragma once
+// Which triangles of a mesh lie within `distance` of a point: a voxel hash of triangles
+// (each one filed under every cell its bounding box, grown by `distance`, touches) and the
+// exact point-triangle distance (Ericson, "Real-Time Collision Detection", Sec. 5.1.5).
+
+#include <cstdint>
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/triangle_mesh.hpp"
+
+namespace lidarmesh::fusion_detail {
+
+// The point of triangle (a, b, c) nearest to p.
+Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+
+class SurfaceIndex {
+public:
+    // Files the triangles `ids` of `mesh`, which must outlive the index (and, for nearest(),
+    // have triangle normals). Only queries inside the box [lo, hi] will be made: cells outside
+    // it stay empty (a large triangle is not filed across kilometres).
+    SurfaceIndex(const TriangleMesh& mesh, const std::vector<int>& ids, double distance,
+                 const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
+    // Calls visit(triangle) for each filed triangle within `distance` of p.
+    void forEachNear(const Eigen::Vector3d& p, const std::function<void(int)>& visit) const;
+    // The filed triangle nearest to p within `distance` whose unit normal has a dot product of
+    // at least `min_cos` with `normal`, and whose closest point to p is off p by at most
+    // `max_lateral` across its normal (p lies over the triangle, not beyond its edge); -1 if
+    // there is none.
+    int nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& normal, double min_cos,
+                double max_lateral) const;
+
+private:
+    struct KeyHash {
+        std::size_t operator()(const Eigen::Vector3i& v) const;
+    };
+    Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const;
+
+    const TriangleMesh& mesh_;
+    double distance_;
+    double cell_;
+    std::unordered_map<Eigen::Vector3i, std::vector<int>, KeyHash> cells_;
+};
+
+}  // namespace lidarmesh::fusion_detail

@@ -1,0 +1,168 @@
+#include "maps/mesh_map.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace lidarmesh {
+
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s.empty() ? "none" : s;
+}
+
+// "" when the pruner's required attributes are all provided by the mesher; else the problem.
+std::string attributeMismatch(const Mesher& mesher, const std::string& mesher_type,
+                              const Pruner& pruner, const std::string& pruner_type) {
+    const auto provided = mesher.providedAttributes();
+    for (const auto& a : pruner.requiredAttributes()) {
+        if (std::find(provided.begin(), provided.end(), a) != provided.end()) continue;
+        return "pruner '" + pruner_type + "' reads the vertex attribute '" + a + "', but mesher '" +
+               mesher_type + "' provides: " + join(provided) +
+               "; set the pruner's attribute to one of these, or use pruner: {type: none}";
+    }
+    return "";
+}
+
+}  // namespace
+
+void MeshMap::Config::validate(const ConfigNode& node) const {
+    require(window >= 1, node, "window", ">= 1", window);
+    require(min_scans >= 1 && min_scans <= window, node, "min_scans", "in [1, window]", min_scans);
+    require(remesh_every >= 1, node, "remesh_every", ">= 1", remesh_every);
+    require(voxel >= 0.0, node, "voxel", ">= 0", voxel);
+    const auto m = mesher.create();
+    const auto p = pruner.create();
+    const std::string problem = attributeMismatch(*m, mesher.type(), *p, pruner.type());
+    if (!problem.empty()) node["pruner"].fail(problem);
+    const int every = fuser.create()->every();
+    if (every > window) {
+        node["fuser"].fail("fuses every " + std::to_string(every) +
+                           " scans, but the window holds " + std::to_string(window) +
+                           ": the global mesh would miss scans; use fuser.every <= window");
+    }
+}
+
+MeshMap::MeshMap(const Config& config)
+    : config_(config),
+      mesher_(config.mesher.create()),
+      pruner_(config.pruner.create()),
+      fuser_(config.fuser.create()) {
+    const std::string problem =
+        attributeMismatch(*mesher_, config.mesher.type(), *pruner_, config.pruner.type());
+    if (!problem.empty()) throw ConfigError("map 'mesh': " + problem);
+    if (config_.async) {
+        worker_ = std::make_unique<maps_detail::RemeshWorker>(
+            [this](const maps_detail::RemeshJob& job) { run(job); });
+    }
+}
+
+MeshMap::~MeshMap() { worker_.reset(); }
+
+void MeshMap::integrate(const Scan& scan, const SE3& pose) {
+    if (mesher_->needsNormals() && !scan.hasNormals()) {
+        throw DataError("map 'mesh': mesher '" + config_.mesher.type() +
+                        "' needs point normals, but the scan has none; use normals: "
+                        "{type: range_image} or {type: pca}");
+    }
+    window_.push_back(maps_detail::WindowScan::from(scan, pose, mesher_->needsNormals()));
+    window_bytes_ += window_.back()->memoryBytes();
+    while (window_.size() > static_cast<std::size_t>(config_.window)) {
+        window_bytes_ -= window_.front()->memoryBytes();
+        window_.pop_front();
+    }
+    ++since_remesh_;
+    ++since_fusion_;
+    const int every = fuser_->every();
+    const bool fusion_due = every > 0 && since_fusion_ >= every;
+    const bool remesh_due = since_remesh_ >= config_.remesh_every &&
+                            window_.size() >= static_cast<std::size_t>(config_.min_scans);
+    if (fusion_due || remesh_due) submit(fusion_due);
+}
+
+void MeshMap::submit(bool then_fuse) {
+    maps_detail::RemeshJob job{{window_.begin(), window_.end()}, then_fuse};
+    since_remesh_ = 0;
+    if (then_fuse) since_fusion_ = 0;
+    if (worker_) {
+        worker_->submit(std::move(job));
+    } else {
+        run(job);
+    }
+}
+
+void MeshMap::run(const maps_detail::RemeshJob& job) {
+    auto mesh = std::make_shared<TriangleMesh>(
+        mesher_->reconstruct(maps_detail::windowCloud(job.scans, config_.voxel)));
+    pruner_->prune(*mesh);
+    mesh->removeUnreferencedVertices();
+    if (mesh->triangle_normals.size() != mesh->triangles.size()) mesh->computeTriangleNormals();
+    local_bytes_ = mesh->memoryBytes();
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        local_ = mesh;
+        ++version_;
+    }
+    if (job.fuse) fuse(*mesh, job.scans);
+}
+
+void MeshMap::fuse(const TriangleMesh& local, const maps_detail::WindowSnapshot& scans) {
+    TriangleMesh window = local;
+    window.vertex_attributes["view_distance"] = maps_detail::viewDistances(window.vertices, scans);
+    std::lock_guard<std::mutex> lock(global_mutex_);
+    fuser_->fuse(global_, window);
+    global_bytes_ = global_.memoryBytes();
+}
+
+RegistrationTarget MeshMap::target() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return {local_, nullptr, version_};
+}
+
+std::shared_ptr<const TriangleMesh> MeshMap::localMesh() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return local_;
+}
+
+std::uint64_t MeshMap::localMeshCount() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return version_;
+}
+
+std::size_t MeshMap::memoryBytes() const {
+    return window_bytes_ + local_bytes_.load() + global_bytes_.load();
+}
+
+std::vector<std::pair<std::string, std::size_t>> MeshMap::memoryParts() const {
+    return {{"window_scans", window_bytes_},
+            {"local_mesh", local_bytes_.load()},
+            {"global_mesh", global_bytes_.load()}};
+}
+
+void MeshMap::finish() {
+    const bool fuse_rest = fuser_->every() > 0 && since_fusion_ > 0;
+    if (!worker_ && fuse_rest && since_remesh_ == 0 && local_) {
+        // The local mesh is of the current window already: fuse it without re-meshing.
+        fuse(*local_, {window_.begin(), window_.end()});
+        since_fusion_ = 0;
+    } else if (fuse_rest || since_remesh_ > 0) {
+        submit(fuse_rest);
+    }
+    if (worker_) worker_->wait();
+}
+
+std::optional<TriangleMesh> MeshMap::mesh() const {
+    {
+        std::lock_guard<std::mutex> lock(global_mutex_);
+        if (!global_.empty()) return global_;
+    }
+    const auto local = localMesh();
+    if (local) return *local;
+    return std::nullopt;
+}
+
+}  // namespace lidarmesh

@@ -1,0 +1,107 @@
+#pragma once
+// map: {type: mesh} - PUMA's map (Vizzo et al. 2021, Sec. III-C): the last `window` registered
+// scans in the world frame, meshed (mesher, then pruner) every `remesh_every` scans; the latest
+// pruned local mesh is the registration target (ray casting). Every `fuser.every` scans the
+// local mesh joins the global mesh, which is what mesh() returns.
+//
+//   map:
+//     type: mesh
+//     window: 30          # N
+//     min_scans: 1        # scans before the first mesh (the reference: N, with bootstrap N)
+//     remesh_every: 1     # k; 1 re-meshes after every scan, as the reference does
+//     async: false        # true: re-mesh in a background thread, register on the latest mesh
+//     voxel: 0.0          # > 0: one point per voxel before meshing (speed; the reference: 0)
+//     mesher: {type: poisson, depth: 10}
+//     pruner: {type: density_quantile, quantile: 0.1}
+//     fuser:  {type: mesh_window, every: 30}   # M
+//
+// Until the first mesh exists target() is empty, and the pipeline registers frame to frame.
+// With async: true, target() returns the latest finished mesh and never waits for meshing;
+// fusion jobs are never skipped, so once finish() returns, mesh() equals the synchronous map's.
+
+#include <atomic>
+#include <deque>
+#include <memory>
+#include <mutex>
+
+#include "maps/detail/remesh_worker.hpp"
+#include "maps/detail/window_cloud.hpp"
+#include "maps/map.hpp"
+#include "maps/mesh_stage_slots.hpp"
+
+namespace lidarmesh {
+
+class MeshMap : public Map {
+public:
+    struct Config : lidarmesh::Config<Config> {
+        int window = 30;
+        int min_scans = 1;
+        int remesh_every = 1;
+        bool async = false;
+        double voxel = 0.0;
+        StageSpec<MesherSlot> mesher;
+        StageSpec<PrunerSlot> pruner;
+        StageSpec<FuserSlot> fuser;
+        template <class V>
+        void fields(V& v) {
+            v("window", window, "scans in the local map (N)");
+            v("min_scans", min_scans, "scans in the window before the first mesh");
+            v("remesh_every", remesh_every, "re-mesh the local map every k scans");
+            v("async", async, "re-mesh in a background thread (false: as the paper)");
+            v("voxel", voxel, "voxel-downsample the window before meshing [m], 0 = off");
+            v("mesher", mesher, "mesher: {type: ...}");
+            v("pruner", pruner, "pruner: {type: ...}, applied to every local mesh");
+            v("fuser", fuser, "fuser: {type: ...}, local meshes into the global mesh");
+        }
+        // Range checks, and: the pruner's required attributes must be provided by the mesher.
+        void validate(const ConfigNode& node) const;
+    };
+    // Throws ConfigError if the pruner needs a vertex attribute the mesher does not provide.
+    explicit MeshMap(const Config& config);
+    ~MeshMap() override;
+
+    std::vector<TargetKind> provides() const override { return {TargetKind::Mesh}; }
+    void integrate(const Scan& scan, const SE3& pose) override;
+    RegistrationTarget target() const override;
+    std::size_t memoryBytes() const override;
+    // window_scans, local_mesh, global_mesh.
+    std::vector<std::pair<std::string, std::size_t>> memoryParts() const override;
+    void finish() override;
+    // The global mesh (with a `fuser: {type: none}`, the latest local mesh).
+    std::optional<TriangleMesh> mesh() const override;
+
+    // The latest finished local mesh (null before the first one).
+    std::shared_ptr<const TriangleMesh> localMesh() const;
+    // Local meshes finished so far.
+    std::uint64_t localMeshCount() const;
+
+private:
+    void submit(bool then_fuse);
+    void run(const maps_detail::RemeshJob& job);  // mesh, prune, publish, maybe fuse
+    void fuse(const TriangleMesh& local, const maps_detail::WindowSnapshot& scans);
+
+    Config config_;
+    std::unique_ptr<Mesher> mesher_;
+    std::unique_ptr<Pruner> pruner_;
+    std::unique_ptr<Fuser> fuser_;
+
+    // Owned by the caller's thread.
+    std::deque<std::shared_ptr<const maps_detail::WindowScan>> window_;
+    std::size_t window_bytes_ = 0;
+    int since_remesh_ = 0;
+    int since_fusion_ = 0;
+
+    // Written by whichever thread meshes. mutex_ guards the local mesh pointer and is held only
+    // to swap it; global_mutex_ guards the global mesh while the fuser changes it in place.
+    mutable std::mutex mutex_;
+    std::shared_ptr<const TriangleMesh> local_;
+    std::uint64_t version_ = 0;
+    mutable std::mutex global_mutex_;
+    TriangleMesh global_;
+    std::atomic<std::size_t> local_bytes_{0};
+    std::atomic<std::size_t> global_bytes_{0};
+
+    std::unique_ptr<maps_detail::RemeshWorker> worker_;  // async only; last, stopped first
+};
+
+}  // namespace lidarmesh

@@ -1,0 +1,41 @@
+#pragma once
+// map: {type: ppm} - the probabilistic polygonal mesh of Cahier et al. 2011 (meshing/ppm_mesh.hpp)
+// as a map: each registered frame refines the mesh in place (its vertices are running
+// maximum-likelihood estimates) and extends it where rays miss it. The mesh is the
+// registration target, so the odometry ray-casts onto the PPM - a pairing neither paper tried.
+// PPM is incremental, which is why it is a map and not a `mesher` (meshers rebuild a surface
+// from a point window). Settings: see PpmMesh::Config.
+//
+//   map: {type: ppm, continuity: 0.025, match_gate: 0.05, local_radius: 0}
+
+#include <memory>
+
+#include "maps/map.hpp"
+#include "meshing/ppm_mesh.hpp"
+
+namespace lidarmesh {
+
+class PpmMap : public Map {
+public:
+    using Config = PpmMesh::Config;
+    explicit PpmMap(const Config& config) : ppm_(config) {}
+
+    std::vector<TargetKind> provides() const override { return {TargetKind::Mesh}; }
+    void integrate(const Scan& scan, const SE3& pose) override;
+    RegistrationTarget target() const override { return {target_, nullptr, version_}; }
+    // The mesh and the published target (a copy, or the part within local_radius).
+    std::size_t memoryBytes() const override;
+    // mesh, target.
+    std::vector<std::pair<std::string, std::size_t>> memoryParts() const override;
+    // With per-vertex "observations" (the effective observation count Gamma).
+    std::optional<TriangleMesh> mesh() const override { return ppm_.mesh(); }
+
+    const PpmMesh& ppm() const { return ppm_; }
+
+private:
+    PpmMesh ppm_;
+    std::shared_ptr<const TriangleMesh> target_;
+    std::uint64_t version_ = 0;
+};
+
+}  // namespace lidarmesh

@@ -1,0 +1,69 @@
+#pragma once
+// mesher: {type: poisson} - screened Poisson surface reconstruction (Kazhdan and Hoppe 2013)
+// of a local map, PUMA's mesher (Vizzo et al. 2021, Sec. III-C). Every vertex carries a
+// "density" attribute for the pruner:
+//   backend open3d: Open3D's PoissonRecon port, density = the octree sample density it returns
+//                   (what PUMA's reference code prunes on);
+//   backend pcl:    pcl::Poisson, density = the number of input points within density_radius
+//                   of the vertex (a kd-tree count: PCL returns no densities); a vertex with
+//                   none gets minus its distance to the nearest input point.
+// Triangle normals are computed, so the mesh can be a ray-casting target as it is.
+
+#include <string>
+#include <vector>
+
+#include "meshing/mesher.hpp"
+
+namespace lidarmesh {
+
+class PoissonMesher : public Mesher {
+public:
+    struct Config : lidarmesh::Config<Config> {
+        std::string backend = "open3d";
+        int depth = 10;           // octree depth: a grid of at most 2^depth cells per side
+        double scale = 1.1;       // reconstruction cube / bounding cube of the samples
+        bool linear_fit = false;  // open3d: place iso-vertices by linear interpolation
+        // 1 by default: bit-reproducible meshes (Open3D's multi-threaded solver differs by a
+        // triangle or two from run to run), and no OpenMP threads spinning against the
+        // odometry's TBB threads when meshing runs in the background. 0 = all cores.
+        int threads = 1;
+        // pcl: radius of the density count [m]; 0 = two cells of the finest octree level.
+        double density_radius = 0.0;
+        // Drop vertices farther than this from every input point [m], with their triangles;
+        // 0 keeps them (the reference). Removes Poisson's extrapolated membranes outright.
+        double max_distance = 0.0;
+        template <class V>
+        void fields(V& v) {
+            v("backend", backend, Choices{"open3d", "pcl"}, "Poisson implementation");
+            v("depth", depth, "octree depth (PUMA: 10)");
+            v("scale", scale, "reconstruction cube / bounding cube of the points");
+            v("linear_fit", linear_fit, "open3d: linear interpolation of iso-vertices");
+            v("threads", threads, "OpenMP threads, 0 = all cores (not bit-reproducible)");
+            v("density_radius", density_radius,
+              "pcl: density = input points within this radius [m], 0 = 2 finest cells");
+            v("max_distance", max_distance,
+              "drop vertices farther than this from the input points [m], 0 = keep all");
+        }
+        void validate(const ConfigNode& node) const {
+            require(depth >= 1 && depth <= 16, node, "depth", "in [1, 16]", depth);
+            require(scale >= 1.0, node, "scale", ">= 1", scale);
+            require(threads >= 0, node, "threads", ">= 0", threads);
+            require(density_radius >= 0.0, node, "density_radius", ">= 0", density_radius);
+            require(max_distance >= 0.0, node, "max_distance", ">= 0", max_distance);
+        }
+    };
+    explicit PoissonMesher(const Config& config) : config_(config) {}
+
+    bool needsNormals() const override { return true; }
+    std::vector<std::string> providedAttributes() const override { return {"density"}; }
+    // Points without a valid (non-zero) normal are ignored. Fewer than 10 usable points give
+    // an empty mesh.
+    TriangleMesh reconstruct(const PointCloud& points) const override;
+
+    const Config& config() const { return config_; }
+
+private:
+    Config config_;
+};
+
+}  // namespace lidarmesh
