@@ -60,9 +60,13 @@ void parallelFor(std::size_t n, F&& f) {
                       });
 }
 
-// The reference's duplicate removal: bit-identical vertices become one, then triangles that
-// repeat a vertex set (in any order) or collapsed to an edge are dropped.
-void removeExactDuplicates(TriangleMesh& mesh) {
+// Appends `window` to `global` with the reference's duplicate removal: a window vertex
+// bit-identical to a global vertex (or to an earlier window vertex) becomes that vertex, and a
+// window triangle that then repeats a triangle's vertex set (in any order) or collapses to an
+// edge is dropped. Only global vertices inside the window's bounding box can be identical, so
+// the work stays proportional to the window, not to the global mesh.
+void appendWithoutDuplicates(TriangleMesh& global, const TriangleMesh& window,
+                             const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
     struct Key {
         std::array<std::uint64_t, 3> bits;
         bool operator==(const Key& o) const { return bits == o.bits; }
@@ -74,20 +78,33 @@ void removeExactDuplicates(TriangleMesh& mesh) {
             return h;
         }
     };
-    std::unordered_map<Key, int, KeyHash> first;
-    first.reserve(mesh.vertices.size());
-    std::vector<int> remap(mesh.vertices.size());
-    bool merged = false;
-    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    auto keyOf = [](const Eigen::Vector3d& v) {
         Key k;
-        std::memcpy(k.bits.data(), mesh.vertices[i].data(), sizeof(k.bits));
-        const auto [it, inserted] = first.emplace(k, static_cast<int>(i));
+        std::memcpy(k.bits.data(), v.data(), sizeof(k.bits));
+        return k;
+    };
+    auto inside = [&](const Eigen::Vector3d& v) {
+        return (v.array() >= lo.array()).all() && (v.array() <= hi.array()).all();
+    };
+    std::unordered_map<Key, int, KeyHash> index;
+    for (std::size_t i = 0; i < global.vertices.size(); ++i) {
+        if (inside(global.vertices[i]))
+            index.emplace(keyOf(global.vertices[i]), static_cast<int>(i));
+    }
+    const int old_count = static_cast<int>(global.vertices.size());
+    std::vector<int> remap(window.vertices.size());
+    std::vector<int> added;  // window vertices that become new global vertices
+    std::vector<char> shared(global.vertices.size(), 0);
+    bool any_shared = false;
+    for (std::size_t i = 0; i < window.vertices.size(); ++i) {
+        const auto [it, inserted] =
+            index.emplace(keyOf(window.vertices[i]), old_count + static_cast<int>(added.size()));
+        if (inserted) added.push_back(static_cast<int>(i));
         remap[i] = it->second;
-        merged = merged || !inserted;
+        if (!inserted && it->second < old_count) shared[it->second] = any_shared = true;
     }
-    if (merged) {
-        for (auto& t : mesh.triangles) t = Eigen::Vector3i(remap[t[0]], remap[t[1]], remap[t[2]]);
-    }
+
+    // Triangles can only repeat where they share vertices.
     struct TriHash {
         std::size_t operator()(const Eigen::Vector3i& t) const {
             return static_cast<std::size_t>(t[0]) * 73856093u ^
@@ -98,20 +115,49 @@ void removeExactDuplicates(TriangleMesh& mesh) {
     struct TriEq {
         bool operator()(const Eigen::Vector3i& a, const Eigen::Vector3i& b) const { return a == b; }
     };
+    auto sorted = [](Eigen::Vector3i t) {
+        std::sort(t.data(), t.data() + 3);
+        return t;
+    };
     std::unordered_set<Eigen::Vector3i, TriHash, TriEq> seen;
-    seen.reserve(mesh.triangles.size());
-    std::vector<char> keep(mesh.triangles.size(), 1);
-    bool dropped = false;
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-        Eigen::Vector3i s = mesh.triangles[i];
-        std::sort(s.data(), s.data() + 3);
-        if (s[0] == s[1] || s[1] == s[2] || !seen.insert(s).second) {
-            keep[i] = 0;
-            dropped = true;
+    if (any_shared) {
+        for (const auto& t : global.triangles) {
+            if (shared[t[0]] || shared[t[1]] || shared[t[2]]) seen.insert(sorted(t));
         }
     }
-    if (dropped) keepTriangles(mesh, keep);
-    if (merged || dropped) mesh.removeUnreferencedVertices();
+
+    const bool vertex_normals = global.vertex_normals.size() == global.vertices.size() &&
+                                window.vertex_normals.size() == window.vertices.size();
+    const bool triangle_normals = global.triangle_normals.size() == global.triangles.size() &&
+                                  window.triangle_normals.size() == window.triangles.size();
+    for (const int i : added) global.vertices.push_back(window.vertices[i]);
+    if (vertex_normals) {
+        for (const int i : added) global.vertex_normals.push_back(window.vertex_normals[i]);
+    } else {
+        global.vertex_normals.clear();
+    }
+    for (auto& [name, values] : global.vertex_attributes) {
+        const auto it = window.vertex_attributes.find(name);
+        for (const int i : added)
+            values.push_back(it == window.vertex_attributes.end() ? 0.0 : it->second[i]);
+    }
+    for (const auto& [name, values] : window.vertex_attributes) {
+        if (global.vertex_attributes.count(name)) continue;
+        auto& mine = global.vertex_attributes[name];
+        mine.assign(static_cast<std::size_t>(old_count), 0.0);
+        for (const int i : added) mine.push_back(values[i]);
+    }
+    const bool may_repeat = any_shared || added.size() < window.vertices.size();
+    for (std::size_t i = 0; i < window.triangles.size(); ++i) {
+        const auto& t = window.triangles[i];
+        const Eigen::Vector3i r(remap[t[0]], remap[t[1]], remap[t[2]]);
+        const Eigen::Vector3i key = sorted(r);
+        if (key[0] == key[1] || key[1] == key[2]) continue;
+        if (may_repeat && !seen.insert(key).second) continue;
+        global.triangles.push_back(r);
+        if (triangle_normals) global.triangle_normals.push_back(window.triangle_normals[i]);
+    }
+    if (!triangle_normals) global.triangle_normals.clear();
 }
 
 }  // namespace
@@ -122,8 +168,17 @@ void MeshWindowFuser::fuse(TriangleMesh& global, const TriangleMesh& window_in) 
     if (window.triangle_normals.size() != window.triangles.size()) window.computeTriangleNormals();
     if (global.triangle_normals.size() != global.triangles.size()) global.computeTriangleNormals();
 
+    // The window's bounding box, grown by the merge distance: nothing outside it can overlap.
+    const double d = config_.distance;
+    Eigen::Vector3d lo = window.vertices.front(), hi = lo;
+    for (const auto& v : window.vertices) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    lo.array() -= d;
+    hi.array() += d;
+
     if (config_.merge != "none" && !global.empty()) {
-        const double d = config_.distance;
         const double cos_max = std::cos(config_.normal_angle * M_PI / 180.0);
         // A centroid beyond the edge of the other surface is not over it: the clip follows the
         // other window's boundary to within this.
@@ -134,13 +189,6 @@ void MeshWindowFuser::fuse(TriangleMesh& global, const TriangleMesh& window_in) 
         const std::vector<double> old_view = triangleViews(global, 0.0);
 
         // The global triangles that can overlap the window at all.
-        Eigen::Vector3d lo = window.vertices.front(), hi = lo;
-        for (const auto& v : window.vertices) {
-            lo = lo.cwiseMin(v);
-            hi = hi.cwiseMax(v);
-        }
-        lo.array() -= d;
-        hi.array() += d;
         std::vector<int> old_ids;
         for (std::size_t i = 0; i < global.triangles.size(); ++i) {
             const auto& t = global.triangles[i];
@@ -186,9 +234,8 @@ void MeshWindowFuser::fuse(TriangleMesh& global, const TriangleMesh& window_in) 
         keepTriangles(window, keep_new);
         window.removeUnreferencedVertices();
     }
-    global.append(window);
     global.removeUnreferencedVertices();
-    removeExactDuplicates(global);
+    appendWithoutDuplicates(global, window, lo, hi);
 }
 
 }  // namespace lidarmesh

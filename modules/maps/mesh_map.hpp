@@ -49,9 +49,9 @@ public:
             v("remesh_every", remesh_every, "re-mesh the local map every k scans");
             v("async", async, "re-mesh in a background thread (false: as the paper)");
             v("voxel", voxel, "voxel-downsample the window before meshing [m], 0 = off");
-            v("mesher", mesher, "mesher: {type: ...}");
-            v("pruner", pruner, "pruner: {type: ...}, applied to every local mesh");
-            v("fuser", fuser, "fuser: {type: ...}, local meshes into the global mesh");
+            v("mesher", mesher, "meshes the window (lidarmesh stages mesher)");
+            v("pruner", pruner, "prunes every local mesh (lidarmesh stages pruner)");
+            v("fuser", fuser, "local meshes into the global mesh (lidarmesh stages fuser)");
         }
         // Range checks, and: the pruner's required attributes must be provided by the mesher.
         void validate(const ConfigNode& node) const;

@@ -77,7 +77,7 @@ MeshWindowFuser fuser(const std::string& merge) {
 
 }  // namespace
 
-TEST_CASE("A wall seen by two windows is one sheet in the global mesh", "[fusion][fus]") {
+TEST_CASE("mesh_window fuser: a wall seen by two windows is one sheet", "[fusion][fus]") {
     // Window A sees y in [0, 8] from y = 2; window B, 3 cm off, sees y in [4, 12] from y = 10.
     const TriangleMesh a = gridWall(0.0, 0.0, 8.0, 2.0);
     const TriangleMesh b = gridWall(0.03, 4.0, 12.0, 10.0);
@@ -112,7 +112,7 @@ TEST_CASE("A wall seen by two windows is one sheet in the global mesh", "[fusion
     }
 }
 
-TEST_CASE("The two faces of a thin wall both stay", "[fusion][fus]") {
+TEST_CASE("mesh_window fuser: the two faces of a thin wall both stay", "[fusion][fus]") {
     TriangleMesh global;
     fuser("nearest_view").fuse(global, gridWall(0.0, 0.0, 8.0, 2.0, true));
     fuser("nearest_view").fuse(global, gridWall(0.05, 0.0, 8.0, 6.0, false));
@@ -120,7 +120,7 @@ TEST_CASE("The two faces of a thin wall both stay", "[fusion][fus]") {
     CHECK(c.more == c.rays);
 }
 
-TEST_CASE("Fusing the same window twice adds nothing", "[fusion][fus]") {
+TEST_CASE("mesh_window fuser: fusing the same window twice adds nothing", "[fusion][fus]") {
     const TriangleMesh a = gridWall(0.0, 0.0, 4.0, 2.0);
     for (const std::string merge : {"none", "nearest_view"}) {
         INFO("merge " << merge);

@@ -10,7 +10,8 @@
 
 using namespace lidarmesh;
 
-TEST_CASE("The shipped mesh-map configurations build", "[maps][mesh][ppm]") {
+TEST_CASE("mesh map: the shipped configurations (puma.yaml, ablations) build",
+          "[maps][mesh][ppm]") {
     const std::filesystem::path configs = std::filesystem::path(LIDARMESH_SOURCE_DIR) / "configs";
     std::vector<std::filesystem::path> files{configs / "puma.yaml"};
     for (const auto& entry : std::filesystem::directory_iterator(configs / "ablations")) {

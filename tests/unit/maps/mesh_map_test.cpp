@@ -41,7 +41,8 @@ std::string wallMap(const std::string& merge = "nearest_view", int remesh_every 
 
 }  // namespace
 
-TEST_CASE("A pruner reading an attribute the mesher does not provide is refused", "[maps][mesh]") {
+TEST_CASE("mesh map: a pruner reading an attribute the mesher does not provide is refused",
+          "[maps][mesh]") {
     const std::string yaml =
         "type: mesh\nmesher: {type: poisson}\npruner: {type: density_quantile, attribute: "
         "observations}\n";
@@ -57,7 +58,7 @@ TEST_CASE("A pruner reading an attribute the mesher does not provide is refused"
     CHECK_NOTHROW(buildMap("type: mesh\npruner: {type: none}\n"));
 }
 
-TEST_CASE("A mesh map's sub-stages are checked with their own registries", "[maps][mesh]") {
+TEST_CASE("mesh map: sub-stages are checked by their own registries", "[maps][mesh]") {
     REQUIRE_THROWS_WITH(buildMap("type: mesh\nmesher: {type: poison}\n"),
                         Catch::Contains("map.yaml:2") &&
                             Catch::Contains("unknown mesher type 'poison'") &&
@@ -77,7 +78,8 @@ TEST_CASE("A mesh map's sub-stages are checked with their own registries", "[map
     CHECK(resolved["window"].as<int>() == 30);
 }
 
-TEST_CASE("The target is empty until the first mesh, then a mesh with normals", "[maps][mesh]") {
+TEST_CASE("mesh map: the target is empty until the first mesh, then a mesh with normals",
+          "[maps][mesh]") {
     const auto scans = walkAlongWall(3, 0.0, 3);
     const auto map = buildMap(
         "type: mesh\nwindow: 3\nremesh_every: 2\n"
@@ -110,7 +112,7 @@ TEST_CASE("The target is empty until the first mesh, then a mesh with normals", 
     CHECK_THROWS_AS(map->integrate(no_normals, SE3::identity()), DataError);
 }
 
-TEST_CASE("A drifting wall seen by two windows is one sheet in the global mesh",
+TEST_CASE("mesh map: a drifting wall seen by two windows is one sheet in the global mesh",
           "[maps][mesh][fus]") {
     // Scans 0-2 see the wall at x = 0, scans 3-5 (the second window) at x = 3 cm.
     const auto scans = walkAlongWall(6, 0.03, 3);
@@ -141,7 +143,7 @@ TEST_CASE("A drifting wall seen by two windows is one sheet in the global mesh",
     }
 }
 
-TEST_CASE("Async re-meshing, waited on, gives the synchronous map's meshes", "[maps][mesh]") {
+TEST_CASE("mesh map: async re-meshing, waited on, gives the synchronous meshes", "[maps][mesh]") {
     const auto scans = walkAlongWall(7, 0.0, 7);
     std::vector<TriangleMesh> results, locals;
     for (const bool async : {false, true}) {

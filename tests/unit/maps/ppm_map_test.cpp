@@ -41,8 +41,9 @@ sim::SimulationConfig wallConfig(int frames) {
 
 }  // namespace
 
-TEST_CASE("PPM on a static wall: the plane fit improves with frames and beats raw triangulation",
-          "[maps][ppm]") {
+TEST_CASE(
+    "ppm map: on a static wall the plane fit improves with frames and beats raw triangulation",
+    "[maps][ppm]") {
     const int frames = 40;
     const sim::Simulator simulator(wallConfig(frames));
     const SE3 pose = simulator.sensorPose(0.0);
@@ -90,7 +91,7 @@ TEST_CASE("PPM on a static wall: the plane fit improves with frames and beats ra
     CHECK(map->mesh()->hasAttribute("observations"));
 }
 
-TEST_CASE("PPM triangulates an unorganised sweep through its spherical range image",
+TEST_CASE("ppm map: an unorganised sweep is triangulated through its spherical range image",
           "[maps][ppm]") {
     const test::SimScans s = test::cityScans(2, 1, 0, 30.0);
     PpmMesh::Config c;

@@ -30,7 +30,8 @@ PoissonMesher::Config poissonConfig(const std::string& backend, int depth, doubl
 
 }  // namespace
 
-TEST_CASE("Poisson mesh of a simulated city lies within 5 cm of the world", "[meshing][poisson]") {
+TEST_CASE("poisson: the mesh of a simulated city lies within 5 cm of the world",
+          "[meshing][poisson]") {
     // Depth 8 on a 45 m cube: 19 cm cells. PUMA's 10 % density pruning, and the surface
     // farther than 30 cm from every scan point trimmed (mesher max_distance).
     const auto backend = GENERATE(as<std::string>{}, "open3d", "pcl");
@@ -61,7 +62,8 @@ TEST_CASE("Poisson mesh of a simulated city lies within 5 cm of the world", "[me
     CHECK(covered >= 0.95);
 }
 
-TEST_CASE("Density pruning removes the vertices far from the input points", "[meshing][poisson]") {
+TEST_CASE("poisson: density pruning removes the vertices far from the input points",
+          "[meshing][poisson]") {
     const test::SimScans& s = cityWindow();
     const PointCloud cloud = test::worldCloud(s);
     // pcl: density = input points within two cells (minus the distance to the nearest one
@@ -94,7 +96,7 @@ TEST_CASE("Density pruning removes the vertices far from the input points", "[me
     CHECK(trimmed.vertices.size() > pruned.vertices.size() / 2);
 }
 
-TEST_CASE("Poisson ignores points without normals and meshes nothing from nothing",
+TEST_CASE("poisson: points without normals are ignored, nothing gives nothing",
           "[meshing][poisson]") {
     PointCloud cloud;
     cloud.points = {{0, 0, 0}, {1, 0, 0}};
