@@ -82,7 +82,6 @@ void RunWriter::finish(nlohmann::json run_info) {
     AtomicFile f(path("run.json"));
     f.stream() << run_info.dump(2) << "\n";
     f.commit();
-    finished_ = true;
 }
 
 }  // namespace lidarmesh

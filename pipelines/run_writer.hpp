@@ -43,7 +43,6 @@ private:
     std::string dir_;
     std::vector<std::string> stages_;
     std::ofstream poses_, timings_, memory_;
-    bool finished_ = false;
 };
 
 }  // namespace lidarmesh

@@ -61,22 +61,19 @@ void decode(const ConfigNode& node, std::string& out) { out = scalarOf(node, "a 
 YAML::Node encode(bool v) { return YAML::Node(v); }
 YAML::Node encode(int v) { return YAML::Node(v); }
 YAML::Node encode(double v) {
-    // Shortest text that reads back to the same double, so a round trip is exact.
-    std::ostringstream s;
-    s.precision(std::numeric_limits<double>::max_digits10);
+    // The shortest text that reads back to the same double (17 digits always do), so a round
+    // trip is exact and the common values stay readable.
+    std::string text;
     for (int p = 6; p <= std::numeric_limits<double>::max_digits10; ++p) {
         std::ostringstream t;
         t.precision(p);
         t << v;
-        if (std::strtod(t.str().c_str(), nullptr) == v) {
-            std::string text = t.str();
-            // Keep a decimal point so the value reads back as a number, not an integer.
-            if (text.find_first_of(".eE") == std::string::npos) text += ".0";
-            return YAML::Node(text);
-        }
+        text = t.str();
+        if (std::strtod(text.c_str(), nullptr) == v) break;
     }
-    s << v;
-    return YAML::Node(s.str());
+    // Keep a decimal point so the value reads back as a number, not an integer.
+    if (text.find_first_of(".eE") == std::string::npos) text += ".0";
+    return YAML::Node(text);
 }
 YAML::Node encode(const std::string& v) { return YAML::Node(v); }
 
