@@ -31,6 +31,12 @@ public:
     bool nearest(const Eigen::Vector3d& q, std::size_t& index, double& squared_distance) const {
         return knn(q, 1, &index, &squared_distance) == 1;
     }
+    // Any nanoflann result set (e.g. one that only counts neighbours within a radius).
+    template <class ResultSet>
+    void search(const Eigen::Vector3d& q, ResultSet& result) const {
+        if (adaptor_.points.empty()) return;
+        index_->findNeighbors(result, q.data(), nanoflann::SearchParams(32, 0.0F, false));
+    }
     std::size_t size() const { return adaptor_.points.size(); }
 
 private:

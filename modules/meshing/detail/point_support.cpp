@@ -4,23 +4,12 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <nanoflann.hpp>
+
+#include "core/kdtree.hpp"
 
 namespace lidarmesh::meshing_detail {
 
 namespace {
-
-struct Adaptor {
-    const std::vector<Eigen::Vector3d>& points;
-    std::size_t kdtree_get_point_count() const { return points.size(); }
-    double kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[i][dim]; }
-    template <class BBox>
-    bool kdtree_get_bbox(BBox&) const {
-        return false;
-    }
-};
-using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>,
-                                                  Adaptor, 3, std::size_t>;
 
 // A nanoflann result set that only counts (no list of neighbours is built), optionally
 // stopping at the first point found.
@@ -40,10 +29,7 @@ struct CountResult {
 }  // namespace
 
 struct PointSupport::Impl {
-    explicit Impl(const std::vector<Eigen::Vector3d>& points)
-        : adaptor{points}, index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
-        index.buildIndex();
-    }
+    explicit Impl(const std::vector<Eigen::Vector3d>& points) : tree(points) {}
     template <class Out>
     void query(const std::vector<Eigen::Vector3d>& queries, double radius, bool stop_at_first,
                Out&& out) const {
@@ -51,16 +37,12 @@ struct PointSupport::Impl {
                           [&](const tbb::blocked_range<std::size_t>& r) {
                               for (std::size_t i = r.begin(); i < r.end(); ++i) {
                                   CountResult result{radius * radius, stop_at_first};
-                                  if (!adaptor.points.empty()) {
-                                      index.findNeighbors(result, queries[i].data(),
-                                                          nanoflann::SearchParams(32, 0.0F, false));
-                                  }
+                                  tree.search(queries[i], result);
                                   out(i, result.count);
                               }
                           });
     }
-    Adaptor adaptor;
-    Index index;
+    KdTree3d tree;
 };
 
 PointSupport::PointSupport(const std::vector<Eigen::Vector3d>& points)
@@ -71,13 +53,13 @@ std::vector<double> PointSupport::supportDensity(const std::vector<Eigen::Vector
                                                  double radius) const {
     std::vector<double> density(queries.size(), 0.0);
     impl_->query(queries, radius, false, [&](std::size_t i, std::size_t n) {
-        if (n > 0 || impl_->adaptor.points.empty()) {
+        if (n > 0 || impl_->tree.size() == 0) {
             density[i] = static_cast<double>(n);
             return;
         }
         std::size_t index = 0;
         double d2 = 0.0;
-        impl_->index.knnSearch(queries[i].data(), 1, &index, &d2);
+        impl_->tree.nearest(queries[i], index, d2);
         density[i] = -std::sqrt(d2);
     });
     return density;
