@@ -1,1 +1,1 @@
-lidarmesh_module(eval DEPENDS lidarmesh_core)
+lidarmesh_module(eval DEPENDS lidarmesh_core TBB::tbb)

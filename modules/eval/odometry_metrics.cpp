@@ -19,8 +19,16 @@ void checkSizes(const Trajectory& estimate, const Trajectory& truth) {
     }
 }
 
-constexpr double kLengths[] = {100, 200, 300, 400, 500, 600, 700, 800};
 constexpr std::size_t kStep = 10;  // the devkit's step_size
+constexpr double kDegrees = 180.0 / M_PI;
+
+// E = (G_a^-1 G_b)^-1 (P_a^-1 P_b): the error of the estimated motion from frame a to b.
+SE3 relativeError(const Trajectory& estimate, const Trajectory& truth, std::size_t a,
+                  std::size_t b) {
+    const SE3 gt = truth.poses[a].inverse() * truth.poses[b];
+    const SE3 est = estimate.poses[a].inverse() * estimate.poses[b];
+    return gt.inverse() * est;
+}
 
 }  // namespace
 
@@ -30,18 +38,45 @@ std::vector<KittiSegmentError> kittiSegmentErrors(const Trajectory& estimate,
     const std::vector<double> dist = truth.distances();
     std::vector<KittiSegmentError> errors;
     for (std::size_t first = 0; first < truth.size(); first += kStep) {
-        for (const double len : kLengths) {
-            // The first frame whose distance exceeds dist[first] + len (strictly).
-            const auto it = std::upper_bound(dist.begin() + first, dist.end(), dist[first] + len);
+        for (const double len : kKittiLengths) {
+            // The first frame whose distance exceeds dist[first] + len strictly (upper_bound on
+            // the non-decreasing distances); the devkit's lastFrameFromSegmentLength.
+            const auto it = std::upper_bound(dist.begin() + static_cast<std::ptrdiff_t>(first),
+                                             dist.end(), dist[first] + len);
             if (it == dist.end()) continue;
             const auto last = static_cast<std::size_t>(it - dist.begin());
-            const SE3 gt = truth.poses[first].inverse() * truth.poses[last];
-            const SE3 est = estimate.poses[first].inverse() * estimate.poses[last];
-            const SE3 e = gt.inverse() * est;
-            errors.push_back({first, len, e.translation().norm() / len, e.angle() / len});
+            const SE3 e = relativeError(estimate, truth, first, last);
+            errors.push_back({first, last, len, e.translation().norm() / len, e.angle() / len});
         }
     }
     return errors;
+}
+
+KittiErrors meanKittiErrors(const std::vector<KittiSegmentError>& segments) {
+    KittiErrors out;
+    out.segments = segments.size();
+    if (segments.empty()) return out;
+    for (const auto& s : segments) {
+        out.t_err += s.t_err;
+        out.r_err += s.r_err;
+    }
+    const auto n = static_cast<double>(segments.size());
+    out.t_err *= 100.0 / n;             // fraction -> percent
+    out.r_err *= 100.0 * kDegrees / n;  // rad/m -> deg per 100 m
+    return out;
+}
+
+std::vector<KittiLengthErrors> kittiErrorsPerLength(
+    const std::vector<KittiSegmentError>& segments) {
+    std::vector<KittiLengthErrors> out;
+    for (const double len : kKittiLengths) {
+        std::vector<KittiSegmentError> of_length;
+        for (const auto& s : segments) {
+            if (s.length == len) of_length.push_back(s);
+        }
+        if (!of_length.empty()) out.push_back({len, meanKittiErrors(of_length)});
+    }
+    return out;
 }
 
 double ateRmse(const Trajectory& estimate, const Trajectory& truth) {
@@ -52,6 +87,7 @@ double ateRmse(const Trajectory& estimate, const Trajectory& truth) {
         src.col(static_cast<Eigen::Index>(i)) = estimate.poses[i].translation();
         dst.col(static_cast<Eigen::Index>(i)) = truth.poses[i].translation();
     }
+    // Fewer than 3 positions do not determine a rotation; they are compared as they are.
     Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
     if (estimate.size() >= 3) T = Eigen::umeyama(src, dst, false);
     double sum = 0.0;
@@ -66,33 +102,51 @@ OdometryErrors evaluateOdometry(const Trajectory& estimate, const Trajectory& tr
     checkSizes(estimate, truth);
     OdometryErrors out;
     const auto segments = kittiSegmentErrors(estimate, truth);
-    out.segments = segments.size();
-    for (const auto& s : segments) {
-        out.kitti_t_err += s.t_err;
-        out.kitti_r_err += s.r_err;
-    }
-    if (!segments.empty()) {
-        out.kitti_t_err *= 100.0 / static_cast<double>(segments.size());
-        out.kitti_r_err *= 100.0 * 180.0 / M_PI / static_cast<double>(segments.size());
-    }
+    const KittiErrors kitti = meanKittiErrors(segments);
+    out.segments = kitti.segments;
+    out.kitti_t_err = kitti.t_err;
+    out.kitti_r_err = kitti.r_err;
+    out.per_length = kittiErrorsPerLength(segments);
     out.ate_rmse = ateRmse(estimate, truth);
+    double t_squares = 0.0, r_squares = 0.0;
     for (std::size_t i = 1; i < truth.size(); ++i) {
-        const SE3 gt = truth.poses[i - 1].inverse() * truth.poses[i];
-        const SE3 est = estimate.poses[i - 1].inverse() * estimate.poses[i];
-        const SE3 e = gt.inverse() * est;
+        const SE3 e = relativeError(estimate, truth, i - 1, i);
         const double t = e.translation().norm();
-        const double r = e.angle() * 180.0 / M_PI;
+        const double r = e.angle() * kDegrees;
         out.rpe_t_mean += t;
         out.rpe_r_mean += r;
+        t_squares += t * t;
+        r_squares += r * r;
         out.rpe_t_max = std::max(out.rpe_t_max, t);
         out.rpe_r_max = std::max(out.rpe_r_max, r);
     }
     if (truth.size() > 1) {
-        out.rpe_t_mean /= static_cast<double>(truth.size() - 1);
-        out.rpe_r_mean /= static_cast<double>(truth.size() - 1);
+        const auto n = static_cast<double>(truth.size() - 1);
+        out.rpe_t_mean /= n;
+        out.rpe_r_mean /= n;
+        out.rpe_t_rmse = std::sqrt(t_squares / n);
+        out.rpe_r_rmse = std::sqrt(r_squares / n);
     }
     const auto d = truth.distances();
     out.path_length = d.empty() ? 0.0 : d.back();
+    return out;
+}
+
+PooledOdometryErrors evaluateOdometryPooled(const std::vector<Trajectory>& estimates,
+                                            const std::vector<Trajectory>& truths) {
+    if (estimates.size() != truths.size()) {
+        throw DataError(std::to_string(estimates.size()) + " estimated trajectories but " +
+                        std::to_string(truths.size()) + " ground-truth trajectories");
+    }
+    PooledOdometryErrors out;
+    std::vector<KittiSegmentError> pooled;
+    for (std::size_t i = 0; i < estimates.size(); ++i) {
+        const auto segments = kittiSegmentErrors(estimates[i], truths[i]);
+        pooled.insert(pooled.end(), segments.begin(), segments.end());
+        out.per_sequence.push_back(evaluateOdometry(estimates[i], truths[i]));
+    }
+    out.kitti = meanKittiErrors(pooled);
+    out.per_length = kittiErrorsPerLength(pooled);
     return out;
 }
 

@@ -1,61 +1,305 @@
-// lidarmesh evaluate: odometry errors of a trajectory against ground truth.
+// lidarmesh evaluate odometry | map: the accuracy of a finished run against ground truth.
+//   evaluate odometry --est POSES... --gt POSES...   KITTI t_err / r_err (pooled over the
+//                                                   sequences and per length), ATE, RPE
+//   evaluate map --gt CLOUD (--mesh PLY | --cloud FILE)   accuracy, completeness, Chamfer,
+//                                                   precision / recall / F-score, % beyond 3 cm
 
+#include <chrono>
 #include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "core/config_node.hpp"
+#include "core/error.hpp"
+#include "eval/map_metrics.hpp"
 #include "eval/odometry_metrics.hpp"
 #include "io/atomic_file.hpp"
+#include "io/mesh_io.hpp"
+#include "io/point_cloud_io.hpp"
 #include "io/trajectory_io.hpp"
 
 namespace lidarmesh::cli {
 
+namespace {
+
+void writeJson(const std::string& path, const nlohmann::json& j) {
+    AtomicFile f(path);
+    f.stream() << j.dump(2) << "\n";
+    f.commit();
+}
+
+nlohmann::json kittiJson(const KittiErrors& e) {
+    return {{"segments", e.segments}, {"t_err_percent", e.t_err}, {"r_err_deg_per_100m", e.r_err}};
+}
+
+nlohmann::json perLengthJson(const std::vector<KittiLengthErrors>& per_length) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& l : per_length) {
+        nlohmann::json j = kittiJson(l.errors);
+        j["length_m"] = l.length;
+        out.push_back(j);
+    }
+    return out;
+}
+
+nlohmann::json odometryJson(const OdometryErrors& e) {
+    return {{"kitti_t_err_percent", e.kitti_t_err},
+            {"kitti_r_err_deg_per_100m", e.kitti_r_err},
+            {"kitti_segments", e.segments},
+            {"kitti_per_length", perLengthJson(e.per_length)},
+            {"ate_rmse_m", e.ate_rmse},
+            {"rpe_t_mean_m", e.rpe_t_mean},
+            {"rpe_t_rmse_m", e.rpe_t_rmse},
+            {"rpe_t_max_m", e.rpe_t_max},
+            {"rpe_r_mean_deg", e.rpe_r_mean},
+            {"rpe_r_rmse_deg", e.rpe_r_rmse},
+            {"rpe_r_max_deg", e.rpe_r_max},
+            {"path_length_m", e.path_length}};
+}
+
+struct OdometryOptions {
+    std::vector<std::string> estimates, truths;
+    std::string json;
+};
+
+int evaluateOdometryFiles(const OdometryOptions& o) {
+    if (o.estimates.size() != o.truths.size()) {
+        throw ConfigError("--est names " + std::to_string(o.estimates.size()) +
+                          " pose files but --gt " + std::to_string(o.truths.size()) +
+                          "; give one ground truth per estimate, in the same order");
+    }
+    std::vector<Trajectory> est, gt;
+    for (std::size_t i = 0; i < o.estimates.size(); ++i) {
+        est.push_back(readPoses(o.estimates[i]));
+        gt.push_back(readPoses(o.truths[i]));
+        if (est.back().size() != gt.back().size()) {
+            throw DataError(o.estimates[i] + " has " + std::to_string(est.back().size()) +
+                            " poses but " + o.truths[i] + " has " +
+                            std::to_string(gt.back().size()));
+        }
+    }
+    const PooledOdometryErrors p = evaluateOdometryPooled(est, gt);
+
+    std::printf("%-28s %7s %9s %9s %11s %9s %10s %10s\n", "sequence", "frames", "path m", "t_err %",
+                "r_err d/100", "segments", "ATE m", "RPE m/fr");
+    for (std::size_t i = 0; i < est.size(); ++i) {
+        const OdometryErrors& e = p.per_sequence[i];
+        std::printf("%-28s %7zu %9.1f %9.3f %11.4f %9zu %10.4f %10.4f\n", o.estimates[i].c_str(),
+                    gt[i].size(), e.path_length, e.kitti_t_err, e.kitti_r_err, e.segments,
+                    e.ate_rmse, e.rpe_t_mean);
+    }
+    if (est.size() > 1) {
+        std::printf("%-28s %7s %9s %9.3f %11.4f %9zu\n", "all (pooled segments)", "", "",
+                    p.kitti.t_err, p.kitti.r_err, p.kitti.segments);
+    }
+    if (p.kitti.segments == 0) {
+        std::printf("KITTI: no 100-800 m segment fits; t_err / r_err are 0, use ATE and RPE\n");
+    } else {
+        std::printf("\n%9s %9s %11s %9s\n", "length m", "t_err %", "r_err d/100", "segments");
+        for (const auto& l : p.per_length) {
+            std::printf("%9.0f %9.3f %11.4f %9zu\n", l.length, l.errors.t_err, l.errors.r_err,
+                        l.errors.segments);
+        }
+    }
+    if (!o.json.empty()) {
+        nlohmann::json sequences = nlohmann::json::array();
+        for (std::size_t i = 0; i < est.size(); ++i) {
+            nlohmann::json j = odometryJson(p.per_sequence[i]);
+            j["poses"] = o.estimates[i];
+            j["ground_truth"] = o.truths[i];
+            j["frames"] = gt[i].size();
+            sequences.push_back(j);
+        }
+        nlohmann::json out = {{"kitti", kittiJson(p.kitti)},
+                              {"kitti_per_length", perLengthJson(p.per_length)},
+                              {"sequences", sequences}};
+        // A single sequence keeps the flat keys of run.json's "metrics".
+        if (est.size() == 1) out.update(sequences[0]);
+        writeJson(o.json, out);
+    }
+    return 0;
+}
+
+// An option that overrides the configuration file when it is given.
+template <class T>
+struct Override {
+    T value{};
+    CLI::Option* option = nullptr;
+    bool given() const { return option && option->count() > 0; }
+};
+
+struct MapOptions {
+    std::string truth, mesh, cloud, config_file, json;
+    Override<double> resolution, threshold, truncation_accuracy, truncation_completeness,
+        far_distance;
+    Override<int> samples, seed;
+};
+
+MapMetricsConfig resolveMapConfig(const MapOptions& o) {
+    MapMetricsConfig c;
+    if (!o.config_file.empty()) c = MapMetricsConfig::fromYaml(ConfigNode::load(o.config_file));
+    const auto apply = [](const auto& flag, auto& field) {
+        if (flag.given()) field = flag.value;
+    };
+    apply(o.resolution, c.resolution);
+    apply(o.threshold, c.threshold);
+    apply(o.truncation_accuracy, c.truncation_accuracy);
+    apply(o.truncation_completeness, c.truncation_completeness);
+    apply(o.far_distance, c.far_distance);
+    apply(o.samples, c.mesh_samples);
+    apply(o.seed, c.seed);
+    // Checked again with the flags applied, so a bad flag is named like a bad key.
+    const std::string origin =
+        o.config_file.empty() ? "command line" : o.config_file + " with the command line";
+    return MapMetricsConfig::fromYaml(ConfigNode(c.toYaml(), origin, "", 0));
+}
+
+struct JsonFields {
+    nlohmann::json& out;
+    template <class T>
+    void operator()(const char* key, const T& value, const char* /*help*/ = "") {
+        out[key] = value;
+    }
+};
+
+int evaluateMapFiles(const MapOptions& o) {
+    MapMetricsConfig config = resolveMapConfig(o);
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<Eigen::Vector3d> truth = readPointCloud(o.truth);
+    MapMetrics m;
+    std::string model;
+    if (!o.mesh.empty()) {
+        const TriangleMesh mesh = readPly(o.mesh);
+        if (mesh.empty()) {
+            throw DataError(o.mesh + " has no faces; evaluate a point map with --cloud");
+        }
+        m = evaluateMesh(mesh, truth, config);
+        model = o.mesh + " (" + std::to_string(mesh.triangles.size()) + " triangles, " +
+                std::to_string(config.mesh_samples) + " samples)";
+    } else {
+        const std::vector<Eigen::Vector3d> points = readPointCloud(o.cloud);
+        m = evaluateMap(points, truth, config);
+        model = o.cloud + " (" + std::to_string(points.size()) + " points)";
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    std::printf("model         %s -> %zu points at %g m\n", model.c_str(), m.reconstruction_points,
+                config.resolution);
+    std::printf("ground truth  %s (%zu points) -> %zu points\n", o.truth.c_str(), truth.size(),
+                m.ground_truth_points);
+    std::printf("accuracy      %8.4f m   model -> ground truth, distances >= %g m dropped\n",
+                m.accuracy, config.truncation_accuracy);
+    std::printf("completeness  %8.4f m   ground truth -> model, clamped at %g m\n", m.completeness,
+                config.truncation_completeness);
+    std::printf("Chamfer-L1    %8.4f m\n", m.chamfer_l1);
+    std::printf("Chamfer-L2    %8.4f m\n", m.chamfer_l2);
+    std::printf("precision     %8.2f %%   of model points within %g m\n", m.precision,
+                config.threshold);
+    std::printf("recall        %8.2f %%   of ground-truth points within %g m\n", m.recall,
+                config.threshold);
+    std::printf("F-score       %8.2f %%\n", m.fscore);
+    std::printf("beyond %-6g %8.2f %%   of ground-truth points farther from the model\n",
+                config.far_distance, m.far_fraction);
+    std::printf("(%.1f s)\n", seconds);
+    if (!o.json.empty()) {
+        nlohmann::json settings;
+        JsonFields writer{settings};
+        config.fields(writer);
+        // NaN (no model point within truncation_accuracy) is written as null.
+        writeJson(o.json, {{"model", o.mesh.empty() ? o.cloud : o.mesh},
+                           {"model_type", o.mesh.empty() ? "cloud" : "mesh"},
+                           {"ground_truth", o.truth},
+                           {"config", settings},
+                           {"accuracy_m", m.accuracy},
+                           {"completeness_m", m.completeness},
+                           {"chamfer_l1_m", m.chamfer_l1},
+                           {"chamfer_l2_m", m.chamfer_l2},
+                           {"precision_percent", m.precision},
+                           {"recall_percent", m.recall},
+                           {"fscore_percent", m.fscore},
+                           {"far_fraction_percent", m.far_fraction},
+                           {"reconstruction_points", m.reconstruction_points},
+                           {"ground_truth_points", m.ground_truth_points},
+                           {"seconds", seconds}});
+    }
+    return 0;
+}
+
+void addOdometry(CLI::App* parent, Action& action) {
+    auto* cmd = parent->add_subcommand(
+        "odometry",
+        "KITTI t_err / r_err (segments of 100-800 m, pooled over all sequences, and per length), "
+        "ATE after Umeyama alignment, per-frame RPE");
+    auto o = std::make_shared<OdometryOptions>();
+    cmd->add_option("-e,--est,--poses", o->estimates,
+                    "estimated poses (KITTI 3x4 or TUM), one file per sequence")
+        ->required()
+        ->check(CLI::ExistingFile);
+    cmd->add_option("-g,--gt", o->truths,
+                    "ground-truth poses for the same frames, one file per --est, same order")
+        ->required()
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--json", o->json, "also write the metrics to this JSON file");
+    cmd->callback([&action, o] { action = [o] { return evaluateOdometryFiles(*o); }; });
+}
+
+void addMap(CLI::App* parent, Action& action) {
+    auto* cmd = parent->add_subcommand(
+        "map",
+        "accuracy, completeness, Chamfer-L1/L2, precision, recall, F-score (SHINE-Mapping / "
+        "PIN-SLAM protocol, Mai City defaults) and the % of ground truth beyond 3 cm");
+    auto o = std::make_shared<MapOptions>();
+    cmd->add_option("-g,--gt", o->truth, "ground-truth point cloud (.ply, .pcd or KITTI .bin)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    auto* mesh = cmd->add_option("-m,--mesh", o->mesh, "a mesh (.ply), sampled uniformly")
+                     ->check(CLI::ExistingFile);
+    auto* cloud =
+        cmd->add_option("-c,--cloud", o->cloud, "a point or surfel map (.ply, .pcd or .bin)")
+            ->check(CLI::ExistingFile);
+    mesh->excludes(cloud);
+    cloud->excludes(mesh);
+    cmd->add_option("--config", o->config_file,
+                    "YAML with the keys resolution, threshold, truncation_accuracy, "
+                    "truncation_completeness, far_distance, mesh_samples, seed")
+        ->check(CLI::ExistingFile);
+    o->resolution.option =
+        cmd->add_option("--resolution", o->resolution.value, "voxel downsampling [m], 0 = none");
+    o->threshold.option =
+        cmd->add_option("--threshold", o->threshold.value, "precision / recall threshold [m]");
+    o->truncation_accuracy.option = cmd->add_option(
+        "--truncation-accuracy", o->truncation_accuracy.value, "accuracy drops distances >= [m]");
+    o->truncation_completeness.option =
+        cmd->add_option("--truncation-completeness", o->truncation_completeness.value,
+                        "completeness clamps distances at [m]");
+    o->far_distance.option = cmd->add_option("--far-distance", o->far_distance.value,
+                                             "report the % of ground truth farther than [m]");
+    o->samples.option =
+        cmd->add_option("--samples", o->samples.value, "uniform samples on the mesh");
+    o->seed.option = cmd->add_option("--seed", o->seed.value, "seed of the mesh sampling");
+    cmd->add_option("--json", o->json, "also write the metrics to this JSON file");
+    cmd->callback([&action, o] {
+        if (o->mesh.empty() && o->cloud.empty()) {
+            throw CLI::ValidationError("evaluate map",
+                                       "give the model as --mesh PLY or --cloud FILE");
+        }
+        action = [o] { return evaluateMapFiles(*o); };
+    });
+}
+
+}  // namespace
+
 void addEvaluateCommand(CLI::App& app, Action& action) {
     auto* cmd = app.add_subcommand(
-        "evaluate", "KITTI t_err / r_err, ATE and per-frame RPE of poses against ground truth");
-    auto poses = std::make_shared<std::string>();
-    auto truth = std::make_shared<std::string>();
-    auto json = std::make_shared<std::string>();
-    cmd->add_option("-p,--poses", *poses, "estimated poses (KITTI 3x4 or TUM)")
-        ->required()
-        ->check(CLI::ExistingFile);
-    cmd->add_option("-g,--gt", *truth, "ground-truth poses, same frames (KITTI 3x4 or TUM)")
-        ->required()
-        ->check(CLI::ExistingFile);
-    cmd->add_option("--json", *json, "also write the metrics to this JSON file");
-    cmd->callback([&action, poses, truth, json] {
-        action = [poses, truth, json] {
-            const Trajectory est = readPoses(*poses);
-            const Trajectory gt = readPoses(*truth);
-            const OdometryErrors e = evaluateOdometry(est, gt);
-            std::printf("frames %zu, path %.1f m\n", gt.size(), e.path_length);
-            if (e.segments > 0) {
-                std::printf("KITTI t_err %.3f %%  r_err %.4f deg/100m  (%zu segments)\n",
-                            e.kitti_t_err, e.kitti_r_err, e.segments);
-            } else {
-                std::printf("KITTI: no 100-800 m segment fits in %.1f m of path\n", e.path_length);
-            }
-            std::printf("ATE %.4f m  RPE t %.4f m/frame (max %.4f)  r %.4f deg/frame (max %.4f)\n",
-                        e.ate_rmse, e.rpe_t_mean, e.rpe_t_max, e.rpe_r_mean, e.rpe_r_max);
-            if (!json->empty()) {
-                const nlohmann::json j = {{"poses", *poses},
-                                          {"ground_truth", *truth},
-                                          {"frames", gt.size()},
-                                          {"kitti_t_err_percent", e.kitti_t_err},
-                                          {"kitti_r_err_deg_per_100m", e.kitti_r_err},
-                                          {"kitti_segments", e.segments},
-                                          {"ate_rmse_m", e.ate_rmse},
-                                          {"rpe_t_mean_m", e.rpe_t_mean},
-                                          {"rpe_r_mean_deg", e.rpe_r_mean},
-                                          {"path_length_m", e.path_length}};
-                AtomicFile f(*json);
-                f.stream() << j.dump(2) << "\n";
-                f.commit();
-            }
-            return 0;
-        };
-    });
+        "evaluate", "accuracy of poses (odometry) or of a map (map) against ground truth");
+    cmd->require_subcommand(1);
+    addOdometry(cmd, action);
+    addMap(cmd, action);
 }
 
 }  // namespace lidarmesh::cli

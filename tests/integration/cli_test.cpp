@@ -9,6 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/triangle_mesh.hpp"
+#include "io/mesh_io.hpp"
+#include "io/point_cloud_io.hpp"
+#include "io/trajectory_io.hpp"
 #include "support/test_data.hpp"
 
 using lidarmesh::test::runCli;
@@ -112,4 +116,101 @@ TEST_CASE("stages lists every kind and rejects an unknown one", "[cli]") {
                         Catch::Contains("density_quantile") && Catch::Contains("max_distance"));
     CHECK(runCli("stages kernels", &out) == 2);
     CHECK_THAT(out, Catch::Contains("valid: normals, association"));
+}
+
+TEST_CASE("evaluate odometry: KITTI errors per sequence and pooled, as a table and JSON",
+          "[cli][eval]") {
+    const auto dir = scratchDir("cli_eval_odometry");
+    // 200 m straight at 1 m a frame; the estimate drives 1.01 m a frame. Only 100 m segments
+    // fit, each spanning 101 m of ground truth: t_err = 1.01 %.
+    lidarmesh::Trajectory gt, est;
+    for (int i = 0; i <= 200; ++i) {
+        gt.poses.emplace_back(Eigen::Matrix3d::Identity(), Eigen::Vector3d(i, 0, 0));
+        est.poses.emplace_back(Eigen::Matrix3d::Identity(), Eigen::Vector3d(1.01 * i, 0, 0));
+    }
+    const std::string g = (dir / "gt.txt").string(), e = (dir / "est.txt").string();
+    lidarmesh::writeKittiPoses(g, gt);
+    lidarmesh::writeKittiPoses(e, est);
+    std::string out;
+    REQUIRE(runCli("evaluate odometry --est " + e + " --gt " + g + " --json " +
+                       (dir / "one.json").string(),
+                   &out) == 0);
+    INFO(out);
+    CHECK_THAT(out, Catch::Contains("1.010") && Catch::Contains("length m"));
+    nlohmann::json one = nlohmann::json::parse(std::ifstream(dir / "one.json"));
+    CHECK(one["kitti_t_err_percent"].get<double>() == Approx(1.01).epsilon(1e-9));
+    CHECK(one["kitti_segments"] == 10);
+    CHECK(one["kitti_per_length"][0]["length_m"] == 100.0);
+    // --poses is the former name of --est; two sequences pool their segments.
+    REQUIRE(runCli("evaluate odometry --poses " + e + " " + g + " --gt " + g + " " + g +
+                       " --json " + (dir / "two.json").string(),
+                   &out) == 0);
+    nlohmann::json two = nlohmann::json::parse(std::ifstream(dir / "two.json"));
+    CHECK(two["kitti"]["t_err_percent"].get<double>() == Approx(0.505).epsilon(1e-9));
+    CHECK(two["kitti"]["segments"] == 20);
+    CHECK(two["sequences"].size() == 2);
+    CHECK(runCli("evaluate odometry --est " + e + " " + g + " --gt " + g, &out) == 2);
+    CHECK_THAT(out, Catch::Contains("one ground truth per estimate"));
+    CHECK(runCli("evaluate", &out) == 2);
+}
+
+TEST_CASE("evaluate map: a mesh or a cloud against a ground-truth cloud", "[cli][eval]") {
+    const auto dir = scratchDir("cli_eval_map");
+    // Ground truth: a 1 m square of points 1 cm apart; the model: the same 5 cm above it.
+    std::vector<Eigen::Vector3d> gt, model;
+    for (int i = 0; i < 100; ++i) {
+        for (int j = 0; j < 100; ++j) {
+            gt.emplace_back(0.01 * i, 0.01 * j, 0.0);
+            model.emplace_back(0.01 * i, 0.01 * j, 0.05);
+        }
+    }
+    const std::string g = (dir / "gt.ply").string(), c = (dir / "model.ply").string();
+    lidarmesh::writePointCloudPly(g, gt);
+    lidarmesh::writePointCloudPly(c, model);
+    lidarmesh::TriangleMesh square;
+    square.vertices = {{0, 0, 0.05}, {0.99, 0, 0.05}, {0.99, 0.99, 0.05}, {0, 0.99, 0.05}};
+    square.triangles = {{0, 1, 2}, {0, 2, 3}};
+    const std::string m = (dir / "mesh.ply").string();
+    lidarmesh::writePly(m, square);
+
+    std::string out;
+    REQUIRE(runCli("evaluate map --gt " + g + " --cloud " + c + " --json " +
+                       (dir / "cloud.json").string(),
+                   &out) == 0);
+    INFO(out);
+    CHECK_THAT(out, Catch::Contains("accuracy") && Catch::Contains("F-score"));
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "cloud.json"));
+    CHECK(j["accuracy_m"].get<double>() == Approx(0.05).epsilon(1e-6));
+    CHECK(j["completeness_m"].get<double>() == Approx(0.05).epsilon(1e-6));
+    CHECK(j["fscore_percent"].get<double>() == Approx(100.0));
+    CHECK(j["far_fraction_percent"].get<double>() == Approx(100.0));
+    CHECK(j["config"]["threshold"] == 0.1);
+    // A flag overrides the defaults: at a 4 cm threshold nothing is within reach.
+    REQUIRE(runCli("evaluate map --gt " + g + " --cloud " + c + " --threshold 0.04 --json " +
+                       (dir / "strict.json").string(),
+                   &out) == 0);
+    j = nlohmann::json::parse(std::ifstream(dir / "strict.json"));
+    CHECK(j["fscore_percent"].get<double>() == 0.0);
+    // The mesh, sampled with settings from a YAML file.
+    std::ofstream(dir / "eval.yaml") << "mesh_samples: 200000\nseed: 3\n";
+    REQUIRE(runCli("evaluate map --gt " + g + " --mesh " + m + " --config " +
+                       (dir / "eval.yaml").string() + " --json " + (dir / "mesh.json").string(),
+                   &out) == 0);
+    j = nlohmann::json::parse(std::ifstream(dir / "mesh.json"));
+    CHECK(j["accuracy_m"].get<double>() == Approx(0.05).margin(0.001));
+    CHECK(j["config"]["mesh_samples"] == 200000);
+    // Usage and configuration errors exit 2.
+    CHECK(runCli("evaluate map --gt " + g, &out) == 2);
+    CHECK_THAT(out, Catch::Contains("--mesh") && Catch::Contains("--cloud"));
+    CHECK(runCli("evaluate map --gt " + g + " --cloud " + c + " --mesh " + m, &out) == 2);
+    CHECK(runCli("evaluate map --gt " + g + " --cloud " + c + " --threshold -1", &out) == 2);
+    CHECK_THAT(out, Catch::Contains("threshold"));
+    std::ofstream(dir / "typo.yaml") << "treshold: 0.05\n";
+    CHECK(runCli("evaluate map --gt " + g + " --cloud " + c + " --config " +
+                     (dir / "typo.yaml").string(),
+                 &out) == 2);
+    CHECK_THAT(out, Catch::Contains("typo.yaml:1") && Catch::Contains("treshold"));
+    // A point cloud given as --mesh is a data error naming the file.
+    CHECK(runCli("evaluate map --gt " + g + " --mesh " + c, &out) == 1);
+    CHECK_THAT(out, Catch::Contains("model.ply") && Catch::Contains("--cloud"));
 }
