@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/deskew.hpp"
 #include "core/error.hpp"
 #include "core/scan_filters.hpp"
 
@@ -99,6 +100,15 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
             "' gets them only from point normals and normals.type is '" + normals +
             "'; use normals range_image or pca, or metric point_to_point");
     }
+    if (association_->pairsAlongRays() && !metric_->needsTargetNormals()) {
+        // Measured: from 0.1 m and 1 deg off, ray casting with point-to-point drifts metres
+        // away (tests/unit/registration/association_matrix_test.cpp).
+        config.metric["type"].fail("metric '" + metric + "' cannot use association '" + assoc +
+                                   "': each target lies on the point's own ray, so the "
+                                   "point-to-point residual measures range only and the pose "
+                                   "drifts along the surfaces; use point_to_plane or "
+                                   "plane_to_plane, or association nearest_neighbor");
+    }
     if (metric_->needsSourceNormals() && !normals_->producesNormals()) {
         config.metric["type"].fail("metric '" + metric +
                                    "' needs source normals, but normals.type is '" + normals +
@@ -133,13 +143,31 @@ RegistrationResult OdometryPipeline::registerFrameToFrame(const Scan& source, co
                         {*frame_to_frame_, *metric_, *kernel_}, config_.solver);
 }
 
+Scan OdometryPipeline::deskewed(const Scan& scan, const SE3& motion) const {
+    const PreprocessConfig& c = config_.preprocess;
+    if (c.deskew == "none" || poses_.size() < 2) return scan;
+    const bool times = c.deskew == "times";
+    if (times && !scan.hasTimes()) {
+        throw DataError("frame " + std::to_string(poses_.size()) +
+                        ": preprocess.deskew is 'times' but the scan has no per-point times; "
+                        "use 'azimuth' (times from the point directions)");
+    }
+    const std::vector<double> fractions = times ? sweepFractionsFromTimes(scan, c.sweep_period)
+                                                : sweepFractionsFromAzimuth(scan);
+    return deskew(scan, fractions, motion, c.deskew_reference);
+}
+
 FrameResult OdometryPipeline::processFrame(const Scan& input) {
     FrameResult out;
     Scan scan;
     Scan source;
+    // Constant-velocity model: the last motion, repeated (identity until two poses exist).
+    const SE3 motion = poses_.size() > 1 ? poses_[poses_.size() - 2].inverse() * poses_.back()
+                                         : SE3::identity();
     {
         ScopedTimer t(out.timings, "preprocess");
         scan = cropRange(input, config_.preprocess.min_range, config_.preprocess.max_range);
+        scan = deskewed(scan, motion);
     }
     {
         ScopedTimer t(out.timings, "normals");
@@ -155,11 +183,7 @@ FrameResult OdometryPipeline::processFrame(const Scan& input) {
             out.pose = SE3::identity();
             out.status = TrackStatus::First;
         } else {
-            // Constant-velocity prediction: the last motion repeated.
-            const SE3& last = poses_.back();
-            const SE3 motion =
-                poses_.size() > 1 ? poses_[poses_.size() - 2].inverse() * last : SE3::identity();
-            const SE3 prediction = last * motion;
+            const SE3 prediction = poses_.back() * motion;
             const RegistrationTarget target = map_->target();
             const std::vector<TargetKind> kinds = association_->accepts();
             const bool bootstrap =

@@ -53,6 +53,8 @@ public:
 
 private:
     RegistrationResult registerFrameToFrame(const Scan& source, const SE3& initial);
+    // The scan motion-compensated as preprocess.deskew says, under `motion` per sweep.
+    Scan deskewed(const Scan& scan, const SE3& motion) const;
     bool lost(const RegistrationResult& r, const SE3& prediction) const;
 
     PipelineConfig config_;

@@ -3,6 +3,8 @@
 #include <set>
 #include <string>
 
+#include "core/config_layers.hpp"
+
 namespace lidarmesh {
 
 namespace {
@@ -41,6 +43,10 @@ PipelineConfig PipelineConfig::fromYaml(const ConfigNode& root) {
     c.tracking = TrackingConfig::fromYaml(root["tracking"]);
     c.map = root["map"];
     return c;
+}
+
+PipelineConfig PipelineConfig::load(const std::string& file) {
+    return fromYaml(loadLayered(file, [](const ConfigNode& base) { fromYaml(base); }));
 }
 
 }  // namespace lidarmesh

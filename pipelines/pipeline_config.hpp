@@ -2,13 +2,16 @@
 // The YAML of a pipeline, checked key by key: the stage sections are kept as nodes (each is
 // read by its registry when the pipeline is built), the plain sections as Config structs.
 //
-//   preprocess:   {min_range, max_range, voxel}
+//   preprocess:   {min_range, max_range, voxel, deskew, sweep_period, deskew_reference}
 //   normals:      {type: range_image | pca | none, ...}
 //   registration: {association: {type, ...}, metric: {type, ...}, kernel: {type, ...},
 //                  solver: {max_iterations, convergence}}
 //   bootstrap:    {scans, association: {type, ...}}
 //   tracking:     {min_correspondences, max_jump}
 //   map:          {type: points | ..., ...}
+//   base:         optional: another pipeline file that this one changes (config_layers.hpp)
+
+#include <string>
 
 #include <yaml-cpp/yaml.h>
 
@@ -22,16 +25,33 @@ struct PreprocessConfig : Config<PreprocessConfig> {
     double min_range = 2.0;    // metres; drops returns from the vehicle itself
     double max_range = 100.0;  // metres
     double voxel = 0.0;        // metres; > 0 downsamples the registration source
+    // Motion compensation with the constant-velocity motion (core/deskew.hpp): "times" uses
+    // the scan's per-point times, "azimuth" derives them from each point's direction (KITTI's
+    // scans have no times). PUMA does not deskew.
+    std::string deskew = "none";
+    double sweep_period = 0.1;      // seconds per sweep (and between frames)
+    // The fraction of the sweep the frame's pose refers to: the middle (0.5), as KISS-ICP, is
+    // what an undeskewed scan registers to, so the first frames (before a motion estimate
+    // exists) agree with the rest; 0 = the sweep start (the simulator's ground truth).
+    double deskew_reference = 0.5;
     template <class V>
     void fields(V& v) {
         v("min_range", min_range, "drop points closer than this [m]");
         v("max_range", max_range, "drop points farther than this [m]");
         v("voxel", voxel, "voxel size of the registration source [m], 0 = full scan");
+        v("deskew", deskew, Choices{"none", "times", "azimuth"},
+          "motion compensation of the sweep");
+        v("sweep_period", sweep_period, "seconds per sweep");
+        v("deskew_reference", deskew_reference,
+          "fraction of the sweep the pose refers to (0 = its start)");
     }
     void validate(const ConfigNode& node) const {
         require(min_range >= 0.0, node, "min_range", ">= 0", min_range);
         require(max_range > min_range, node, "max_range", "> min_range", max_range);
         require(voxel >= 0.0, node, "voxel", ">= 0", voxel);
+        require(sweep_period > 0.0, node, "sweep_period", "> 0", sweep_period);
+        require(deskew_reference >= 0.0 && deskew_reference <= 1.0, node, "deskew_reference",
+                "in [0, 1]", deskew_reference);
     }
 };
 
@@ -66,7 +86,8 @@ struct PipelineConfig {
     // Rejects unknown sections and keys (quoting file and line); stage types are checked when
     // the pipeline is built.
     static PipelineConfig fromYaml(const ConfigNode& root);
-    static PipelineConfig load(const std::string& file) { return fromYaml(ConfigNode::load(file)); }
+    // A file may start from another: `base: puma.yaml` (core/config_layers.hpp).
+    static PipelineConfig load(const std::string& file);
 };
 
 // Stage types used when a section omits `type`.

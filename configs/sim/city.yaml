@@ -22,7 +22,7 @@ lidar:
   max_range: 120.0
   range_noise: 0.02        # m, Gaussian
   dropout: 0.01
-  motion_distortion: false # true: per-point times, points in the sweep-start frame
+  motion_distortion: false # true: each firing from its own pose, per-point times (deskew them)
 trajectory:
   max_speed: 12.0          # m/s
   start_speed: 8.0

@@ -19,6 +19,9 @@ public:
     // True when every correspondence carries a target normal. Point-map search has normals
     // only when the map's points have them.
     virtual bool providesNormals() const = 0;
+    // True when each target lies on the source point's own sensor ray (ray casting): the
+    // difference p - q then measures range only, so a metric must use the target normal.
+    virtual bool pairsAlongRays() const { return false; }
     // Use `target` from now on; rebuilds the search structure only if its version changed.
     virtual void setTarget(const RegistrationTarget& target) = 0;
     // Pairs for `points` (world frame, under the current pose estimate) seen from `origin`

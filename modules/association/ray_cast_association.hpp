@@ -32,6 +32,7 @@ public:
 
     std::vector<TargetKind> accepts() const override { return {TargetKind::Mesh}; }
     bool providesNormals() const override { return true; }
+    bool pairsAlongRays() const override { return true; }
     void setTarget(const RegistrationTarget& target) override;
     void associate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
                    Correspondences& out) const override;

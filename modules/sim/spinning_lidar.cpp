@@ -74,7 +74,6 @@ void SpinningLidar::measure(const FrameScene& scene, const PoseAtTime& pose_at, 
     m.clear();
     Scan& scan = m.scan;
     scan.stamp = t0;
-    const SE3 world_to_start = start_pose.inverse();
     for (std::size_t k = 0; k < rays.hits.size(); ++k) {
         const RayHit& h = rays.hits[k];
         if (!h.hit() || h.t < config_.min_range) continue;
@@ -86,9 +85,9 @@ void SpinningLidar::measure(const FrameScene& scene, const PoseAtTime& pose_at, 
         const double range =
             config_.range_noise > 0.0 ? h.t + rng.normal(config_.range_noise) : h.t;
         if (range <= 0.0) continue;
-        // Without motion the point is exactly range * direction in the sensor frame.
-        scan.points.push_back(distort ? Eigen::Vector3d(world_to_start * (o + range * d))
-                                      : Eigen::Vector3d(range * directions_[k]));
+        // range * direction in the sensor frame at the firing's time, as a LiDAR driver
+        // reports it: with motion, a sweep's points are then in as many frames as firings.
+        scan.points.push_back(range * directions_[k]);
         if (distort) scan.times.push_back(firingTime(static_cast<int>(k / beams)));
         // Lambertian remission, a stand-in for KITTI's reflectance channel.
         scan.intensities.push_back(static_cast<float>(std::abs(h.normal.dot(d))));

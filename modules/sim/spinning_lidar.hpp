@@ -2,9 +2,9 @@
 // sensor: hdl64 | lidar - a spinning multi-beam LiDAR. Each of `azimuth_steps` firings a turn
 // sends one ray per beam; the sweep starts facing backwards (azimuth 180 deg) and turns
 // clockwise seen from above, so the scan's cut is behind the vehicle. With motion distortion
-// every firing is cast from the pose at its own time, and the points are expressed in the
-// sensor frame at the sweep's start (what a deskewing stage must undo); Scan::times then holds
-// each point's time since the sweep start.
+// every firing is cast from the pose at its own time and its points are reported in the sensor
+// frame at that time, as a LiDAR driver does (the skew a deskewing stage must undo); Scan::times
+// then holds each point's time since the sweep start, whose pose is the frame's ground truth.
 
 #include <memory>
 #include <vector>

@@ -1,9 +1,15 @@
-// Real KITTI scans (sequence 00, frames 0-7): lidarmesh's frame-to-frame point-to-plane ICP must
-// be at least as close to the ground truth as a reference run of Open3D's point-to-plane ICP
-// (voxel 0.25 m, max correspondence 1 m, Huber 0.5; tests/fixtures, written by
-// scripts/kitti_open3d_reference.py). Nothing here is tuned to these frames: the configuration
-// is the shipped configs/frame_to_frame.yaml.
-
+// Real KITTI scans (sequence 00, frames 0-7): lidarmesh's frame-to-frame point-to-plane ICP
+// against a reference run of Open3D's point-to-plane ICP (voxel 0.25 m, max correspondence
+// 1 m, Huber 0.5; tests/fixtures, written by scripts/kitti_open3d_reference.py). Nothing here
+// is tuned to these frames: the configurations are the shipped configs/kitti/*.yaml (the
+// generic ones plus deskewing, which KITTI's scans need).
+//
+// The finding on these frames (README, "The shared KITTI frames"): every ICP measures
+// 0.69-0.78 m a frame, rising steadily, where the ground truth has a constant 0.86 m, so both
+// ICPs are about 13 cm a frame from the truth and within 2 mm of each other. lidarmesh must be
+// as close to the truth as the reference up to 0.5 mm of mean step error and 0.1 % of drift:
+// equally valid ICP settings (metric, normals, voxel) spread over 126-137 mm here, so a finer
+// ordering of two ICPs would be noise.
 #include <catch2/catch.hpp>
 
 #include "eval/odometry_metrics.hpp"
@@ -50,7 +56,7 @@ TEST_CASE("KITTI 00 frames 0-7: frame-to-frame ICP vs the Open3D reference",
           "[integration][kitti]") {
     const auto data = test::sharedData("kitti00_frames0-7");
     if (!data) return;
-    const Run run = runConfig("frame_to_frame.yaml", "kitti_f2f", data->string());
+    const Run run = runConfig("kitti/frame_to_frame.yaml", "kitti_f2f", data->string());
     const Trajectory reference = readKittiPoses(std::string(LIDARMESH_SOURCE_DIR) +
                                                 "/tests/fixtures/kitti00_frames0-7_open3d_f2f.txt");
     const Errors ours = errorsAgainst(run.estimate, run.truth);
@@ -59,10 +65,8 @@ TEST_CASE("KITTI 00 frames 0-7: frame-to-frame ICP vs the Open3D reference",
          << ours.mean_step_error << " m, drift " << 100 * ours.final_drift
          << " %; Open3D reference " << theirs.mean_step_error << " m, " << 100 * theirs.final_drift
          << " %");
-    // Both ICPs see 0.69-0.79 m a frame where the ground truth has a constant 0.86 m (see the
-    // README's note on these frames), so the comparison has a few millimetres of slack.
-    CHECK(ours.mean_step_error <= theirs.mean_step_error + 0.005);
-    CHECK(ours.final_drift <= theirs.final_drift + 0.005);
+    CHECK(ours.mean_step_error <= theirs.mean_step_error + 0.0005);
+    CHECK(ours.final_drift <= theirs.final_drift + 0.001);
     // And the two ICPs agree with each other far better than either agrees with the truth.
     const Errors between = errorsAgainst(run.estimate, reference);
     CHECK(between.mean_step_error < 0.05);
@@ -71,12 +75,13 @@ TEST_CASE("KITTI 00 frames 0-7: frame-to-frame ICP vs the Open3D reference",
 TEST_CASE("KITTI 00 frames 0-7: frame-to-map ICP", "[integration][kitti]") {
     const auto data = test::sharedData("kitti00_frames0-7");
     if (!data) return;
-    const Run run = runConfig("frame_to_map.yaml", "kitti_f2m", data->string());
+    const Run run = runConfig("kitti/frame_to_map.yaml", "kitti_f2m", data->string());
     const Trajectory reference = readKittiPoses(std::string(LIDARMESH_SOURCE_DIR) +
                                                 "/tests/fixtures/kitti00_frames0-7_open3d_f2f.txt");
     const Errors ours = errorsAgainst(run.estimate, run.truth);
     const Errors theirs = errorsAgainst(reference, run.truth);
     WARN("frame-to-map vs ground truth: mean step error " << ours.mean_step_error << " m, drift "
                                                           << 100 * ours.final_drift << " %");
-    CHECK(ours.mean_step_error <= theirs.mean_step_error + 0.005);
+    CHECK(ours.mean_step_error <= theirs.mean_step_error + 0.0005);
+    CHECK(ours.final_drift <= theirs.final_drift + 0.001);
 }

@@ -20,10 +20,10 @@ TEST_CASE("mesh map: the shipped configurations (puma.yaml, ablations) build",
     REQUIRE(files.size() >= 6);
     for (const auto& file : files) {
         INFO(file.string());
-        const ConfigNode root = ConfigNode::load(file.string());
-        const OdometryPipeline pipeline(PipelineConfig::fromYaml(root));
+        const PipelineConfig config = PipelineConfig::load(file.string());
+        const OdometryPipeline pipeline(config);
         const YAML::Node map = pipeline.resolvedConfig()["map"];
-        CHECK(map["type"].as<std::string>() == root["map"]["type"].yaml().as<std::string>());
+        CHECK(map["type"].as<std::string>() == config.map["type"].yaml().as<std::string>());
     }
     // puma.yaml is PUMA's parameters.
     const ConfigNode puma = ConfigNode::load((configs / "puma.yaml").string());

@@ -1,6 +1,7 @@
 // The spinning LiDAR against analytic planes: exact ranges, noise and dropout statistics, and
 // motion distortion measured from the pose at each firing's time.
 
+#include <algorithm>
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -109,16 +110,20 @@ TEST_CASE("motion distortion casts every firing from the pose at its time", "[si
     CHECK(m.scan.times.back() < 0.1);
     CHECK(m.scan.times.back() > 0.05);  // the wall fills the front half of the sweep
 
+    double skew = 0.0;
     for (std::size_t i = 0; i < m.scan.size(); ++i) {
-        const Eigen::Vector3d& p = m.scan.points[i];  // sweep-start frame = world here
-        REQUIRE(std::abs(p.x() - 15.0) < 1e-9);       // on the wall
-        // Seen from the pose at its time, the point lies on the beam of its firing.
+        // Reported in the sensor frame at its firing's time, the point lies on the beam of its
+        // firing, and from the pose at that time on the wall.
+        const Eigen::Vector3d& q = m.scan.points[i];
         const double t = m.scan.times[i];
-        const Eigen::Vector3d q = moving(t).inverse() * p;
+        REQUIRE(std::abs((moving(t) * q).x() - 15.0) < 1e-9);
+        skew = std::max(skew, std::abs(q.x() - 15.0));
         const double firing = std::round(t / 0.1 * c.azimuth_steps);
         const double expected = kPi - 2.0 * kPi * firing / c.azimuth_steps;
         REQUIRE(std::abs(std::remainder(std::atan2(q.y(), q.x()) - expected, 2.0 * kPi)) < 1e-9);
     }
+    // Read as one frame (the sweep start's), the wall is skewed by the motion during the sweep.
+    CHECK(skew > 0.5);
 
     // Without distortion the same motion gives a sweep taken from the start pose alone.
     c.motion_distortion = false;

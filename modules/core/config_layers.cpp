@@ -1,0 +1,38 @@
+#include "core/config_layers.hpp"
+
+#include <filesystem>
+
+#include "core/error.hpp"
+
+namespace lidarmesh {
+
+YAML::Node overlay(const YAML::Node& base, const YAML::Node& over) {
+    if (!over.IsMap() || !base.IsMap()) return YAML::Clone(over);
+    const YAML::Node type_base = base["type"], type_over = over["type"];
+    if (type_over && type_base && type_over.Scalar() != type_base.Scalar()) {
+        return YAML::Clone(over);
+    }
+    YAML::Node out = YAML::Clone(base);
+    for (auto it = over.begin(); it != over.end(); ++it) {
+        const std::string key = it->first.Scalar();
+        const YAML::Node mine = out[key];
+        out[key] = mine ? overlay(mine, it->second) : YAML::Clone(it->second);
+    }
+    return out;
+}
+
+ConfigNode loadLayer(const std::string& file, std::string& base_path) {
+    ConfigNode node = ConfigNode::load(file);
+    base_path.clear();
+    const ConfigNode base = node["base"];
+    if (!base.defined()) return node;
+    if (!base.yaml().IsScalar()) base.fail("expected the path of a base configuration file");
+    const std::filesystem::path p(base.yaml().Scalar());
+    base_path = (p.is_absolute() ? p : std::filesystem::path(file).parent_path() / p).string();
+    if (!std::filesystem::exists(base_path)) {
+        base.fail("base configuration '" + base_path + "' does not exist");
+    }
+    return node;
+}
+
+}  // namespace lidarmesh

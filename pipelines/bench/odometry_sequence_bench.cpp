@@ -1,0 +1,81 @@
+#include "bench/odometry_sequence_bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <vector>
+
+#include "eval/odometry_metrics.hpp"
+#include "pipelines/odometry_pipeline.hpp"
+#include "sim/simulator.hpp"
+
+namespace lidarmesh::bench {
+
+namespace {
+
+double percentile(std::vector<double> v, double q) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+    return v[std::min(k, v.size() - 1)];
+}
+
+}  // namespace
+
+int runOdometrySequence(const OdometrySequenceOptions& options) {
+    OdometryPipeline pipeline(PipelineConfig::load(options.config));
+    sim::SimulationConfig sc;
+    sc.world = options.world;
+    sc.sensor = options.sensor;
+    sc.frames = options.frames;
+    sc.seed = options.seed;
+    sc.ground_truth.enabled = false;
+    const sim::Simulator sim(sc);
+
+    std::map<std::string, std::vector<double>> stage_ms;
+    std::vector<double> frame_ms;
+    Trajectory estimate, truth;
+    double wall = 0.0;
+    sim::Measurement m;
+    for (std::size_t i = 0; i < sim.numFrames(); ++i) {
+        sim.frame(i, m);  // the sensor's work, not timed
+        const auto start = std::chrono::steady_clock::now();
+        const FrameResult r = pipeline.processFrame(m.scan);
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        wall += s;
+        frame_ms.push_back(1e3 * s);
+        for (const auto& [stage, seconds] : r.timings.stages) stage_ms[stage].push_back(1e3 * seconds);
+        estimate.poses.push_back(r.pose);
+        truth.poses.push_back(sim.sensorPose(sim.frameTime(0)).inverse() *
+                              sim.sensorPose(sim.frameTime(i)));
+    }
+    const auto finish_start = std::chrono::steady_clock::now();
+    pipeline.map().finish();
+    const double finish_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - finish_start).count();
+
+    std::printf("\nodometry over %d simulated %s frames (%s), config %s\n", options.frames,
+                options.world.c_str(), options.sensor.c_str(), options.config.c_str());
+    std::printf("  %-14s %10s %10s\n", "stage", "median ms", "p95 ms");
+    for (const auto& stage : OdometryPipeline::stageNames()) {
+        const auto& v = stage_ms[stage];
+        std::printf("  %-14s %10.2f %10.2f\n", stage.c_str(), percentile(v, 0.5),
+                    percentile(v, 0.95));
+    }
+    std::printf("  %-14s %10.2f %10.2f\n", "frame", percentile(frame_ms, 0.5),
+                percentile(frame_ms, 0.95));
+    std::printf("  %.2f Hz over the sequence (%.1f s); background map work after the last "
+                "frame: %.2f s\n",
+                double(options.frames) / wall, wall, finish_s);
+    const OdometryErrors e = evaluateOdometry(estimate, truth);
+    const double drift = (truth.poses.back().inverse() * estimate.poses.back()).translation().norm();
+    std::printf("  per-frame error: %.2f cm, %.4f deg (mean); final drift %.3f %% of %.1f m; "
+                "ATE %.3f m\n",
+                100.0 * e.rpe_t_mean, e.rpe_r_mean, 100.0 * drift / e.path_length, e.path_length,
+                e.ate_rmse);
+    return 0;
+}
+
+}  // namespace lidarmesh::bench

@@ -1,0 +1,87 @@
+// A configuration file that changes a few keys of a base file: the merge rules, and the
+// shipped odometry ablations, each differing from configs/puma.yaml in exactly its stage.
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include <catch2/catch.hpp>
+
+#include "core/config_layers.hpp"
+#include "core/error.hpp"
+#include "pipelines/odometry_pipeline.hpp"
+#include "support/test_data.hpp"
+
+using namespace lidarmesh;
+
+namespace {
+void write(const std::filesystem::path& file, const std::string& text) {
+    std::ofstream(file) << text;
+}
+const auto noCheck = [](const ConfigNode&) {};
+}  // namespace
+
+TEST_CASE("overlay merges maps and replaces a stage whose type changes", "[config][layers]") {
+    const YAML::Node base = YAML::Load(
+        "a: {type: ray_cast, max_distance: 1.0, range_margin: 1.5}\n"
+        "b: {type: huber, scale: 0.5}\nc: [1, 2]\nd: 4\n");
+    const YAML::Node merged = overlay(
+        base, YAML::Load("a: {type: point_map}\nb: {scale: 0.2}\nc: [3]\ne: 5\n"));
+    CHECK(merged["a"]["type"].as<std::string>() == "point_map");
+    CHECK_FALSE(merged["a"]["range_margin"]);  // belonged to ray_cast
+    CHECK(merged["b"]["type"].as<std::string>() == "huber");
+    CHECK(merged["b"]["scale"].as<double>() == 0.2);
+    CHECK(merged["c"].size() == 1);
+    CHECK(merged["d"].as<int>() == 4);
+    CHECK(merged["e"].as<int>() == 5);
+    CHECK(base["b"]["scale"].as<double>() == 0.5);  // the base is unchanged
+}
+
+TEST_CASE("base files resolve relative to the file, and bad bases are named",
+          "[config][layers]") {
+    const auto dir = test::scratchDir("config_layers");
+    std::filesystem::create_directories(dir / "sub");
+    write(dir / "base.yaml", "preprocess: {voxel: 0.5}\nmap: {type: points, voxel_size: 1.0}\n");
+    write(dir / "sub" / "child.yaml", "base: ../base.yaml\npreprocess: {min_range: 1.0}\n");
+    const PipelineConfig c = PipelineConfig::load((dir / "sub" / "child.yaml").string());
+    CHECK(c.preprocess.voxel == 0.5);
+    CHECK(c.preprocess.min_range == 1.0);
+    CHECK(c.map["voxel_size"].yaml().as<double>() == 1.0);
+
+    write(dir / "missing.yaml", "base: nowhere.yaml\n");
+    REQUIRE_THROWS_WITH(loadLayered((dir / "missing.yaml").string(), noCheck),
+                        Catch::Contains("missing.yaml:1") && Catch::Contains("does not exist"));
+    write(dir / "loop_a.yaml", "base: loop_b.yaml\n");
+    write(dir / "loop_b.yaml", "base: loop_a.yaml\n");
+    REQUIRE_THROWS_AS(loadLayered((dir / "loop_a.yaml").string(), noCheck), ConfigError);
+    // An error in the base names the base.
+    write(dir / "bad_base.yaml", "preprocess: {voxels: 0.5}\n");
+    write(dir / "child2.yaml", "base: bad_base.yaml\n");
+    REQUIRE_THROWS_WITH(PipelineConfig::load((dir / "child2.yaml").string()),
+                        Catch::Contains("bad_base.yaml:1") && Catch::Contains("preprocess.voxels"));
+}
+
+TEST_CASE("each odometry ablation differs from puma.yaml in its own stages only",
+          "[config][layers][ablations]") {
+    const std::string dir = std::string(LIDARMESH_SOURCE_DIR) + "/configs/";
+    const YAML::Node puma = OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
+    // Point-to-point also changes the association: ray casting cannot drive it.
+    const std::vector<std::pair<std::string, std::set<std::string>>> ablations{
+        {"association_nearest_neighbor.yaml", {"association"}},
+        {"association_mesh_sample.yaml", {"association"}},
+        {"metric_point_to_point.yaml", {"metric", "association"}},
+        {"metric_plane_to_plane.yaml", {"metric"}},
+        {"kernel_none.yaml", {"kernel"}}};
+    for (const auto& [file, stages] : ablations) {
+        INFO(file);
+        const YAML::Node a =
+            OdometryPipeline(PipelineConfig::load(dir + "ablations/" + file)).resolvedConfig();
+        for (const std::string section : {"preprocess", "normals", "bootstrap", "tracking", "map"}) {
+            CHECK(YAML::Dump(a[section]) == YAML::Dump(puma[section]));
+        }
+        for (const std::string s : {"association", "metric", "kernel", "solver"}) {
+            const bool same = YAML::Dump(a["registration"][s]) == YAML::Dump(puma["registration"][s]);
+            CHECK(same == (stages.count(s) == 0));
+        }
+    }
+}
