@@ -5,8 +5,10 @@
 #   N = 30 scans meshed after every scan by Poisson at depth 10, the lowest 10 % of densities
 #   pruned; every M = 30 scans the local mesh joins the global mesh.
 # Two fixes of the reference's known weaknesses change the global mesh, not the odometry:
-#   - mesher.max_distance: surface farther than 30 cm from every scan point is trimmed (the
-#     reference keeps Poisson's extrapolated membranes that the 10 % pruning misses);
+#   - mesher.max_distance: surface farther than 1 m from every scan point is trimmed (the
+#     reference keeps extrapolated Poisson blobs that the 10 % pruning misses; a tighter trim
+#     costs recall: on the 90-frame simulated city, seed 1, re-meshed every 10 scans, 0.3 m
+#     gives F@10cm 54.7 % (recall 39.2 %), 1 m 56.3 % (recall 41.2 %), accuracy 4.3 cm both);
 #   - fuser.merge: nearest_view merges a wall seen by two windows into one sheet (the
 #     reference removes bit-identical duplicates only, so overlapping walls stay doubled).
 # configs/ablations/puma_reference.yaml is the reference exactly; puma_async.yaml meshes in
@@ -28,6 +30,6 @@ map:
   async: false          # true: re-mesh in the background, register on the latest mesh
   voxel: 0.0            # no downsampling of the window before Poisson
   mesher: {type: poisson, backend: open3d, depth: 10, scale: 1.1, linear_fit: false, threads: 1,
-           max_distance: 0.3}
+           max_distance: 1.0}
   pruner: {type: density_quantile, quantile: 0.1}
   fuser: {type: mesh_window, every: 30, merge: nearest_view, distance: 0.1, normal_angle: 45.0}

@@ -1,8 +1,11 @@
 #include "pipelines/run_sequence.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -39,6 +42,34 @@ FrameRange FrameRange::parse(const std::string& text) {
     return r;
 }
 
+namespace {
+
+// --save-local-meshes K: every K-th new mesh target of the map, as PLY, named by the frame
+// after which the map offered it.
+class LocalMeshSaver {
+public:
+    LocalMeshSaver(std::string dir, int every) : dir_(std::move(dir)), every_(every) {}
+    void update(const RegistrationTarget& target, std::size_t frame) {
+        if (every_ <= 0 || !target.mesh || target.version == version_) return;
+        version_ = target.version;
+        if (seen_++ % static_cast<std::size_t>(every_) != 0) return;
+        std::filesystem::create_directories(dir_);
+        char name[64];
+        std::snprintf(name, sizeof(name), "/local_mesh_%06zu.ply", frame);
+        writePly(dir_ + name, *target.mesh);
+        ++saved_;
+    }
+    std::size_t saved() const { return saved_; }
+
+private:
+    std::string dir_;
+    int every_;
+    std::uint64_t version_ = 0;
+    std::size_t seen_ = 0, saved_ = 0;
+};
+
+}  // namespace
+
 RunSummary runSequence(const RunOptions& options) {
     // Everything that can be checked without data is checked first.
     const PipelineConfig config = PipelineConfig::load(options.config_file);
@@ -58,11 +89,14 @@ RunSummary runSequence(const RunOptions& options) {
     Progress progress("run", end - options.frames.first);
     RunSummary summary;
     Trajectory estimate;
+    LocalMeshSaver local_meshes(writer.path("local_meshes"), options.save_local_meshes);
     for (std::size_t i = options.frames.first; i < end; ++i) {
         const Frame frame = source->read(i);
         const FrameResult result = pipeline.processFrame(frame.scan);
+        const Map& map = pipeline.map();
         writer.addFrame(i, result.pose, result.timings, toString(result.status),
-                        pipeline.map().memoryBytes());
+                        {map.memoryBytes(), map.memoryParts(), map.statistics()});
+        local_meshes.update(map.target(), i);
         estimate.poses.push_back(result.pose);
         if (result.status == TrackStatus::Lost) ++summary.lost_frames;
         ++summary.frames;
@@ -90,6 +124,7 @@ RunSummary runSequence(const RunOptions& options) {
     info["wall_time_s"] = summary.wall_seconds;
     info["mean_hz"] = summary.wall_seconds > 0 ? summary.frames / summary.wall_seconds : 0.0;
     info["lost_frames"] = summary.lost_frames;
+    if (options.save_local_meshes > 0) info["local_meshes_saved"] = local_meshes.saved();
     if (const auto& gt = source->groundTruth()) {
         // Ground truth re-expressed relative to the first frame of the range, like the estimate.
         Trajectory truth;

@@ -24,6 +24,9 @@ struct RunOptions {
     std::string poses_file;  // ground truth for a folder of scans
     FrameRange frames;
     std::string out_dir = "results/run";
+    // > 0: write every K-th local mesh (each new registration target mesh) to
+    // out_dir/local_meshes/local_mesh_<frame>.ply; 0 = none.
+    int save_local_meshes = 0;
     bool progress = true;  // a progress line on an interactive terminal
     std::string command_line;
 };

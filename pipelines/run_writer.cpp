@@ -36,7 +36,6 @@ RunWriter::RunWriter(const std::string& out_dir, const std::vector<std::string>&
     timings_ << "frame,status";
     for (const auto& s : stages_) timings_ << "," << s;
     timings_ << ",total\n";
-    memory_ << "frame,map_bytes\n";
 }
 
 RunWriter::~RunWriter() = default;
@@ -51,8 +50,47 @@ void RunWriter::writeConfig(const YAML::Node& resolved) {
     f.commit();
 }
 
+namespace {
+// Values in the order of `columns`, 0 for a name `values` lacks.
+template <class T>
+void writeColumns(std::ofstream& out, const std::vector<std::string>& columns,
+                  const std::vector<std::pair<std::string, T>>& values) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+        T v{};
+        if (c < values.size() && values[c].first == columns[c]) {
+            v = values[c].second;
+        } else {
+            for (const auto& [name, value] : values) {
+                if (name == columns[c]) v = value;
+            }
+        }
+        out << "," << v;
+    }
+    out << "\n";
+}
+}  // namespace
+
 void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings& timings,
-                         const std::string& status, std::size_t map_bytes) {
+                         const std::string& status, const MapFrame& map) {
+    if (first_frame_) {
+        first_frame_ = false;
+        memory_ << "frame,map_bytes";
+        for (const auto& [name, bytes] : map.memory_parts) {
+            memory_columns_.push_back(name);
+            memory_ << "," << name;
+        }
+        memory_ << "\n";
+        if (!map.statistics.empty()) {
+            stats_ = openPartial(path("map_stats.csv"));
+            stats_ << "frame";
+            for (const auto& [name, value] : map.statistics) {
+                stats_columns_.push_back(name);
+                stats_ << "," << name;
+            }
+            stats_ << "\n";
+            stats_.precision(9);
+        }
+    }
     const Eigen::Matrix4d T = pose.matrix();
     char line[512];
     int n = 0;
@@ -66,17 +104,27 @@ void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings&
     timings_ << index << "," << status;
     for (const auto& s : stages_) timings_ << "," << timings.get(s);
     timings_ << "," << timings.total() << "\n";
-    memory_ << index << "," << map_bytes << "\n";
+    memory_ << index << "," << map.bytes;
+    writeColumns(memory_, memory_columns_, map.memory_parts);
+    if (stats_.is_open()) {
+        stats_ << index;
+        writeColumns(stats_, stats_columns_, map.statistics);
+        stats_.flush();
+    }
     poses_.flush();
     timings_.flush();
     memory_.flush();
-    if (!poses_ || !timings_ || !memory_) throw DataError(dir_ + ": writing results failed");
+    if (!poses_ || !timings_ || !memory_ || (stats_.is_open() && !stats_)) {
+        throw DataError(dir_ + ": writing results failed");
+    }
 }
 
 void RunWriter::finish(nlohmann::json run_info) {
+    if (first_frame_) memory_ << "frame,map_bytes\n";
     promote(poses_, path("poses.txt"));
     promote(timings_, path("timings.csv"));
     promote(memory_, path("memory.csv"));
+    if (stats_.is_open()) promote(stats_, path("map_stats.csv"));
     run_info["revision"] = gitRevision();
     run_info["revision_dirty"] = gitDirty();
     AtomicFile f(path("run.json"));

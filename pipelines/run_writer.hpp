@@ -3,15 +3,18 @@
 //   config.yaml   the fully resolved configuration (written before the first frame)
 //   poses.txt     KITTI 3x4, LiDAR frame, one line per input frame
 //   timings.csv   per frame, per stage seconds, with the tracking status
-//   memory.csv    map bytes after every frame
+//   memory.csv    map bytes after every frame, and the map's parts (Map::memoryParts)
+//   map_stats.csv the map's per-frame figures (Map::statistics), when it has any
 //   run.json      git revision, command, data, frames, wall time, metrics
 //   mesh.ply / map.ply   the map, when it is a mesh or points
+//   local_meshes/        with --save-local-meshes K, every K-th local mesh
 // Per-frame files grow as `<name>.partial`, flushed each frame, and are renamed to their final
 // names only by finish(): an interrupted run never leaves a truncated poses.txt, and never
 // overwrites the results of an earlier complete run.
 
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -26,14 +29,23 @@ namespace lidarmesh {
 std::string gitRevision();
 bool gitDirty();
 
+// What the map reports after a frame.
+struct MapFrame {
+    std::size_t bytes = 0;
+    std::vector<std::pair<std::string, std::size_t>> memory_parts;
+    std::vector<std::pair<std::string, double>> statistics;
+};
+
 class RunWriter {
 public:
     RunWriter(const std::string& out_dir, const std::vector<std::string>& stage_names);
     ~RunWriter();
 
     void writeConfig(const YAML::Node& resolved);
+    // The columns of memory.csv and map_stats.csv are the names of the first frame's parts
+    // and statistics; a name missing in a later frame is written as 0.
     void addFrame(std::size_t index, const SE3& pose, const FrameTimings& timings,
-                  const std::string& status, std::size_t map_bytes);
+                  const std::string& status, const MapFrame& map);
     // Renames the per-frame files into place and writes run.json.
     void finish(nlohmann::json run_info);
     const std::string& dir() const { return dir_; }
@@ -42,7 +54,9 @@ public:
 private:
     std::string dir_;
     std::vector<std::string> stages_;
-    std::ofstream poses_, timings_, memory_;
+    std::ofstream poses_, timings_, memory_, stats_;
+    std::vector<std::string> memory_columns_, stats_columns_;
+    bool first_frame_ = true;
 };
 
 }  // namespace lidarmesh

@@ -15,6 +15,6 @@ map:
   min_scans: 30
   remesh_every: 1
   voxel: 0.1
-  mesher: {type: poisson, backend: open3d, depth: 10, threads: 1, max_distance: 0.3}
+  mesher: {type: poisson, backend: open3d, depth: 10, threads: 1, max_distance: 1.0}
   pruner: {type: density_quantile, quantile: 0.1}
   fuser: {type: mesh_window, every: 30, merge: nearest_view}

@@ -14,8 +14,13 @@
 //     covered (clipping the new window to uncovered space).
 //   none: stack the windows (the reference).
 //
-// In every mode bit-identical vertices are then merged and repeated triangles dropped. Opposite
-// faces of a thin wall have opposite normals and are both kept.
+// Each triangle is judged against the nearest triangle of the other mesh that is the same
+// surface (exact point-triangle distance through a voxel hash, fusion/detail/surface_index.hpp),
+// and only if its centroid lies over that triangle (within 0.2 x distance of its edges), so
+// the hand-over line between two windows leaves neither a gap nor an overlap. Where windows
+// overlap, no two same-facing sheets closer than `distance` remain.
+// In every mode bit-identical vertices are then merged and repeated triangles dropped, as the
+// reference does. Opposite faces of a thin wall have opposite normals and are both kept.
 
 #include <string>
 

@@ -33,6 +33,10 @@ public:
     virtual std::vector<std::pair<std::string, std::size_t>> memoryParts() const {
         return {{"map", memoryBytes()}};
     }
+    // Named per-frame figures of the map after the last integrate() (written as one row of
+    // map_stats.csv a frame; the names stay the same from frame to frame), e.g. the PPM's
+    // plane fit (the PPM paper's Fig. 3) or a mesh map's vertex counts. None by default.
+    virtual std::vector<std::pair<std::string, double>> statistics() const { return {}; }
     // Waits for background work; called once after the last scan.
     virtual void finish() {}
     // The map as a mesh (written to mesh.ply) or as points (written to map.ply), if it is one.

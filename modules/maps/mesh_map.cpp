@@ -1,9 +1,11 @@
 #include "maps/mesh_map.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <string>
 
 #include "core/error.hpp"
+#include "maps/detail/mesh_memory.hpp"
 
 namespace lidarmesh {
 
@@ -95,16 +97,25 @@ void MeshMap::submit(bool then_fuse) {
     }
 }
 
+MeshMap::Sizes MeshMap::sizesOf(const TriangleMesh& mesh) {
+    const auto bytes = maps_detail::MeshMemory::of(mesh);
+    return {mesh.vertices.size(), mesh.triangles.size(), bytes.geometry, bytes.attributes};
+}
+
 void MeshMap::run(const maps_detail::RemeshJob& job) {
+    const auto start = std::chrono::steady_clock::now();
     auto mesh = std::make_shared<TriangleMesh>(
         mesher_->reconstruct(maps_detail::windowCloud(job.scans, config_.voxel)));
     pruner_->prune(*mesh);
     mesh->removeUnreferencedVertices();
     if (mesh->triangle_normals.size() != mesh->triangles.size()) mesh->computeTriangleNormals();
-    local_bytes_ = mesh->memoryBytes();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     {
         std::lock_guard<std::mutex> lock(mutex_);
         local_ = mesh;
+        local_sizes_ = sizesOf(*mesh);
+        mesh_update_s_ = seconds;
         ++version_;
     }
     if (job.fuse) fuse(*mesh, job.scans);
@@ -115,7 +126,9 @@ void MeshMap::fuse(const TriangleMesh& local, const maps_detail::WindowSnapshot&
     window.vertex_attributes["view_distance"] = maps_detail::viewDistances(window.vertices, scans);
     std::lock_guard<std::mutex> lock(global_mutex_);
     fuser_->fuse(global_, window);
-    global_bytes_ = global_.memoryBytes();
+    const Sizes sizes = sizesOf(global_);
+    std::lock_guard<std::mutex> sizes_lock(mutex_);
+    global_sizes_ = sizes;
 }
 
 RegistrationTarget MeshMap::target() const {
@@ -134,13 +147,28 @@ std::uint64_t MeshMap::localMeshCount() const {
 }
 
 std::size_t MeshMap::memoryBytes() const {
-    return window_bytes_ + local_bytes_.load() + global_bytes_.load();
+    std::size_t bytes = 0;
+    for (const auto& [part, b] : memoryParts()) bytes += b;
+    return bytes;
 }
 
 std::vector<std::pair<std::string, std::size_t>> MeshMap::memoryParts() const {
+    std::lock_guard<std::mutex> lock(mutex_);
     return {{"window_scans", window_bytes_},
-            {"local_mesh", local_bytes_.load()},
-            {"global_mesh", global_bytes_.load()}};
+            {"local_mesh", local_sizes_.geometry_bytes},
+            {"local_mesh_attributes", local_sizes_.attribute_bytes},
+            {"global_mesh", global_sizes_.geometry_bytes},
+            {"global_mesh_attributes", global_sizes_.attribute_bytes}};
+}
+
+std::vector<std::pair<std::string, double>> MeshMap::statistics() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return {{"local_meshes", static_cast<double>(version_)},
+            {"local_vertices", static_cast<double>(local_sizes_.vertices)},
+            {"local_triangles", static_cast<double>(local_sizes_.triangles)},
+            {"global_vertices", static_cast<double>(global_sizes_.vertices)},
+            {"global_triangles", static_cast<double>(global_sizes_.triangles)},
+            {"mesh_update_s", mesh_update_s_}};
 }
 
 void MeshMap::finish() {

@@ -19,7 +19,6 @@
 // With async: true, target() returns the latest finished mesh and never waits for meshing;
 // fusion jobs are never skipped, so once finish() returns, mesh() equals the synchronous map's.
 
-#include <atomic>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -64,8 +63,14 @@ public:
     void integrate(const Scan& scan, const SE3& pose) override;
     RegistrationTarget target() const override;
     std::size_t memoryBytes() const override;
-    // window_scans, local_mesh, global_mesh.
+    // window_scans; local_mesh and global_mesh as PUMA counts a mesh (vertices x 3 x float64 +
+    // triangles x 3 x int32, its Fig. 4); local_mesh_attributes and global_mesh_attributes
+    // (normals, densities, view distances).
     std::vector<std::pair<std::string, std::size_t>> memoryParts() const override;
+    // local_meshes (finished so far), local_vertices, local_triangles, global_vertices,
+    // global_triangles, mesh_update_s (mesh + prune of the latest local mesh; with async it
+    // ran in the background, so the frame's own "map" time does not show it).
+    std::vector<std::pair<std::string, double>> statistics() const override;
     void finish() override;
     // The global mesh (with a `fuser: {type: none}`, the latest local mesh).
     std::optional<TriangleMesh> mesh() const override;
@@ -91,15 +96,20 @@ private:
     int since_remesh_ = 0;
     int since_fusion_ = 0;
 
-    // Written by whichever thread meshes. mutex_ guards the local mesh pointer and is held only
-    // to swap it; global_mutex_ guards the global mesh while the fuser changes it in place.
+    // Written by whichever thread meshes. mutex_ guards the local mesh pointer and the sizes,
+    // and is held only to swap them; global_mutex_ guards the global mesh while the fuser
+    // changes it in place (taken before mutex_, never after).
     mutable std::mutex mutex_;
     std::shared_ptr<const TriangleMesh> local_;
     std::uint64_t version_ = 0;
     mutable std::mutex global_mutex_;
     TriangleMesh global_;
-    std::atomic<std::size_t> local_bytes_{0};
-    std::atomic<std::size_t> global_bytes_{0};
+    struct Sizes {
+        std::size_t vertices = 0, triangles = 0, geometry_bytes = 0, attribute_bytes = 0;
+    };
+    static Sizes sizesOf(const TriangleMesh& mesh);
+    Sizes local_sizes_, global_sizes_;  // guarded by mutex_
+    double mesh_update_s_ = 0.0;        // guarded by mutex_
 
     std::unique_ptr<maps_detail::RemeshWorker> worker_;  // async only; last, stopped first
 };

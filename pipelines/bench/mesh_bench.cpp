@@ -15,18 +15,18 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/Eigenvalues>
-
 #include "fusion/detail/surface_index.hpp"
 #include "fusion/mesh_window_fuser.hpp"
 #include "maps/detail/window_cloud.hpp"
 #include "maps/mesh_map.hpp"
+#include "meshing/plane_fit.hpp"
 #include "meshing/poisson_mesher.hpp"
 #include "meshing/ppm_mesh.hpp"
 #include "normals/range_image_normals.hpp"
 #include "pipelines/odometry_pipeline.hpp"
 #include "pruning/density_pruners.hpp"
 #include "sim/simulator.hpp"
+#include "sim/wall_experiment.hpp"
 
 namespace {
 
@@ -153,16 +153,20 @@ BENCHMARK(BM_PoissonWindow)
     ->Args({1, 10, 1, 0, 0})
     ->Args({0, 10, 0, 0, 0})
     ->Args({1, 10, 0, 0, 0})
+    ->Args({0, 10, 1, 100, 0})
+    ->Args({1, 10, 1, 100, 0})
     ->Args({0, 10, 1, 30, 0})
     ->Args({1, 10, 1, 30, 0})
-    ->Args({0, 10, 1, 30, 10})
-    ->Args({0, 10, 1, 30, 5})
+    ->Args({0, 10, 1, 100, 10})
+    ->Args({0, 10, 1, 100, 5})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 // The odometry on 60 simulated frames with the mesh map (window 30, Poisson depth 9, 10 %
-// pruning, fused every 30). Arg: async (0 / 1). Per-frame registration and map-update ms.
+// pruning, fused every 30). Arg: async (0 / 1). Per-frame registration and map ms (the map
+// stage's time in the frame), and the mean time of one local mesh (mesh + prune; with async it
+// runs in the background while frames go on).
 void BM_MeshMapPipeline(benchmark::State& state) {
     const CityWindow& w = cityWindow();
     const bool async = state.range(0) != 0;
@@ -182,10 +186,11 @@ map:
   fuser: {type: mesh_window, every: 30}
   async: )") + (async ? "true" : "false") +
                              "\n";
-    double registration = 0.0, map = 0.0, total = 0.0;
-    std::size_t frames = 0, meshes = 0;
+    double registration = 0.0, map = 0.0, total = 0.0, mesh_update = 0.0;
+    std::size_t frames = 0, meshes = 0, updates_seen = 0;
     for (auto _ : state) {
         OdometryPipeline pipeline(PipelineConfig::fromYaml(ConfigNode::parse(yaml, "bench.yaml")));
+        std::size_t meshes_seen = 0;
         for (const Scan& s : w.scans) {
             Scan raw = s;
             raw.normals.clear();
@@ -194,6 +199,17 @@ map:
             map += r.timings.get("map");
             total += r.timings.total();
             ++frames;
+            // Each new local mesh's mesh + prune time (the background job's, when async).
+            double count = 0.0, seconds = 0.0;
+            for (const auto& [name, value] : pipeline.map().statistics()) {
+                if (name == "local_meshes") count = value;
+                if (name == "mesh_update_s") seconds = value;
+            }
+            if (count > double(meshes_seen)) {
+                meshes_seen = std::size_t(count);
+                mesh_update += seconds;
+                ++updates_seen;
+            }
         }
         pipeline.map().finish();
         meshes += dynamic_cast<MeshMap&>(pipeline.map()).localMeshCount();
@@ -204,6 +220,8 @@ map:
     state.counters["map_ms"] = 1e3 * map / n;
     state.counters["frame_ms"] = 1e3 * total / n;
     state.counters["local_meshes"] = double(meshes) / double(state.iterations());
+    state.counters["mesh_update_ms"] =
+        1e3 * mesh_update / double(std::max<std::size_t>(updates_seen, 1));
 }
 BENCHMARK(BM_MeshMapPipeline)
     ->ArgName("async")
@@ -257,60 +275,42 @@ BENCHMARK(BM_MeshWindowFuse)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-}  // namespace
-
-namespace {
-
-// RMS distance of the points to their least-squares plane.
-double planeRms(const std::vector<Eigen::Vector3d>& points) {
-    if (points.size() < 3) return 0.0;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& p : points) mean += p;
-    mean /= static_cast<double>(points.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
-    cov /= static_cast<double>(points.size());
-    const double lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvalues()[0];
-    return std::sqrt(std::max(0.0, lambda));
-}
-
 // The PPM paper's experiment (Cahier et al. 2011, Fig. 3): 200 frames of a static ToF camera
-// 1.3 m from a wall. Plane-fit RMS of the PPM's vertices after 10, 50 and 200 frames, against
-// raw per-frame triangulation; ms per frame of PpmMesh::integrate.
+// 1.3 m from a wall. Plane fit (RMS, correlation) of the PPM's vertices after 10, 50 and 200
+// frames, against raw per-frame triangulation of the last frame; ms per frame of
+// PpmMesh::integrate. (`lidarmesh run` with a ppm map writes the whole curve to map_stats.csv.)
 void BM_PpmWall(benchmark::State& state) {
-    sim::SimulationConfig c;
-    c.world = "wall";
-    c.sensor = "tof";
-    c.frames = 200;
-    c.ground_truth.enabled = false;
-    const sim::Simulator sim(c);
+    const sim::Simulator sim(sim::wallExperiment(200));
     const SE3 pose = sim.sensorPose(0.0);
+    const Eigen::Vector3d origin = pose.translation();
     std::vector<Scan> frames;
     for (std::size_t i = 0; i < 200; ++i) frames.push_back(sim.frame(i).scan);
-    std::vector<double> rms;
-    double raw = 0.0;
+    std::vector<PlaneFit> fits;
+    PlaneFit raw;
     for (auto _ : state) {
         PpmMesh ppm{PpmMesh::Config{}};
-        rms.clear();
+        fits.clear();
         for (const Scan& f : frames) {
             ppm.integrate(f, pose);
             state.PauseTiming();
-            rms.push_back(planeRms(ppm.mesh().vertices));
+            fits.push_back(fitPlane(ppm.mesh().vertices, origin));
             state.ResumeTiming();
         }
         state.PauseTiming();
         PpmMesh single{PpmMesh::Config{}};
         single.integrate(frames.back(), pose);
-        raw = planeRms(single.mesh().vertices);
+        raw = fitPlane(single.mesh().vertices, origin);
         state.ResumeTiming();
     }
     state.counters["ms_per_frame"] =
         benchmark::Counter(200.0 * double(state.iterations()),
                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-    state.counters["raw_rms_mm"] = 1e3 * raw;
-    state.counters["ppm_rms_mm@10"] = 1e3 * rms[9];
-    state.counters["ppm_rms_mm@50"] = 1e3 * rms[49];
-    state.counters["ppm_rms_mm@200"] = 1e3 * rms[199];
+    state.counters["raw_rms_mm"] = 1e3 * raw.rms;
+    state.counters["raw_r"] = raw.correlation;
+    for (const std::size_t n : {10, 50, 200}) {
+        state.counters["ppm_rms_mm@" + std::to_string(n)] = 1e3 * fits[n - 1].rms;
+        state.counters["ppm_r@" + std::to_string(n)] = fits[n - 1].correlation;
+    }
 }
 BENCHMARK(BM_PpmWall)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -26,9 +26,12 @@ void addRunCommand(CLI::App& app, Action& action) {
                     "ground-truth poses for a folder of scans (KITTI 3x4 or TUM)");
     cmd->add_option("-f,--frames", *frames, "frame range A:B (B exclusive), e.g. 0:100");
     cmd->add_option("-o,--out", options->out_dir, "output folder")->capture_default_str();
+    cmd->add_flag("--save-local-meshes", options->save_local_meshes,
+                  "also write the local meshes to local_meshes/ (=K: every K-th one)");
     cmd->footer(
         "Writes into --out: poses.txt (KITTI 3x4, LiDAR frame), config.yaml (resolved), "
-        "timings.csv, memory.csv, run.json, and mesh.ply or map.ply.\n"
+        "timings.csv, memory.csv (map bytes by part), map_stats.csv (the map's per-frame figures, "
+        "if it has any), run.json, and mesh.ply or map.ply.\n"
         "Exit codes: 0 ok, 2 usage or configuration error, 1 data or runtime error.");
     cmd->callback([&action, options, frames] {
         action = [options, frames] {

@@ -1,7 +1,7 @@
 #pragma once
 // The two Poisson implementations behind mesher: {type: poisson}. Both take points with unit
-// normals, centred near the origin (float precision inside the solvers), and return vertices,
-// triangles and the "density" attribute; poisson_mesher.cpp does the rest.
+// normals, centred near the origin (float precision inside the solvers), and return vertices
+// and triangles; Open3D's also the "density" attribute. poisson_mesher.cpp does the rest.
 
 #include "core/point_cloud.hpp"
 #include "core/triangle_mesh.hpp"

@@ -1,15 +1,12 @@
-// pcl::Poisson (PoissonRecon as ported to PCL). It returns no densities, so the density of a
-// vertex is the number of input points within density_radius of it (a kd-tree count), or for
-// a vertex with none, minus its distance to the nearest input point.
+// pcl::Poisson (PoissonRecon as ported to PCL). It returns no densities: poisson_mesher.cpp
+// counts the input points near each vertex instead.
 #include <algorithm>
-#include <cmath>
 #include <thread>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/surface/poisson.h>
 
-#include "meshing/detail/point_support.hpp"
 #include "meshing/detail/poisson_backends.hpp"
 
 namespace lidarmesh::meshing_detail {
@@ -49,10 +46,6 @@ TriangleMesh poissonPcl(const PointCloud& points, const PoissonMesher::Config& c
                                        static_cast<int>(poly.vertices[k + 1]));
         }
     }
-    const double radius =
-        config.density_radius > 0.0 ? config.density_radius : 2.0 * finestCell(points, config);
-    out.vertex_attributes["density"] =
-        PointSupport(points.points).supportDensity(out.vertices, radius);
     return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the metrics: robust weights for a batch of residual magnitudes, then a parallel
-// sum of the weighted normal equations.
+// sum of the weighted normal equations. The sum is deterministic (fixed split and join order),
+// so a run gives the same poses, and so the same meshes, every time.
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -14,7 +15,7 @@ template <int Rows, class Residual>
 LinearSystem accumulate(std::size_t n, const std::vector<double>& weights, Residual&& residual) {
     using Jac = Eigen::Matrix<double, Rows, 6>;
     using Res = Eigen::Matrix<double, Rows, 1>;
-    return tbb::parallel_reduce(
+    return tbb::parallel_deterministic_reduce(
         tbb::blocked_range<std::size_t>(0, n, 1024), LinearSystem{},
         [&](const tbb::blocked_range<std::size_t>& range, LinearSystem sum) {
             Jac J;

@@ -1,12 +1,13 @@
 // map: {type: mesh}: its configuration refuses stages that do not fit; the target is empty
 // until the first mesh and then a mesh with triangle normals; a drifting wall seen by two
 // windows is one sheet in the global mesh; async re-meshing, once waited on, gives exactly the
-// synchronous map's meshes.
+// synchronous map's meshes; the same configuration twice gives the same mesh.
 
 #include <catch2/catch.hpp>
 
 #include "core/error.hpp"
 #include "maps/mesh_map.hpp"
+#include "pipelines/odometry_pipeline.hpp"
 #include "unit/meshing/mesh_test_support.hpp"
 
 using namespace lidarmesh;
@@ -97,9 +98,14 @@ TEST_CASE("mesh map: the target is empty until the first mesh, then a mesh with 
     // Memory: the window's scans, the local mesh and the (still empty) global mesh.
     const std::size_t bytes = map->memoryBytes();
     CHECK(bytes > t.mesh->memoryBytes());
-    std::size_t sum = 0;
-    for (const auto& [part, b] : map->memoryParts()) sum += b;
+    std::size_t sum = 0, local = 0;
+    for (const auto& [part, b] : map->memoryParts()) {
+        sum += b;
+        if (part == "local_mesh") local = b;
+    }
     CHECK(sum == bytes);
+    // The mesh as PUMA counts it (Fig. 4): vertices x 3 x float64 + triangles x 3 x int32.
+    CHECK(local == t.mesh->vertices.size() * 24 + t.mesh->triangles.size() * 12);
     map->integrate(scans[2], SE3::identity());
     CHECK(map->target().version > t.version);
     map->finish();
@@ -167,4 +173,42 @@ TEST_CASE("mesh map: async re-meshing, waited on, gives the synchronous meshes",
         CHECK(sync.vertices == async.vertices);
         CHECK(sync.triangles == async.triangles);
     }
+}
+
+TEST_CASE("mesh map: the same configuration twice gives the same mesh", "[maps][mesh]") {
+    // The whole pipeline with its own poses (frame-to-frame bootstrap, then ray casting onto
+    // the mesh) on 6 simulated city sweeps: the odometry's parallel sums, Poisson (one thread)
+    // and the fuser are deterministic, so the global meshes are identical.
+    const test::SimScans s = test::cityScans(6, 1, 0, 15.0);
+    const std::string yaml = R"(
+normals: {type: range_image}
+registration:
+  association: {type: ray_cast, max_distance: 1.0}
+bootstrap: {scans: 3, association: {type: point_map}}
+map:
+  type: mesh
+  window: 3
+  min_scans: 3
+  remesh_every: 3
+  mesher: {type: poisson, backend: open3d, depth: 7, threads: 1, max_distance: 1.0}
+  pruner: {type: density_quantile, quantile: 0.1}
+  fuser: {type: mesh_window, every: 3}
+)";
+    std::vector<TriangleMesh> meshes;
+    for (int run = 0; run < 2; ++run) {
+        OdometryPipeline pipeline(PipelineConfig::fromYaml(ConfigNode::parse(yaml, "twice.yaml")));
+        for (const Scan& scan : s.scans) {
+            Scan raw = scan;
+            raw.normals.clear();
+            (void)pipeline.processFrame(raw);
+        }
+        pipeline.map().finish();
+        REQUIRE(pipeline.map().mesh());
+        meshes.push_back(*pipeline.map().mesh());
+    }
+    REQUIRE(meshes[0].triangles.size() > 5000);
+    CHECK(meshes[0].vertices.size() == meshes[1].vertices.size());
+    CHECK(meshes[0].triangles.size() == meshes[1].triangles.size());
+    CHECK(meshes[0].vertices == meshes[1].vertices);
+    CHECK(meshes[0].triangles == meshes[1].triangles);
 }

@@ -82,9 +82,11 @@ TEST_CASE("poisson: density pruning removes the vertices far from the input poin
     const auto kept_near = support.anyWithin(pruned.vertices, 1.0);
     const auto kept_far =
         static_cast<std::size_t>(std::count(kept_near.begin(), kept_near.end(), false));
-    // The lowest 10 % of densities go, and they are the far vertices first.
+    // The lowest 10 % of densities go, and they are the far vertices first: none survives
+    // (they are about 5 % of the vertices, and the unsupported ones rank below every supported
+    // one).
     CHECK(pruned.vertices.size() <= 0.91 * static_cast<double>(full.vertices.size()));
-    CHECK(kept_far < far / 2);
+    CHECK(kept_far == 0);
     WARN("vertices farther than 1 m from the input: " << far << " of " << full.vertices.size()
                                                       << " before pruning, " << kept_far << " of "
                                                       << pruned.vertices.size() << " after");
