@@ -21,5 +21,6 @@ void addSimulateCommand(CLI::App& app, Action& action);
 void addEvaluateCommand(CLI::App& app, Action& action);
 void addBenchCommand(CLI::App& app, Action& action);
 void addStagesCommand(CLI::App& app, Action& action);
+void addExperimentCommand(CLI::App& app, Action& action);
 
 }  // namespace lidarmesh::cli

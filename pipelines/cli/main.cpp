@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     cli::addEvaluateCommand(app, action);
     cli::addBenchCommand(app, action);
     cli::addStagesCommand(app, action);
+    cli::addExperimentCommand(app, action);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,71 @@
+#pragma once
+// The YAML of an experiment (`lidarmesh experiment FILE`): datasets x variants of one base
+// pipeline, and the metrics to tabulate. Every key is checked; errors name the file and line.
+//
+//   datasets:                      # each simulated once, or read from a KITTI folder
+//     - {name: city, simulate: {world: city, sensor: hdl64, frames: 30, seed: 1}}
+//     - {name: kitti00, kitti: /data/kitti, sequence: "00", frames: "0:100"}
+//   base: ../frame_to_map.yaml     # pipeline YAML, relative to this file
+//   variants:                      # optional: named sets of dotted-key overrides
+//     - {name: p2pl, overrides: {registration.metric.type: point_to_plane}}
+//   grid:                          # optional: the cartesian product of the listed values
+//     registration.metric.type: [point_to_plane, plane_to_plane]
+//   metrics: [ate_rmse_m, registration_ms, map_bytes, fscore_percent]
+//   map_metrics: {resolution: 0.05}  # optional: eval/map_metrics.hpp settings
+//
+// With both `variants` and `grid`, every variant is combined with every grid point.
+
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "eval/map_metrics.hpp"
+#include "sim/simulation_config.hpp"
+
+namespace lidarmesh {
+
+struct ExperimentDataset {
+    std::string name;
+    bool simulated = false;
+    sim::SimulationConfig simulation;  // simulated
+    std::string kitti;                 // real: KITTI root (absolute or relative to the file)
+    std::string sequence = "00";
+    std::string frames;                           // "A:B", "" = all
+    std::string ground_truth;                     // optional cloud for map metrics (real data)
+    std::string kitti_where, ground_truth_where;  // file:line of the keys, for errors
+};
+
+struct ExperimentVariant {
+    std::string name;
+    YAML::Node overrides;  // nested map built from the dotted keys
+    std::vector<std::pair<std::string, std::string>> settings;  // dotted key, value (for the table)
+};
+
+// A metric column: where it comes from and which way is better.
+struct MetricInfo {
+    std::string name;
+    int better = 0;  // -1 lower, +1 higher, 0 neither
+    bool map_metric = false;
+};
+// The known columns, in a fixed order (the error for an unknown one lists them).
+const std::vector<MetricInfo>& knownMetrics();
+
+struct ExperimentConfig {
+    std::string file;
+    std::string name;  // the file's stem
+    std::vector<ExperimentDataset> datasets;
+    std::string base;  // resolved path of the base pipeline
+    std::vector<ExperimentVariant> variants;
+    std::vector<MetricInfo> metrics;
+    MapMetricsConfig map_metrics;
+
+    bool needsMapMetrics() const;
+    // ConfigError naming the file, line and key for anything unknown or ill-typed.
+    static ExperimentConfig load(const std::string& file);
+};
+
+// {"a.b.c": v} -> {a: {b: {c: v}}}, merged into `tree`.
+void setDotted(YAML::Node& tree, const std::string& dotted_key, const YAML::Node& value);
+
+}  // namespace lidarmesh
