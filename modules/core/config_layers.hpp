@@ -19,31 +19,23 @@ namespace lidarmesh {
 // `over` laid over `base` (neither is modified).
 YAML::Node overlay(const YAML::Node& base, const YAML::Node& over);
 
-// The file with its chain of bases resolved (a cycle is a ConfigError); `check` is called on
-// each base by itself first, so an error in a base names the base's file and line.
+// The file with its chain of bases resolved (more than 16 nested bases, e.g. a cycle, is a
+// ConfigError); `check` is called on each base by itself first, so an error in a base names
+// the base's file and line.
 template <class Check>
-ConfigNode loadLayered(const std::string& file, Check&& check);
+ConfigNode loadLayered(const std::string& file, Check&& check, int depth = 0);
 
 // Non-template part: the file and its base path ("" if none).
 ConfigNode loadLayer(const std::string& file, std::string& base_path);
 
 template <class Check>
-ConfigNode loadLayered(const std::string& file, Check&& check) {
+ConfigNode loadLayered(const std::string& file, Check&& check, int depth) {
     std::string base_path;
-    ConfigNode top = loadLayer(file, base_path);
+    const ConfigNode top = loadLayer(file, base_path);
     if (base_path.empty()) return top;
-    static thread_local int depth = 0;
-    if (depth > 16) top["base"].fail("more than 16 nested bases (a cycle?)");
-    ++depth;
-    ConfigNode base;
-    try {
-        base = loadLayered(base_path, check);
-        check(base);
-    } catch (...) {
-        --depth;
-        throw;
-    }
-    --depth;
+    if (depth >= 16) top["base"].fail("more than 16 nested bases (a cycle?)");
+    const ConfigNode base = loadLayered(base_path, check, depth + 1);
+    check(base);
     YAML::Node own = YAML::Clone(top.yaml());
     own.remove("base");
     return ConfigNode(overlay(base.yaml(), own), file + " (over " + base_path + ")", "", 1);
