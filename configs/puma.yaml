@@ -1,6 +1,7 @@
 # PUMA: frame-to-mesh LiDAR odometry on Poisson meshes (Vizzo et al., ICRA 2021), with every
 # parameter of the paper and its reference code (docs/METHOD.md, section 1):
-#   range-image normals, ray-cast association, point-to-plane + Huber (0.5 m), 30 ICP
+#   range-image normals, the scan replaced by the range image's vertex map (one point per
+#   pixel within 50 m: at most 1024 x 64 points), ray-cast association, point-to-plane + Huber (0.5 m), 30 ICP
 #   iterations; frame-to-frame bootstrap for the first N = 30 scans; a local map of the last
 #   N = 30 scans meshed after every scan by Poisson at depth 10, the lowest 10 % of densities
 #   pruned; every M = 30 scans the local mesh joins the global mesh.
@@ -14,7 +15,8 @@
 # configs/ablations/puma_reference.yaml is the reference exactly; puma_async.yaml meshes in
 # the background (odometry at the sensor's rate).
 preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.0}
-normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0}
+normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0,
+          vertex_map: true}
 registration:
   association: {type: ray_cast, max_distance: 1.0}
   metric: {type: point_to_plane}

@@ -7,8 +7,7 @@
 
 namespace lidarmesh {
 
-namespace {
-Scan select(const Scan& scan, const std::vector<std::size_t>& keep) {
+Scan selectPoints(const Scan& scan, const std::vector<std::size_t>& keep) {
     Scan out;
     out.origin = scan.origin;
     out.stamp = scan.stamp;
@@ -26,7 +25,6 @@ Scan select(const Scan& scan, const std::vector<std::size_t>& keep) {
     pick(scan.pixels, out.pixels);
     return out;
 }
-}  // namespace
 
 Scan cropRange(const Scan& scan, double min_range, double max_range) {
     std::vector<std::size_t> keep;
@@ -36,7 +34,7 @@ Scan cropRange(const Scan& scan, double min_range, double max_range) {
         const double r2 = (scan.points[i] - scan.origin).squaredNorm();
         if (r2 >= lo && r2 <= hi) keep.push_back(i);
     }
-    return select(scan, keep);
+    return selectPoints(scan, keep);
 }
 
 Scan voxelDownsample(const Scan& scan, double voxel) {
@@ -61,7 +59,7 @@ Scan voxelDownsample(const Scan& scan, double voxel) {
         if (normals) normal_sum[it->second] += scan.normals[i];
         ++count[it->second];
     }
-    Scan out = select(scan, keep);
+    Scan out = selectPoints(scan, keep);
     for (std::size_t k = 0; k < keep.size(); ++k) {
         out.points[k] = sum[k] / count[k];
         if (normals) {

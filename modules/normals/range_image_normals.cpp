@@ -4,6 +4,8 @@
 #include <limits>
 #include <vector>
 
+#include "core/scan_filters.hpp"
+
 namespace lidarmesh {
 
 void RangeImageNormals::Config::validate(const ConfigNode& node) const {
@@ -60,6 +62,26 @@ void RangeImageNormals::compute(Scan& scan) const {
             if (n.dot(p - scan.origin) > 0.0) n = -n;  // towards the sensor
             pixel_normal[v * W + u] = n;
         }
+    }
+
+    if (config_.vertex_map) {
+        std::vector<std::size_t> keep;
+        std::vector<int> pixels;
+        for (std::size_t pix = 0; pix < winner.size(); ++pix) {
+            if (winner[pix] < 0) continue;
+            keep.push_back(static_cast<std::size_t>(winner[pix]));
+            pixels.push_back(static_cast<int>(pix));
+        }
+        Scan vertices = selectPoints(scan, keep);
+        vertices.normals.resize(keep.size());
+        for (std::size_t k = 0; k < keep.size(); ++k) {
+            vertices.normals[k] = pixel_normal[static_cast<std::size_t>(pixels[k])];
+        }
+        vertices.pixels = std::move(pixels);
+        vertices.width = W;
+        vertices.height = H;
+        scan = std::move(vertices);
+        return;
     }
 
     // Each point takes its pixel's normal when it lies on the winner's surface.

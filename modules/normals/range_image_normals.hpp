@@ -3,6 +3,11 @@
 // scan to a W x H spherical range image (nearest point wins a pixel), then take the cross
 // product of the right neighbour (wrapping at the image seam) and the lower neighbour,
 // oriented towards the sensor.
+//
+// With vertex_map (as the reference), the scan is then replaced by its vertex map: one point
+// per pixel, the nearest, in row-major pixel order, as an organised W x H scan. Points beyond
+// max_range, outside the vertical field of view or behind a nearer point of their pixel drop
+// out, so registration and mapping see at most W x H points (65536 at 1024 x 64).
 
 #include "normals/normal_estimator.hpp"
 
@@ -18,6 +23,7 @@ public:
         double max_range = 50.0;  // metres; farther points get no normal
         // Neighbours farther apart than this (relative to range) are not the same surface.
         double max_gap = 0.1;  // fraction of the range
+        bool vertex_map = false;
         template <class V>
         void fields(V& v) {
             v("width", width, "range image columns");
@@ -26,6 +32,7 @@ public:
             v("fov_down", fov_down, "lower edge of the vertical field of view [deg]");
             v("max_range", max_range, "points beyond this range get no normal [m]");
             v("max_gap", max_gap, "largest neighbour distance, as a fraction of the range");
+            v("vertex_map", vertex_map, "replace the scan by its range image's vertex map");
         }
         void validate(const ConfigNode& node) const;
     };

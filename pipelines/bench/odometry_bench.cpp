@@ -1,9 +1,9 @@
 // Odometry stage benchmarks on a simulated city scan (HDL-64E, ~120k points):
 //   BM_OdometryNormals/<type>     - normals of one full scan (target: <= 10 ms, range_image)
 //   BM_OdometryRayCastAssociation - one ray per point onto a dense local mesh (>= 5 M rays/s)
-//   BM_OdometryRegistration/<v>   - all ICP iterations of one scan from the constant-velocity
-//                                   prediction (<= 50 ms): frame-to-mesh (PUMA) at full
-//                                   resolution and on a 0.25 m voxel source
+//   BM_OdometryRegistration/<src> - all ICP iterations of one scan from the constant-velocity
+//                                   prediction (<= 50 ms): frame-to-mesh (PUMA) on the vertex
+//                                   map (puma.yaml), the full scan and a 0.25 m voxel source
 //   lidarmesh bench odometry      - these, then the whole pipeline over a sequence
 #include <benchmark/benchmark.h>
 
@@ -12,6 +12,7 @@
 #include "association/ray_cast_association.hpp"
 #include "core/scan_filters.hpp"
 #include "normals/normal_estimator.hpp"
+#include "normals/range_image_normals.hpp"
 #include "registration/gauss_newton.hpp"
 #include "registration/kernels/robust_kernels.hpp"
 #include "registration/metrics/point_to_plane.hpp"
@@ -81,15 +82,35 @@ void BM_OdometryRayCastAssociation(benchmark::State& state) {
 }
 BENCHMARK(BM_OdometryRayCastAssociation)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Frame 11 against the local mesh, from the constant-velocity prediction of frames 9 and 10.
-// Arg: source voxel in cm (0 = the full scan, as puma.yaml).
-void BM_OdometryRegistration(benchmark::State& state) {
+// Frame 11 against the local mesh, from the constant-velocity prediction of frames 9 and 10,
+// with the source as puma.yaml gives it (the range image's vertex map: one point per pixel
+// within 50 m), the whole scan, or a 0.25 m voxel grid of it.
+enum class Source { VertexMap, FullScan, Voxel25cm };
+
+Scan registrationSource(const Scan& scan, Source kind) {
+    switch (kind) {
+        case Source::VertexMap: {
+            RangeImageNormals::Config c;
+            c.vertex_map = true;
+            Scan s = scan;
+            RangeImageNormals(c).compute(s);
+            return s;
+        }
+        case Source::FullScan:
+            return scan;
+        case Source::Voxel25cm:
+            return voxelDownsample(scan, 0.25);
+    }
+    return scan;
+}
+
+void BM_OdometryRegistration(benchmark::State& state, Source kind) {
     const CityScans& city = cityScans();
     RayCastAssociation association(RayCastAssociation::Config{});
     association.setTarget({city.local, nullptr, 1});
     const PointToPlane metric(PointToPlane::Config{});
     const HuberKernel kernel(KernelScaleConfig{});
-    const Scan source = voxelDownsample(city.scans[1], double(state.range(0)) / 100.0);
+    const Scan source = registrationSource(city.scans[1], kind);
     const SE3 prediction = city.poses[1] * (city.poses[0].inverse() * city.poses[1]);
     RegistrationResult r;
     for (auto _ : state) {
@@ -102,6 +123,14 @@ void BM_OdometryRegistration(benchmark::State& state) {
     state.counters["points"] = double(source.size());
     state.counters["err cm"] = 100.0 * err.translation().norm();
 }
-BENCHMARK(BM_OdometryRegistration)->Arg(0)->Arg(25)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_OdometryRegistration, vertex_map, Source::VertexMap)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_OdometryRegistration, full_scan, Source::FullScan)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_OdometryRegistration, voxel_25cm, Source::Voxel25cm)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
