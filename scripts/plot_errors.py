@@ -21,10 +21,6 @@ import subprocess
 import sys
 import tempfile
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -32,6 +28,15 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 def fail(message):
     print(f"{os.path.basename(sys.argv[0])}: error: {message}", file=sys.stderr)
     sys.exit(1)
+
+
+def pyplot():
+    """matplotlib's pyplot on the file-only Agg backend, imported once the inputs have been
+    read, so that bad input fails at once."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
 
 
 def find_lidarmesh(given):
@@ -132,6 +137,7 @@ def main():
         curves = [read_json(j) for j in args.json]
     labels = args.label or [label_of(p) for p in inputs]
 
+    plt = pyplot()
     fig, (ax_t, ax_r) = plt.subplots(1, 2, figsize=(11, 4.5), dpi=120)
     empty, top = [], {ax_t: 0.0, ax_r: 0.0}
     for metrics, label in zip(curves, labels):
@@ -145,7 +151,8 @@ def main():
         rot = [row["r_err_deg_per_100m"] for row in rows]
         ax_t.plot(lengths, t, "o-",
                   label=f"{label} (mean {k['t_err_percent']:.2f} %, {k['segments']} segments)")
-        ax_r.plot(lengths, rot, "o-", label=f"{label} (mean {k['r_err_deg_per_100m']:.3f} deg/100 m)")
+        ax_r.plot(lengths, rot, "o-",
+                  label=f"{label} (mean {k['r_err_deg_per_100m']:.3f} deg/100 m)")
         top[ax_t], top[ax_r] = max(top[ax_t], *t), max(top[ax_r], *rot)
     if empty:
         print(f"{os.path.basename(sys.argv[0])}: warning: no 100-800 m segment (KITTI "

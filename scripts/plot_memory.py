@@ -13,15 +13,20 @@ import csv
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
 
 def fail(message):
     print(f"{os.path.basename(sys.argv[0])}: error: {message}", file=sys.stderr)
     sys.exit(1)
+
+
+def pyplot():
+    """matplotlib's pyplot on the file-only Agg backend, imported once the inputs have been
+    read, so that bad input fails at once."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
 
 
 def memory_file(path):
@@ -70,10 +75,13 @@ def main():
     if args.label and len(args.label) != len(args.runs):
         fail(f"{len(args.label)} --label for {len(args.runs)} runs; give one label per run")
 
+    runs = [(read_memory(memory_file(run)),
+             args.label[i] if args.label else default_label(memory_file(run)))
+            for i, run in enumerate(args.runs)]
+
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 4.8), dpi=120)
-    for i, run in enumerate(args.runs):
-        columns = read_memory(memory_file(run))
-        label = args.label[i] if args.label else default_label(memory_file(run))
+    for columns, label in runs:
         line, = ax.plot(columns["frame"], [b / 1e6 for b in columns["map_bytes"]], lw=2,
                         label=f"{label} ({columns['map_bytes'][-1] / 1e6:.1f} MB at the end)")
         if args.parts:

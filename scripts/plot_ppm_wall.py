@@ -15,10 +15,6 @@ import csv
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
 COLUMNS = ["frame", "plane_rms_m", "plane_correlation", "raw_plane_rms_m",
            "raw_plane_correlation"]
@@ -27,6 +23,15 @@ COLUMNS = ["frame", "plane_rms_m", "plane_correlation", "raw_plane_rms_m",
 def fail(message):
     print(f"{os.path.basename(sys.argv[0])}: error: {message}", file=sys.stderr)
     sys.exit(1)
+
+
+def pyplot():
+    """matplotlib's pyplot on the file-only Agg backend, imported once the inputs have been
+    read, so that bad input fails at once."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
 
 
 def read_stats(path):
@@ -63,9 +68,11 @@ def main():
     s = read_stats(path)
 
     frames = [f + 1 for f in s["frame"]]  # frames integrated: frame 0 is the first
+    plt = pyplot()
     fig, (ax_rms, ax_r) = plt.subplots(1, 2, figsize=(11, 4.3), dpi=120)
-    for ax, key, scale, unit, fmt in ((ax_rms, "plane_rms_m", 1e3, "plane-fit RMS [mm]", "{:.1f} mm"),
-                                      (ax_r, "plane_correlation", 1.0, "correlation", "{:.3f}")):
+    panels = ((ax_rms, "plane_rms_m", 1e3, "plane-fit RMS [mm]", "{:.1f} mm"),
+              (ax_r, "plane_correlation", 1.0, "correlation", "{:.3f}"))
+    for ax, key, scale, unit, fmt in panels:
         ppm = [v * scale for v in s[key]]
         raw = [v * scale for v in s["raw_" + key]]
         ax.plot(frames, ppm, lw=2, color="tab:blue",

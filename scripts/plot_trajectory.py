@@ -18,10 +18,6 @@ import sys
 
 import numpy as np
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
 AXES = {"xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
 
@@ -29,6 +25,15 @@ AXES = {"xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
 def fail(message):
     print(f"{os.path.basename(sys.argv[0])}: error: {message}", file=sys.stderr)
     sys.exit(1)
+
+
+def pyplot():
+    """matplotlib's pyplot on the file-only Agg backend, imported once the inputs have been
+    read, so that bad input fails at once."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
 
 
 def read_positions(path):
@@ -100,10 +105,7 @@ def main():
     gt_path = args.gt or default_ground_truth(args.est)
     gt = read_positions(gt_path) if gt_path else None
     a, b = AXES[args.plane]
-    fig, ax = plt.subplots(figsize=(7, 6.5), dpi=120)
-    if gt is not None:
-        ax.plot(gt[:, a], gt[:, b], color="black", lw=2.2, label="ground truth", zorder=1)
-        ax.plot(gt[0, a], gt[0, b], "o", color="black", ms=7, label="start", zorder=3)
+    estimates = []
     for i, e in enumerate(args.est):
         p = read_positions(pose_file(e))
         label = args.label[i] if args.label else default_label(e)
@@ -111,6 +113,14 @@ def main():
             if len(p) != len(gt):
                 fail(f"{pose_file(e)} has {len(p)} poses but {gt_path} has {len(gt)}")
             label += f" (end error {np.linalg.norm(p[-1] - gt[-1]):.2f} m)"
+        estimates.append((p, label))
+
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(7, 6.5), dpi=120)
+    if gt is not None:
+        ax.plot(gt[:, a], gt[:, b], color="black", lw=2.2, label="ground truth", zorder=1)
+        ax.plot(gt[0, a], gt[0, b], "o", color="black", ms=7, label="start", zorder=3)
+    for p, label in estimates:
         ax.plot(p[:, a], p[:, b], lw=1.4, ls="--", label=label, zorder=2)
     x, y = args.plane
     ax.set_xlabel(f"{x} [m]")

@@ -24,15 +24,6 @@ import sys
 
 import numpy as np
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib import cm, colors  # noqa: E402
-
-# Orange (just beyond the threshold) to dark red (the top of the scale): visible on grey.
-ERROR_COLOURS = colors.LinearSegmentedColormap.from_list("errors", ["#ffa500", "#ff0000",
-                                                                    "#6e0000"])
 
 PLY_TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2",
              "int16": "i2", "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4",
@@ -43,6 +34,15 @@ PLY_TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": 
 def fail(message):
     print(f"{os.path.basename(sys.argv[0])}: error: {message}", file=sys.stderr)
     sys.exit(1)
+
+
+def pyplot():
+    """matplotlib's pyplot on the file-only Agg backend, imported once the inputs have been
+    read, so that bad input fails at once."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
 
 
 # --- reading -------------------------------------------------------------------------------
@@ -228,11 +228,13 @@ def mesh_distances(points, vertices, triangles, candidates):
 # --- rendering -----------------------------------------------------------------------------
 
 def view_rotation(azimuth, elevation):
-    """World -> camera: rows are the image right, image up and towards-the-viewer axes."""
+    """World -> camera: rows are the image right, image up and towards-the-viewer axes. The
+    camera looks along the heading `azimuth` (from +x, counter-clockwise), down by
+    `elevation`."""
     az, el = np.radians(azimuth), np.radians(elevation)
-    right = np.array([np.cos(az), np.sin(az), 0.0])
-    ground_up = np.array([-np.sin(az), np.cos(az), 0.0])  # away from the viewer, on the ground
-    toward = np.cos(el) * -ground_up + np.sin(el) * np.array([0.0, 0.0, 1.0])
+    ahead = np.array([np.cos(az), np.sin(az), 0.0])  # the view direction, on the ground
+    right = np.array([np.sin(az), -np.cos(az), 0.0])
+    toward = np.cos(el) * -ahead + np.sin(el) * np.array([0.0, 0.0, 1.0])
     up = np.cross(toward, right)
     return np.stack([right, up, toward])
 
@@ -247,11 +249,13 @@ def lattice(n):
 
 
 class Raster:
-    """An orthographic camera over the given camera-space x-y box, width pixels wide."""
+    """An orthographic camera over the given camera-space x-y box, fitted into size x size
+    pixels (square pixels)."""
 
-    def __init__(self, lo, hi, width):
-        self.lo, self.pixel = lo, (hi[0] - lo[0]) / width
-        self.width = width
+    def __init__(self, lo, hi, size):
+        self.lo = lo
+        self.pixel = max((hi[0] - lo[0]) / size, (hi[1] - lo[1]) / size)
+        self.width = max(1, int(np.ceil((hi[0] - lo[0]) / self.pixel)))
         self.height = max(1, int(np.ceil((hi[1] - lo[1]) / self.pixel)))
 
     def pixels(self, xy):
@@ -307,15 +311,18 @@ def main():
                         help="top of the colour scale [m] (default 0.5)")
     parser.add_argument("--view", choices=["oblique", "top"], default="oblique",
                         help="oblique (default) or top-down")
-    parser.add_argument("--azimuth", type=float, default=-30.0,
-                        help="view direction around z [deg] (default -30)")
+    parser.add_argument("--azimuth", type=float, default=60.0,
+                        help="oblique view: heading the camera looks along, from +x "
+                             "counter-clockwise [deg] (default 60)")
     parser.add_argument("--elevation", type=float, default=45.0,
-                        help="oblique view: angle above the horizon [deg] (default 45)")
+                        help="oblique view: angle the camera looks down [deg] (default 45; "
+                             "0 with --azimuth 0 is a front view along +x, e.g. the wall)")
     parser.add_argument("--crop", type=float, nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                         help="world x-y box to show and count [m] (default: the mesh's box)")
     parser.add_argument("--margin", type=float, default=1.0,
                         help="added to the mesh's box on every side [m] (default 1)")
-    parser.add_argument("--width", type=int, default=1600, help="image width [px] (default 1600)")
+    parser.add_argument("--size", type=int, default=1600,
+                        help="the rendered view fits in SIZE x SIZE pixels (default 1600)")
     parser.add_argument("--candidates", type=int, default=8,
                         help="triangles tried for each point's distance (default 8)")
     parser.add_argument("--max-points", type=int, default=2000000,
@@ -325,8 +332,8 @@ def main():
     args = parser.parse_args()
     if args.threshold <= 0 or args.max_distance <= args.threshold:
         fail("need 0 < --threshold < --max-distance")
-    if not 64 <= args.width <= 8000:
-        fail("--width must be 64..8000 pixels")
+    if not 64 <= args.size <= 8000:
+        fail("--size must be 64..8000 pixels")
 
     vertices, triangles = read_ply(args.mesh, need_faces=True)
     gt = read_cloud(args.gt)
@@ -364,10 +371,7 @@ def main():
     lo, hi = np.minimum(lo, cam_gt[:, :2].min(0)), np.maximum(hi, cam_gt[:, :2].max(0))
     pad = 0.02 * (hi - lo).max()
     lo, hi = lo - pad, hi + pad
-    width = args.width
-    if (hi[1] - lo[1]) > 1.5 * (hi[0] - lo[0]):  # keep tall views within the width's scale
-        width = max(64, int(width * 1.5 * (hi[0] - lo[0]) / (hi[1] - lo[1])))
-    raster = Raster(lo, hi, width)
+    raster = Raster(lo, hi, args.size)
     light = np.array([-0.35, 0.25, 0.9])  # from the upper left, near the viewer
     depth, shade = rasterise(cam, triangles, raster, light / np.linalg.norm(light))
 
@@ -380,7 +384,11 @@ def main():
     tolerance = 0.05 + 2 * raster.pixel
     show = far & ok
     show[show] = cam_gt[show, 2] >= depth[pix[show]] - tolerance
-    cmap, norm = ERROR_COLOURS, colors.Normalize(args.threshold, args.max_distance)
+    plt = pyplot()
+    from matplotlib import cm, colors
+    # Orange (just beyond the threshold) to dark red (the top of the scale): visible on grey.
+    cmap = colors.LinearSegmentedColormap.from_list("errors", ["#ffa500", "#ff0000", "#6e0000"])
+    norm = colors.Normalize(args.threshold, args.max_distance)
     order = np.nonzero(show)[0][np.argsort(cam_gt[show, 2])]
     row, col = np.divmod(pix[order], raster.width)
     point_rgb = cmap(norm(np.minimum(distance[order], args.max_distance)))[:, :3]
@@ -390,26 +398,31 @@ def main():
             r, c = np.clip(row + dr, 0, raster.height - 1), np.clip(col + dc, 0, raster.width - 1)
             image[r, c] = point_rgb
 
-    aspect = raster.height / raster.width
-    # Figure height: the image at the axes' width, plus room for the title (and the labels).
-    height = 10 * aspect * (0.78 / 0.82 if args.view == "top" else 0.86 / 0.88) + 1.0
-    fig = plt.figure(figsize=(10, height), dpi=max(100, raster.width // 9))
+    # Inches: the image (about one figure pixel a raster pixel), labels, title, colour bar.
+    image_w = 8.6 * min(1.0, raster.width / raster.height)
+    image_h = image_w * raster.height / raster.width
+    left, bottom = (0.9, 0.6) if args.view == "top" else (0.15, 0.15)
+    fig_w, fig_h = max(8.0, left + image_w + 1.5), bottom + max(image_h, 3.5) + 0.8
+    fig = plt.figure(figsize=(fig_w, fig_h), dpi=max(80, raster.width / image_w))
+    box = [left / fig_w, (bottom + (max(image_h, 3.5) - image_h) / 2) / fig_h, image_w / fig_w,
+           image_h / fig_h]
+    ax = fig.add_axes(box)
     if args.view == "top":
-        ax = fig.add_axes([0.08, 0.07, 0.78, 0.82])
         ax.imshow(image, extent=(lo[0], hi[0], lo[1], hi[1]), interpolation="nearest")
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
     else:
-        ax = fig.add_axes([0.01, 0.01, 0.86, 0.88])
         ax.imshow(image, interpolation="nearest")
         ax.set_axis_off()
-        bar = 10 ** np.floor(np.log10(0.25 * (hi[0] - lo[0])))  # a scale bar, 1-2-5
-        bar *= 5 if 5 * bar < 0.3 * (hi[0] - lo[0]) else 2 if 2 * bar < 0.3 * (hi[0] - lo[0]) \
-            else 1
+        span = hi[0] - lo[0]
+        bar = 10 ** np.floor(np.log10(0.25 * span))  # a scale bar of 1, 2 or 5 x 10^k m
+        bar *= 5 if 5 * bar < 0.3 * span else 2 if 2 * bar < 0.3 * span else 1
         px = bar / raster.pixel
         ax.plot([20, 20 + px], [raster.height - 20] * 2, color="black", lw=3)
         ax.text(20 + px / 2, raster.height - 30, f"{bar:g} m", ha="center", va="bottom")
-    bar_ax = fig.add_axes([0.89, 0.15, 0.025, 0.6])
+    bar_h = 0.7 * max(image_h, 3.5)
+    bar_ax = fig.add_axes([(left + image_w + 0.3) / fig_w, (bottom + 0.15 * max(image_h, 3.5)) /
+                           fig_h, 0.2 / fig_w, bar_h / fig_h])
     fig.colorbar(cm.ScalarMappable(norm=norm, cmap=cmap), cax=bar_ax,
                  label="ground-truth point to mesh [m]")
     view = "top view" if args.view == "top" else \
@@ -419,7 +432,7 @@ def main():
                  f"{share:.1f} % of {total:,} ground-truth points farther than "
                  f"{100 * args.threshold:g} cm (x {x0:.1f}..{x1:.1f} m, y {y0:.1f}..{y1:.1f} m)" +
                  (f", from {len(gt):,} of them" if len(gt) < total else ""),
-                 fontsize=10, y=0.985)
+                 fontsize=10, y=1 - 0.1 / fig_h, va="top")
     fig.savefig(args.out)
     plt.close(fig)
     print(f"wrote {args.out}: {share:.2f} % of {len(gt)} ground-truth points farther than "

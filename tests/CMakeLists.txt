@@ -17,3 +17,11 @@ target_compile_definitions(lidarmesh_tests PRIVATE
 lidarmesh_warnings(lidarmesh_tests)
 add_dependencies(lidarmesh_tests lidarmesh)
 catch_discover_tests(lidarmesh_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The plotting scripts (scripts/*.py, Debian's python3-matplotlib, -numpy, -scipy) on the
+# outputs of a tiny simulated run: each writes a valid, non-blank PNG; bad input exits 1
+# naming the file. About 15 s.
+add_test(NAME plot_scripts_write_png
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_scripts_test.py
+    --lidarmesh $<TARGET_FILE:lidarmesh> --work ${CMAKE_CURRENT_BINARY_DIR}/plot_scripts)
+set_tests_properties(plot_scripts_write_png PROPERTIES LABELS "plots;scripts" TIMEOUT 120)
