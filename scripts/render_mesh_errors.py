@@ -297,7 +297,7 @@ def rasterise(cam_vertices, triangles, raster, light):
     return depth, image
 
 
-def main():
+def parse_args():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter,
                                      epilog=__doc__.split("\n\n", 1)[1])
@@ -310,7 +310,7 @@ def main():
     parser.add_argument("--max-distance", type=float, default=0.5,
                         help="top of the colour scale [m] (default 0.5)")
     parser.add_argument("--view", choices=["oblique", "top"], default="oblique",
-                        help="oblique (default) or top-down")
+                        help="oblique (default) or top-down (x right, y up)")
     parser.add_argument("--azimuth", type=float, default=60.0,
                         help="oblique view: heading the camera looks along, from +x "
                              "counter-clockwise [deg] (default 60)")
@@ -334,61 +334,57 @@ def main():
         fail("need 0 < --threshold < --max-distance")
     if not 64 <= args.size <= 8000:
         fail("--size must be 64..8000 pixels")
-
-    vertices, triangles = read_ply(args.mesh, need_faces=True)
-    gt = read_cloud(args.gt)
-    if args.crop:
-        x0, x1, y0, y1 = args.crop
-    else:
-        (x0, y0), (x1, y1) = vertices[:, :2].min(0) - args.margin, vertices[:, :2].max(0) + \
-            args.margin
-    if not (x0 < x1 and y0 < y1):
+    if args.crop and not (args.crop[0] < args.crop[1] and args.crop[2] < args.crop[3]):
         fail(f"--crop {args.crop}: need XMIN < XMAX and YMIN < YMAX")
-    # The mesh and the ground truth within the box.
-    inside_v = ((vertices[:, 0] >= x0) & (vertices[:, 0] <= x1) & (vertices[:, 1] >= y0) &
-                (vertices[:, 1] <= y1))
-    triangles = triangles[inside_v[triangles].all(axis=1)]
-    gt = gt[(gt[:, 0] >= x0) & (gt[:, 0] <= x1) & (gt[:, 1] >= y0) & (gt[:, 1] <= y1)]
-    if len(triangles) == 0:
-        fail(f"{args.mesh}: no triangle in the box x {x0:.1f}..{x1:.1f}, y {y0:.1f}..{y1:.1f}")
+    return args
+
+
+def in_box(args, vertices, triangles, gt):
+    """The triangles and ground-truth points within the x-y box, and the box."""
+    if args.crop:
+        box = args.crop
+    else:
+        lo, hi = vertices[:, :2].min(0) - args.margin, vertices[:, :2].max(0) + args.margin
+        box = [lo[0], hi[0], lo[1], hi[1]]
+    x0, x1, y0, y1 = box
+
+    def inside(p):
+        return (p[:, 0] >= x0) & (p[:, 0] <= x1) & (p[:, 1] >= y0) & (p[:, 1] <= y1)
+
+    shown = triangles[inside(vertices)[triangles].all(axis=1)]
+    gt = gt[inside(gt)]
+    where = f"in the box x {x0:.1f}..{x1:.1f}, y {y0:.1f}..{y1:.1f}"
+    if len(shown) == 0:
+        fail(f"{args.mesh}: no triangle {where}")
     if len(gt) == 0:
-        fail(f"{args.gt}: no point in the box x {x0:.1f}..{x1:.1f}, y {y0:.1f}..{y1:.1f}")
+        fail(f"{args.gt}: no point {where}")
+    return shown, gt, box
 
-    total = len(gt)
-    if 0 < args.max_points < len(gt):  # a uniform subset: the share stays unbiased
-        gt = gt[np.random.default_rng(0).choice(len(gt), args.max_points, replace=False)]
-    distance = mesh_distances(gt, vertices, triangles, args.candidates)
-    far = distance > args.threshold
-    share = 100.0 * far.mean()
 
-    elevation = 90.0 if args.view == "top" else args.elevation
-    rotation = view_rotation(args.azimuth if args.view == "oblique" else 0.0, elevation)
+def render(args, vertices, triangles, gt, distance, cmap, norm):
+    """The shaded mesh with the far ground-truth points (3 x 3 pixels, nearest on top) where
+    no surface hides them: (H x W x 3 image, raster, camera-space box lo, hi)."""
+    # The top view looks along +y, straight down: x to the right, y up.
+    rotation = view_rotation(90.0, 90.0) if args.view == "top" else \
+        view_rotation(args.azimuth, args.elevation)
     used = np.unique(triangles)
     cam = np.zeros_like(vertices)
     cam[used] = vertices[used] @ rotation.T
     cam_gt = gt @ rotation.T
-    lo, hi = cam[used, :2].min(0), cam[used, :2].max(0)
-    lo, hi = np.minimum(lo, cam_gt[:, :2].min(0)), np.maximum(hi, cam_gt[:, :2].max(0))
+    lo = np.minimum(cam[used, :2].min(0), cam_gt[:, :2].min(0))
+    hi = np.maximum(cam[used, :2].max(0), cam_gt[:, :2].max(0))
     pad = 0.02 * (hi - lo).max()
     lo, hi = lo - pad, hi + pad
     raster = Raster(lo, hi, args.size)
-    light = np.array([-0.35, 0.25, 0.9])  # from the upper left, near the viewer
+    light = np.array([-0.3, 0.0, 1.0])  # from near the viewer, a little from the left
     depth, shade = rasterise(cam, triangles, raster, light / np.linalg.norm(light))
 
-    base = np.array([0.78, 0.80, 0.84])
     rgb = np.ones((raster.height * raster.width, 3))
     filled = np.isfinite(depth)
-    rgb[filled] = shade[filled, None] * base
-    # The far points a surface does not hide, drawn nearest last, 3 x 3 pixels each.
+    rgb[filled] = shade[filled, None] * np.array([0.78, 0.80, 0.84])
     pix, ok = raster.pixels(cam_gt[:, :2])
-    tolerance = 0.05 + 2 * raster.pixel
-    show = far & ok
-    show[show] = cam_gt[show, 2] >= depth[pix[show]] - tolerance
-    plt = pyplot()
-    from matplotlib import cm, colors
-    # Orange (just beyond the threshold) to dark red (the top of the scale): visible on grey.
-    cmap = colors.LinearSegmentedColormap.from_list("errors", ["#ffa500", "#ff0000", "#6e0000"])
-    norm = colors.Normalize(args.threshold, args.max_distance)
+    show = (distance > args.threshold) & ok
+    show[show] = cam_gt[show, 2] >= depth[pix[show]] - (0.05 + 2 * raster.pixel)
     order = np.nonzero(show)[0][np.argsort(cam_gt[show, 2])]
     row, col = np.divmod(pix[order], raster.width)
     point_rgb = cmap(norm(np.minimum(distance[order], args.max_distance)))[:, :3]
@@ -397,16 +393,19 @@ def main():
         for dc in (-1, 0, 1):
             r, c = np.clip(row + dr, 0, raster.height - 1), np.clip(col + dc, 0, raster.width - 1)
             image[r, c] = point_rgb
+    return image, raster, lo, hi
 
+
+def save_figure(args, plt, image, raster, lo, hi, cmap, norm, title):
+    from matplotlib import cm
     # Inches: the image (about one figure pixel a raster pixel), labels, title, colour bar.
     image_w = 8.6 * min(1.0, raster.width / raster.height)
     image_h = image_w * raster.height / raster.width
     left, bottom = (0.9, 0.6) if args.view == "top" else (0.15, 0.15)
     fig_w, fig_h = max(8.0, left + image_w + 1.5), bottom + max(image_h, 3.5) + 0.8
     fig = plt.figure(figsize=(fig_w, fig_h), dpi=max(80, raster.width / image_w))
-    box = [left / fig_w, (bottom + (max(image_h, 3.5) - image_h) / 2) / fig_h, image_w / fig_w,
-           image_h / fig_h]
-    ax = fig.add_axes(box)
+    ax = fig.add_axes([left / fig_w, (bottom + (max(image_h, 3.5) - image_h) / 2) / fig_h,
+                       image_w / fig_w, image_h / fig_h])
     if args.view == "top":
         ax.imshow(image, extent=(lo[0], hi[0], lo[1], hi[1]), interpolation="nearest")
         ax.set_xlabel("x [m]")
@@ -420,23 +419,43 @@ def main():
         px = bar / raster.pixel
         ax.plot([20, 20 + px], [raster.height - 20] * 2, color="black", lw=3)
         ax.text(20 + px / 2, raster.height - 30, f"{bar:g} m", ha="center", va="bottom")
-    bar_h = 0.7 * max(image_h, 3.5)
-    bar_ax = fig.add_axes([(left + image_w + 0.3) / fig_w, (bottom + 0.15 * max(image_h, 3.5)) /
-                           fig_h, 0.2 / fig_w, bar_h / fig_h])
+    bar_ax = fig.add_axes([(left + image_w + 0.3) / fig_w,
+                           (bottom + 0.15 * max(image_h, 3.5)) / fig_h, 0.2 / fig_w,
+                           0.7 * max(image_h, 3.5) / fig_h])
     fig.colorbar(cm.ScalarMappable(norm=norm, cmap=cmap), cax=bar_ax,
                  label="ground-truth point to mesh [m]")
-    view = "top view" if args.view == "top" else \
-        f"azimuth {args.azimuth:g} deg, elevation {args.elevation:g} deg"
-    fig.suptitle((args.title or os.path.basename(args.mesh)) +
-                 f": {len(triangles):,} triangles, {view}\n"
-                 f"{share:.1f} % of {total:,} ground-truth points farther than "
-                 f"{100 * args.threshold:g} cm (x {x0:.1f}..{x1:.1f} m, y {y0:.1f}..{y1:.1f} m)" +
-                 (f", from {len(gt):,} of them" if len(gt) < total else ""),
-                 fontsize=10, y=1 - 0.1 / fig_h, va="top")
+    fig.suptitle(title, fontsize=10, y=1 - 0.1 / fig_h, va="top")
     fig.savefig(args.out)
     plt.close(fig)
+
+
+def main():
+    args = parse_args()
+    vertices, triangles = read_ply(args.mesh, need_faces=True)
+    shown, gt, (x0, x1, y0, y1) = in_box(args, vertices, triangles, read_cloud(args.gt))
+    total = len(gt)
+    if 0 < args.max_points < len(gt):  # a uniform subset: the share stays unbiased
+        gt = gt[np.random.default_rng(0).choice(len(gt), args.max_points, replace=False)]
+    # Against the whole mesh: a point near the box's edge may be nearest to a triangle beyond.
+    distance = mesh_distances(gt, vertices, triangles, args.candidates)
+    share = 100.0 * (distance > args.threshold).mean()
+
+    plt = pyplot()
+    from matplotlib import colors
+    # Orange (just beyond the threshold) to dark red (the top of the scale): visible on grey.
+    cmap = colors.LinearSegmentedColormap.from_list("errors", ["#ffa500", "#ff0000", "#6e0000"])
+    norm = colors.Normalize(args.threshold, args.max_distance)
+    image, raster, lo, hi = render(args, vertices, shown, gt, distance, cmap, norm)
+    view = "top view" if args.view == "top" else \
+        f"azimuth {args.azimuth:g} deg, elevation {args.elevation:g} deg"
+    title = ((args.title or os.path.basename(args.mesh)) +
+             f": {len(shown):,} triangles, {view}\n"
+             f"{share:.1f} % of {total:,} ground-truth points farther than "
+             f"{100 * args.threshold:g} cm (x {x0:.1f}..{x1:.1f} m, y {y0:.1f}..{y1:.1f} m)" +
+             (f", from {len(gt):,} of them" if len(gt) < total else ""))
+    save_figure(args, plt, image, raster, lo, hi, cmap, norm, title)
     print(f"wrote {args.out}: {share:.2f} % of {len(gt)} ground-truth points farther than "
-          f"{args.threshold:g} m from {len(triangles)} triangles")
+          f"{args.threshold:g} m from {len(shown)} triangles")
 
 
 if __name__ == "__main__":

@@ -11,6 +11,7 @@ segments of plot_errors.py exist (the short drive has none, which the figure mus
 """
 import argparse
 import concurrent.futures
+import importlib.util
 import json
 import os
 import re
@@ -195,6 +196,18 @@ def main():
                                    "--out", j("x.png")], j("bad.ply")),
         ("plot_experiment.py", [j("f2m")], j("f2m", "summary.json")),
     ]
+    # The views are oriented as documented: top = x right, y up; --azimuth 0 --elevation 0 =
+    # looking along +x (the wall), z up, +y on the left.
+    sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+    spec = importlib.util.spec_from_file_location(
+        "render_mesh_errors", os.path.join(SCRIPTS, "render_mesh_errors.py"))
+    render = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(render)
+    check(np.allclose(render.view_rotation(90, 90), np.eye(3)),
+          f"the top view is not x right, y up: {render.view_rotation(90, 90)}")
+    check(np.allclose(render.view_rotation(0, 0), [[0, -1, 0], [0, 0, 1], [-1, 0, 0]]),
+          f"the front view is not along +x with z up: {render.view_rotation(0, 0)}")
+
     # The scripts are single-threaded: run them side by side.
     with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
         done = list(pool.map(lambda f: script(f[0], *f[1]), figures))
