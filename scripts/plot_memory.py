@@ -91,7 +91,11 @@ def main():
                     ax.plot(columns["frame"], [b / 1e6 for b in columns[part]], ls=style, lw=1.2,
                             color=line.get_color(), label=f"{label}: {part}")
     if args.log:
+        from matplotlib.ticker import FuncFormatter
         ax.set_yscale("log", nonpositive="mask")  # a 0 B frame is not drawn
+        ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))  # 10, not 10^1
+        ax.yaxis.set_minor_formatter(FuncFormatter(  # and 2, 3, 5 times that
+            lambda v, _: f"{v:g}" if f"{v:.0e}"[0] in "235" else ""))
     else:
         ax.set_ylim(bottom=0)
     ax.set_xlabel("frame")

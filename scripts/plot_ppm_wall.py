@@ -9,6 +9,13 @@ raw_plane_rms_m and raw_plane_correlation that of the frame's own triangulation.
     lidarmesh simulate --config configs/sim/wall.yaml --out data/wall
     lidarmesh run --config PPM.yaml --data data/wall --sequence 00 --out results/ppm_wall
     scripts/plot_ppm_wall.py results/ppm_wall --out ppm_wall.png
+
+with a pipeline YAML whose map is the PPM, e.g. PPM.yaml:
+    preprocess: {min_range: 0.1, max_range: 5.0}
+    normals: {type: pca}
+    registration: {association: {type: ray_cast}}
+    bootstrap: {scans: 1}
+    map: {type: ppm}
 """
 import argparse
 import csv
