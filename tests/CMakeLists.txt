@@ -20,7 +20,7 @@ catch_discover_tests(lidarmesh_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DI
 
 # The plotting scripts (scripts/*.py, Debian's python3-matplotlib, -numpy, -scipy) on the
 # outputs of a tiny simulated run: each writes a valid, non-blank PNG; bad input exits 1
-# naming the file. About 15 s.
+# naming the file. About 20 s on 2 cores (22 s of CPU).
 add_test(NAME plot_scripts_write_png
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_scripts_test.py
     --lidarmesh $<TARGET_FILE:lidarmesh> --work ${CMAKE_CURRENT_BINARY_DIR}/plot_scripts)
