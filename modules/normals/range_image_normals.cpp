@@ -16,31 +16,54 @@ void RangeImageNormals::Config::validate(const ConfigNode& node) const {
     require(max_gap > 0.0, node, "max_gap", "> 0", max_gap);
 }
 
-void RangeImageNormals::compute(Scan& scan) const {
+RangeImageNormals::Projection RangeImageNormals::project(const Scan& scan) const {
     const int W = config_.width;
     const int H = config_.height;
     const double up = config_.fov_up * M_PI / 180.0;
     const double fov = (config_.fov_up - config_.fov_down) * M_PI / 180.0;
-
-    // Vertex map: for each pixel the index of the nearest point that falls in it.
-    std::vector<int> pixel_of(scan.size(), -1);
-    std::vector<int> winner(static_cast<std::size_t>(W) * H, -1);
-    std::vector<double> range(scan.size());
+    Projection p;
+    p.pixel_of.assign(scan.size(), -1);
+    p.winner.assign(static_cast<std::size_t>(W) * H, -1);
+    p.range.resize(scan.size());
     for (std::size_t i = 0; i < scan.size(); ++i) {
-        const Eigen::Vector3d p = scan.points[i] - scan.origin;
-        const double r = p.norm();
-        range[i] = r;
+        const Eigen::Vector3d d = scan.points[i] - scan.origin;
+        const double r = d.norm();
+        p.range[i] = r;
         if (r <= 0.0 || r > config_.max_range) continue;
-        const double yaw = std::atan2(p.y(), p.x());
-        const double pitch = std::asin(p.z() / r);
+        const double yaw = std::atan2(d.y(), d.x());
+        const double pitch = std::asin(d.z() / r);
         const int u = static_cast<int>(std::floor(0.5 * (1.0 - yaw / M_PI) * W)) % W;
         const int v = static_cast<int>(std::floor((up - pitch) / fov * H));
         if (v < 0 || v >= H) continue;
         const int pix = v * W + u;
-        pixel_of[i] = pix;
-        int& w = winner[pix];
-        if (w < 0 || r < range[w]) w = static_cast<int>(i);
+        p.pixel_of[i] = pix;
+        int& w = p.winner[static_cast<std::size_t>(pix)];
+        if (w < 0 || r < p.range[static_cast<std::size_t>(w)]) w = static_cast<int>(i);
     }
+    return p;
+}
+
+Scan RangeImageNormals::vertexMap(const Scan& scan, const std::vector<int>& winner) const {
+    std::vector<std::size_t> keep;
+    std::vector<int> pixels;
+    for (std::size_t pix = 0; pix < winner.size(); ++pix) {
+        if (winner[pix] < 0) continue;
+        keep.push_back(static_cast<std::size_t>(winner[pix]));
+        pixels.push_back(static_cast<int>(pix));
+    }
+    Scan vertices = selectPoints(scan, keep);
+    vertices.pixels = std::move(pixels);
+    vertices.width = config_.width;
+    vertices.height = config_.height;
+    return vertices;
+}
+
+void RangeImageNormals::compute(Scan& scan) const {
+    const int W = config_.width;
+    const int H = config_.height;
+    const Projection proj = project(scan);
+    const std::vector<int>& winner = proj.winner;
+    const std::vector<double>& range = proj.range;
 
     // Normal of each pixel from its right (wrapping) and lower neighbours.
     std::vector<Eigen::Vector3d> pixel_normal(winner.size(), Eigen::Vector3d::Zero());
@@ -64,36 +87,22 @@ void RangeImageNormals::compute(Scan& scan) const {
         }
     }
 
-    if (config_.vertex_map) {
-        std::vector<std::size_t> keep;
-        std::vector<int> pixels;
-        for (std::size_t pix = 0; pix < winner.size(); ++pix) {
-            if (winner[pix] < 0) continue;
-            keep.push_back(static_cast<std::size_t>(winner[pix]));
-            pixels.push_back(static_cast<int>(pix));
-        }
-        Scan vertices = selectPoints(scan, keep);
-        vertices.normals.resize(keep.size());
-        for (std::size_t k = 0; k < keep.size(); ++k) {
-            vertices.normals[k] = pixel_normal[static_cast<std::size_t>(pixels[k])];
-        }
-        vertices.pixels = std::move(pixels);
-        vertices.width = W;
-        vertices.height = H;
-        scan = std::move(vertices);
-        return;
-    }
-
     // Each point takes its pixel's normal when it lies on the winner's surface.
     scan.normals.assign(scan.size(), Eigen::Vector3d::Zero());
     for (std::size_t i = 0; i < scan.size(); ++i) {
-        const int pix = pixel_of[i];
+        const int pix = proj.pixel_of[i];
         if (pix < 0) continue;
         const int w = winner[pix];
         if ((scan.points[i] - scan.points[w]).norm() <= config_.max_gap * range[w]) {
             scan.normals[i] = pixel_normal[pix];
         }
     }
+    if (config_.vertex_map == "scan") scan = vertexMap(scan, winner);
+}
+
+Scan RangeImageNormals::registrationSource(const Scan& scan) const {
+    if (config_.vertex_map != "source") return scan;
+    return vertexMap(scan, project(scan).winner);
 }
 
 }  // namespace lidarmesh

@@ -4,10 +4,17 @@
 // product of the right neighbour (wrapping at the image seam) and the lower neighbour,
 // oriented towards the sensor.
 //
-// With vertex_map (as the reference), the scan is then replaced by its vertex map: one point
-// per pixel, the nearest, in row-major pixel order, as an organised W x H scan. Points beyond
-// max_range, outside the vertical field of view or behind a nearer point of their pixel drop
-// out, so registration and mapping see at most W x H points (65536 at 1024 x 64).
+// The vertex map is one point per pixel, the nearest, in row-major pixel order, as an organised
+// W x H scan: points beyond max_range, outside the vertical field of view or behind a nearer
+// point of their pixel drop out, leaving at most W x H points (65536 at 1024 x 64).
+//   vertex_map: none    every point keeps its place and gets its pixel's normal;
+//   vertex_map: scan    the scan is replaced by its vertex map, for registration and mapping
+//                       alike (the reference);
+//   vertex_map: source  the registration source is the vertex map, the map still gets every
+//                       point with its normal (the reference's odometry, a denser map).
+
+#include <string>
+#include <vector>
 
 #include "normals/normal_estimator.hpp"
 
@@ -23,7 +30,7 @@ public:
         double max_range = 50.0;  // metres; farther points get no normal
         // Neighbours farther apart than this (relative to range) are not the same surface.
         double max_gap = 0.1;  // fraction of the range
-        bool vertex_map = false;
+        std::string vertex_map = "none";
         template <class V>
         void fields(V& v) {
             v("width", width, "range image columns");
@@ -32,14 +39,24 @@ public:
             v("fov_down", fov_down, "lower edge of the vertical field of view [deg]");
             v("max_range", max_range, "points beyond this range get no normal [m]");
             v("max_gap", max_gap, "largest neighbour distance, as a fraction of the range");
-            v("vertex_map", vertex_map, "replace the scan by its range image's vertex map");
+            v("vertex_map", vertex_map, Choices{"none", "scan", "source"},
+              "none | scan: the scan becomes its vertex map | source: only the registration "
+              "source does");
         }
         void validate(const ConfigNode& node) const;
     };
     explicit RangeImageNormals(const Config& config) : config_(config) {}
     void compute(Scan& scan) const override;
+    Scan registrationSource(const Scan& scan) const override;
 
 private:
+    struct Projection {
+        std::vector<int> pixel_of;  // per point: its pixel (row-major), or -1
+        std::vector<int> winner;    // per pixel: the nearest point in it, or -1
+        std::vector<double> range;  // per point
+    };
+    Projection project(const Scan& scan) const;
+    Scan vertexMap(const Scan& scan, const std::vector<int>& winner) const;
     Config config_;
 };
 

@@ -91,7 +91,7 @@ Scan registrationSource(const Scan& scan, Source kind) {
     switch (kind) {
         case Source::VertexMap: {
             RangeImageNormals::Config c;
-            c.vertex_map = true;
+            c.vertex_map = "scan";
             Scan s = scan;
             RangeImageNormals(c).compute(s);
             return s;
