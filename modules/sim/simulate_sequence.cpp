@@ -1,5 +1,6 @@
 #include "sim/simulate_sequence.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "sim/kitti_output.hpp"
@@ -47,8 +48,10 @@ SimulationSummary simulateSequence(const SimulationConfig& config, const std::st
     out.writePoses(poses);
     out.writeWorld(sim.world().static_mesh);
     if (gt.enabled) {
-        const GroundTruthCloud cloud = observed.sample(sim.world().static_mesh, sim.staticScene(),
-                                                       gt.spacing, sim.sensor().maxRange());
+        const double range = gt.max_range > 0.0 ? std::min(gt.max_range, sim.sensor().maxRange())
+                                                 : sim.sensor().maxRange();
+        const GroundTruthCloud cloud =
+            observed.sample(sim.world().static_mesh, sim.staticScene(), gt.spacing, range);
         out.writeGroundTruth(cloud);
         summary.ground_truth_points = cloud.points.size();
     }

@@ -8,6 +8,7 @@ void GroundTruthConfig::validate(const ConfigNode& node) const {
     require(dense_factor >= 1 && dense_factor <= 8, node, "dense_factor", "in [1, 8]",
             dense_factor);
     require(dense_every >= 0, node, "dense_every", ">= 0", dense_every);
+    require(max_range >= 0.0, node, "max_range", ">= 0 (0 = the sensor's range)", max_range);
 }
 
 void SimulationConfig::validate(const ConfigNode& node) const {

@@ -31,6 +31,10 @@ struct GroundTruthConfig : lidarmesh::Config<GroundTruthConfig> {
     double cell = 0.5;      // m: a hit marks this cube around it as seen
     int dense_factor = 2;   // the dense pass is this much finer in each direction (128 beams)
     int dense_every = 5;    // frames between dense passes; 0 = only the scans' own rays
+    // Keep only surface within this distance of a sensor position that saw it: the ground
+    // truth of a map that uses points up to this range (PUMA's range image: 50 m). 0 = the
+    // sensor's own range.
+    double max_range = 0.0;
 
     template <class V>
     void fields(V& v) {
@@ -39,6 +43,7 @@ struct GroundTruthConfig : lidarmesh::Config<GroundTruthConfig> {
         v("cell", cell, "a ray hit marks this cube around it as observed [m]");
         v("dense_factor", dense_factor, "the dense pass is this many times finer per direction");
         v("dense_every", dense_every, "frames between dense passes, 0 = none");
+        v("max_range", max_range, "keep surface seen from within this range [m], 0 = sensor's");
     }
     void validate(const ConfigNode& node) const;
 };

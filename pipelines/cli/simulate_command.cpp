@@ -28,7 +28,7 @@ struct SimulateOptions {
     std::string out_dir;
     Override<std::string> world, sensor;
     Override<int> frames, seed;
-    Override<double> noise, gt_spacing;
+    Override<double> noise, gt_spacing, gt_range;
     bool motion_distortion = false;
     bool dynamic = false;
     bool no_ground_truth = false;
@@ -59,6 +59,7 @@ sim::SimulationConfig resolveConfig(const SimulateOptions& o) {
         }
     }
     if (o.gt_spacing) c.ground_truth.spacing = *o.gt_spacing;
+    if (o.gt_range) c.ground_truth.max_range = *o.gt_range;
     if (o.no_ground_truth) c.ground_truth.enabled = false;
     if (o.motion_distortion) {
         if (!c.isLidar()) {
@@ -111,6 +112,9 @@ void addSimulateCommand(CLI::App& app, Action& action) {
     addOverride(cmd, "--gt-spacing", o->gt_spacing,
                 "distance between ground-truth points, metres (default 0.05)")
         ->check(CLI::Range(0.002, 10.0));
+    addOverride(cmd, "--gt-range", o->gt_range,
+                "keep ground truth seen from within this range, metres (default: the sensor's)")
+        ->check(CLI::Range(0.0, 1000.0));
     cmd->add_flag("--no-ground-truth", o->no_ground_truth, "skip ground_truth.ply (faster)");
     cmd->footer(
         "Writes into --out: sequences/00/velodyne/NNNNNN.bin (+ timestamps/, pixels/ sidecars), "

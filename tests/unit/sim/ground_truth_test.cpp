@@ -1,15 +1,19 @@
 // The ground-truth cloud: on the mesh, uniform, and only where the sensor could see.
 
+#include <algorithm>
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
+#include "io/point_cloud_io.hpp"
 #include "sim/frame_scene.hpp"
 #include "sim/mesh_builder.hpp"
 #include "sim/observed_surface.hpp"
+#include "sim/simulate_sequence.hpp"
 #include "sim/simulator.hpp"
 #include "sim/spinning_lidar.hpp"
 #include "sim/tof_camera.hpp"
+#include "support/test_data.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 using namespace lidarmesh;
@@ -101,4 +105,38 @@ TEST_CASE("ground-truth points are spread uniformly at the configured spacing", 
     std::size_t inside = 0;
     for (const auto& p : cloud.points) inside += std::abs(p.y()) < 0.2 && std::abs(p.z()) < 0.2;
     CHECK(double(inside) == Approx(0.4 * 0.4 / (spacing * spacing)).epsilon(0.02));
+}
+
+TEST_CASE("ground_truth.max_range keeps only surface seen from within that range",
+          "[sim][gt]") {
+    SimulationConfig c = sim_test::quickCity(3);
+    c.ground_truth.spacing = 0.2;
+    const auto full_dir = test::scratchDir("gt_range_full");
+    const auto near_dir = test::scratchDir("gt_range_30");
+    simulateSequence(c, full_dir.string());
+    c.ground_truth.max_range = 30.0;
+    simulateSequence(c, near_dir.string());
+
+    const auto full = readPointCloud((full_dir / "ground_truth.ply").string());
+    const auto near = readPointCloud((near_dir / "ground_truth.ply").string());
+    const Simulator sim(c);
+    // The written cloud is in the first frame's sensor frame, as the poses are.
+    const SE3 first = sim.sensorPose(0.0);
+    auto nearestPose = [&](const Eigen::Vector3d& p) {
+        double best = 1e300;
+        for (std::size_t i = 0; i < sim.numFrames(); ++i) {
+            const Eigen::Vector3d sensor = sim.sensorPose(sim.frameTime(i)).translation();
+            best = std::min(best, (sensor - first * p).norm());
+        }
+        return best;
+    };
+    REQUIRE(!near.empty());
+    CHECK(near.size() < full.size());
+    double farthest = 0.0;
+    for (const auto& p : near) farthest = std::max(farthest, nearestPose(p));
+    CHECK(farthest <= 30.0 + 1e-6);
+    // The full cloud does reach beyond 30 m, so the crop removed something real.
+    std::size_t beyond = 0;
+    for (const auto& p : full) beyond += nearestPose(p) > 30.0 ? 1 : 0;
+    CHECK(beyond > 0);
 }
