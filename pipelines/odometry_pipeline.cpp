@@ -175,7 +175,7 @@ FrameResult OdometryPipeline::processFrame(const Scan& input) {
     }
     {
         ScopedTimer t(out.timings, "preprocess");
-        source = voxelDownsample(normals_->registrationSource(scan), config_.preprocess.voxel);
+        source = voxelDownsample(scan, config_.preprocess.voxel);
     }
     {
         ScopedTimer t(out.timings, "registration");

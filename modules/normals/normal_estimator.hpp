@@ -12,9 +12,6 @@ public:
     virtual ~NormalEstimator() = default;
     // Fills scan.normals (one per point), or clears them for the `none` estimator.
     virtual void compute(Scan& scan) const = 0;
-    // The points to register, from a scan that compute() has filled: the scan itself, unless
-    // the estimator defines a subset (the range image's vertex map).
-    virtual Scan registrationSource(const Scan& scan) const { return scan; }
     // False for `none`: metrics that need normals refuse to run with it.
     virtual bool producesNormals() const { return true; }
 };

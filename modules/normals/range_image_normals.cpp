@@ -100,9 +100,4 @@ void RangeImageNormals::compute(Scan& scan) const {
     if (config_.vertex_map == "scan") scan = vertexMap(scan, winner);
 }
 
-Scan RangeImageNormals::registrationSource(const Scan& scan) const {
-    if (config_.vertex_map != "source") return scan;
-    return vertexMap(scan, project(scan).winner);
-}
-
 }  // namespace lidarmesh

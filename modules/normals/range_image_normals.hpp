@@ -9,9 +9,7 @@
 // point of their pixel drop out, leaving at most W x H points (65536 at 1024 x 64).
 //   vertex_map: none    every point keeps its place and gets its pixel's normal;
 //   vertex_map: scan    the scan is replaced by its vertex map, for registration and mapping
-//                       alike (the reference);
-//   vertex_map: source  the registration source is the vertex map, the map still gets every
-//                       point with its normal (the reference's odometry, a denser map).
+//                       alike (the reference).
 
 #include <string>
 #include <vector>
@@ -39,15 +37,13 @@ public:
             v("fov_down", fov_down, "lower edge of the vertical field of view [deg]");
             v("max_range", max_range, "points beyond this range get no normal [m]");
             v("max_gap", max_gap, "largest neighbour distance, as a fraction of the range");
-            v("vertex_map", vertex_map, Choices{"none", "scan", "source"},
-              "none | scan: the scan becomes its vertex map | source: only the registration "
-              "source does");
+            v("vertex_map", vertex_map, Choices{"none", "scan"},
+              "none | scan: the scan becomes its range image's vertex map (the reference)");
         }
         void validate(const ConfigNode& node) const;
     };
     explicit RangeImageNormals(const Config& config) : config_(config) {}
     void compute(Scan& scan) const override;
-    Scan registrationSource(const Scan& scan) const override;
 
 private:
     struct Projection {

@@ -158,21 +158,4 @@ TEST_CASE("range-image normals: the vertex map keeps the nearest point of each p
     const NormalErrors e = compareWithWorld(scan);
     CHECK(e.quantile(0.8) < 1.0);
     CHECK(e.facing_away == 0);
-
-    // vertex_map: source keeps every point (with the same normals as without a vertex map)
-    // and gives the vertex map only as the registration source.
-    RangeImageNormals::Config src = c;
-    src.vertex_map = "source";
-    const RangeImageNormals source_only(src);
-    Scan kept = input;
-    source_only.compute(kept);
-    CHECK(kept.size() == input.size());
-    CHECK(kept.normals == full.normals);
-    const Scan registered = source_only.registrationSource(kept);
-    CHECK(registered.points == scan.points);
-    CHECK(registered.normals == scan.normals);
-    CHECK(registered.pixels == scan.pixels);
-    // Without a vertex map the source is the scan itself.
-    CHECK(RangeImageNormals{RangeImageNormals::Config{}}.registrationSource(kept).points ==
-          kept.points);
 }
