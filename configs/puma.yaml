@@ -1,24 +1,25 @@
 # PUMA: frame-to-mesh LiDAR odometry on Poisson meshes (Vizzo et al., ICRA 2021), with every
 # parameter of the paper and its reference code (docs/METHOD.md, section 1):
-#   range-image normals, ray-cast association, point-to-plane + Huber (0.5 m), 30 ICP
-#   iterations; frame-to-frame bootstrap for the first N = 30 scans; a local map of the last
+#   range-image normals with the scan replaced by the range image's vertex map (one point per
+#   pixel within 50 m, at most 1024 x 64), ray-cast association, point-to-plane + Huber
+#   (0.5 m), 30 ICP iterations; frame-to-frame bootstrap for the first N = 30 scans; a local map of the last
 #   N = 30 scans meshed after every scan by Poisson at depth 10, the lowest 10 % of densities
 #   pruned; every M = 30 scans the local mesh joins the global mesh.
-# Three fixes of the reference's known weaknesses improve the map:
-#   - normals.vertex_map: none keeps every scan point within 50 m with its pixel's normal (the
-#     reference replaces the scan by its vertex map, one point per pixel, about half of them:
-#     on the 90-frame simulated city, seed 1, re-meshed every 10 scans, F@10cm 48.6 % against
-#     56.3 %, accuracy 5.9 cm against 4.4 cm; the vertex map registers 2.3x fewer points);
+# The vertex map halves the points to register (2.3x fewer rays); meshing every point within
+# 50 m instead gives a better map (ablations/mesh_all_points.yaml).
+# Two fixes of the reference's known weaknesses improve the map:
 #   - mesher.max_distance: surface farther than 1 m from every scan point is trimmed (the
 #     reference keeps extrapolated Poisson blobs that the 10 % pruning misses; a tighter trim
-#     costs recall: on the 90-frame simulated city, seed 1, re-meshed every 10 scans, 0.3 m
-#     gives F@10cm 54.7 % (recall 39.2 %), 1 m 56.3 % (recall 41.2 %), accuracy 4.3 cm both);
+#     costs recall: on the 90-frame simulated city, seed 1, re-meshed every 10 scans, meshing
+#     every point, 0.3 m gives F@10cm 54.7 % (recall 39.2 %), 1 m 56.3 % (recall 41.2 %),
+#     accuracy 4.3 cm both);
 #   - fuser.merge: nearest_view merges a wall seen by two windows into one sheet (the
 #     reference removes bit-identical duplicates only, so overlapping walls stay doubled).
 # configs/ablations/puma_reference.yaml is the reference exactly; puma_async.yaml meshes in
 # the background (odometry at the sensor's rate).
 preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.0}
-normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0}
+normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0,
+          vertex_map: scan}
 registration:
   association: {type: ray_cast, max_distance: 1.0}
   metric: {type: point_to_plane}

@@ -85,3 +85,15 @@ TEST_CASE("each odometry ablation differs from puma.yaml in its own stages only"
         }
     }
 }
+
+TEST_CASE("mesh_all_points.yaml differs from puma.yaml in the vertex map only",
+          "[config][layers][ablations]") {
+    const std::string dir = std::string(LIDARMESH_SOURCE_DIR) + "/configs/";
+    YAML::Node puma = OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
+    YAML::Node all = OdometryPipeline(PipelineConfig::load(dir + "ablations/mesh_all_points.yaml"))
+                         .resolvedConfig();
+    CHECK(puma["normals"]["vertex_map"].as<std::string>() == "scan");
+    CHECK(all["normals"]["vertex_map"].as<std::string>() == "none");
+    all["normals"]["vertex_map"] = "scan";
+    CHECK(YAML::Dump(all) == YAML::Dump(puma));
+}
