@@ -64,6 +64,7 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
     frame_to_frame_ =
         associationRegistry().create(config.bootstrap_association, bootstrap_association);
     map_ = mapRegistry().create(config.map, default_stage::map);
+    previous_ = mapRegistry().create(config.bootstrap_map, bootstrap_map);
 
     resolved_ = YAML::Node(YAML::NodeType::Map);
     resolved_["preprocess"] = config.preprocess.toYaml();
@@ -79,6 +80,7 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
     boot["scans"] = config.bootstrap_scans;
     boot["association"] =
         associationRegistry().resolve(config.bootstrap_association, bootstrap_association);
+    boot["map"] = mapRegistry().resolve(config.bootstrap_map, bootstrap_map);
     resolved_["bootstrap"] = boot;
     resolved_["tracking"] = config.tracking.toYaml();
     resolved_["map"] = mapRegistry().resolve(config.map, default_stage::map);
@@ -114,6 +116,14 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
                                    "' needs source normals, but normals.type is '" + normals +
                                    "'; use normals range_image or pca");
     }
+    const auto boot_provides = previous_->provides();
+    if (std::find(boot_provides.begin(), boot_provides.end(), TargetKind::Points) ==
+        boot_provides.end()) {
+        config.bootstrap_map["type"].fail(
+            "the bootstrap registers with point_map association, but map '" +
+            typeOf(boot["map"]) + "' provides " + join(boot_provides) +
+            "; use last_scan or points");
+    }
     const auto f2f = frame_to_frame_->accepts();
     if (std::find(f2f.begin(), f2f.end(), TargetKind::Points) == f2f.end()) {
         config.bootstrap_association["type"].fail(
@@ -138,7 +148,7 @@ bool OdometryPipeline::lost(const RegistrationResult& r, const SE3& prediction) 
 }
 
 RegistrationResult OdometryPipeline::registerFrameToFrame(const Scan& source, const SE3& initial) {
-    frame_to_frame_->setTarget(previous_.target());
+    frame_to_frame_->setTarget(previous_->target());
     return registerScan(source.points, source.normals, source.origin, initial,
                         {*frame_to_frame_, *metric_, *kernel_}, config_.solver);
 }
@@ -217,7 +227,7 @@ FrameResult OdometryPipeline::processFrame(const Scan& input) {
     {
         ScopedTimer t(out.timings, "map");
         map_->integrate(scan, out.pose);
-        previous_.integrate(scan, out.pose);
+        previous_->integrate(scan, out.pose);
     }
     poses_.push_back(out.pose);
     return out;

@@ -66,7 +66,7 @@ private:
     std::unique_ptr<Kernel> kernel_;
     std::unique_ptr<Map> map_;
     std::vector<SE3> poses_;
-    LastScanMap previous_{LastScanMap::Config{}};  // for frame-to-frame ICP
+    std::unique_ptr<Map> previous_;  // bootstrap.map: for frame-to-frame (or -map) ICP
 };
 
 }  // namespace lidarmesh

@@ -34,12 +34,13 @@ PipelineConfig PipelineConfig::fromYaml(const ConfigNode& root) {
     c.kernel = reg["kernel"];
     c.solver = SolverConfig::fromYaml(reg["solver"]);
     const ConfigNode boot = root["bootstrap"];
-    checkKeys(boot, {"scans", "association"});
+    checkKeys(boot, {"scans", "association", "map"});
     if (boot["scans"].defined()) {
         config_detail::decode(boot["scans"], c.bootstrap_scans);
         require(c.bootstrap_scans >= 0, boot, "scans", ">= 0", c.bootstrap_scans);
     }
     c.bootstrap_association = boot["association"];
+    c.bootstrap_map = boot["map"];
     c.tracking = TrackingConfig::fromYaml(root["tracking"]);
     c.map = root["map"];
     return c;

@@ -6,7 +6,7 @@
 //   normals:      {type: range_image | pca | none, ...}
 //   registration: {association: {type, ...}, metric: {type, ...}, kernel: {type, ...},
 //                  solver: {max_iterations, convergence}}
-//   bootstrap:    {scans, association: {type, ...}}
+//   bootstrap:    {scans, association: {type, ...}, map: {type: last_scan | points, ...}}
 //   tracking:     {min_correspondences, max_jump}
 //   map:          {type: points | ..., ...}
 //   base:         optional: another pipeline file that this one changes (config_layers.hpp)
@@ -80,6 +80,9 @@ struct PipelineConfig {
     SolverConfig solver;
     int bootstrap_scans = 0;  // frame-to-frame ICP for the first N scans
     ConfigNode bootstrap_association;
+    // What the bootstrap (and the lost-track fallback) registers against: the previous scan
+    // (PUMA's frame-to-frame ICP) or any map of points, e.g. a voxel map of the recent scans.
+    ConfigNode bootstrap_map;
     TrackingConfig tracking;
     ConfigNode map;
 
@@ -97,6 +100,7 @@ inline constexpr const char* association = "point_map";
 inline constexpr const char* metric = "point_to_plane";
 inline constexpr const char* kernel = "huber";
 inline constexpr const char* bootstrap_association = "point_map";
+inline constexpr const char* bootstrap_map = "last_scan";
 inline constexpr const char* map = "points";
 }  // namespace default_stage
 

@@ -56,3 +56,14 @@ TEST_CASE("Stages that do not fit together are refused at build time", "[pipelin
     CHECK_NOTHROW(
         build("normals: {type: none}\nregistration:\n  metric: {type: point_to_point}\n"));
 }
+
+TEST_CASE("bootstrap.map: the previous scan by default, any map of points, nothing else",
+          "[pipeline][bootstrap]") {
+    OdometryPipeline p(PipelineConfig::fromYaml(ConfigNode::parse("{}")));
+    CHECK(p.resolvedConfig()["bootstrap"]["map"]["type"].as<std::string>() == "last_scan");
+    OdometryPipeline q(PipelineConfig::fromYaml(
+        ConfigNode::parse("bootstrap: {map: {type: points, voxel_size: 0.5, max_range: 60.0}}")));
+    CHECK(q.resolvedConfig()["bootstrap"]["map"]["max_range"].as<double>() == 60.0);
+    REQUIRE_THROWS_WITH(build("bootstrap:\n  map: {type: tsdf}\n"),
+                        Catch::Contains("pipe.yaml:2") && Catch::Contains("use last_scan or points"));
+}
