@@ -20,6 +20,8 @@ const char* toString(TrackStatus status) {
             return "fallback";
         case TrackStatus::Lost:
             return "lost";
+        case TrackStatus::GroundTruth:
+            return "ground_truth";
     }
     return "?";
 }
@@ -82,6 +84,7 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
     resolved_["bootstrap"] = boot;
     resolved_["tracking"] = config.tracking.toYaml();
     resolved_["map"] = mapRegistry().resolve(config.map, default_stage::map);
+    resolved_["poses"] = config.poses.toYaml();
 
     // Do the stages fit together? Each failure names both sides and what would fit.
     const std::string assoc = typeOf(reg["association"]);
@@ -157,7 +160,8 @@ Scan OdometryPipeline::deskewed(const Scan& scan, const SE3& motion) const {
     return deskew(scan, fractions, motion, c.deskew_reference);
 }
 
-FrameResult OdometryPipeline::processFrame(const Scan& input) {
+FrameResult OdometryPipeline::processFrame(const Scan& input,
+                                           const std::optional<SE3>& ground_truth) {
     FrameResult out;
     Scan scan;
     Scan source;
@@ -179,7 +183,16 @@ FrameResult OdometryPipeline::processFrame(const Scan& input) {
     }
     {
         ScopedTimer t(out.timings, "registration");
-        if (poses_.empty()) {
+        if (config_.poses.groundTruth()) {
+            // Mapping only (PUMA Table I with ground-truth poses): no registration at all.
+            if (!ground_truth) {
+                throw DataError("frame " + std::to_string(poses_.size()) +
+                                ": poses.source is 'ground_truth' but the frame has no "
+                                "ground-truth pose; use poses.source: estimated");
+            }
+            out.pose = *ground_truth;
+            out.status = TrackStatus::GroundTruth;
+        } else if (poses_.empty()) {
             out.pose = SE3::identity();
             out.status = TrackStatus::First;
         } else {

@@ -25,8 +25,8 @@
 
 namespace lidarmesh {
 
-// How a frame's pose was obtained.
-enum class TrackStatus { First, Tracked, Bootstrap, Fallback, Lost };
+// How a frame's pose was obtained (GroundTruth: given, with poses.source: ground_truth).
+enum class TrackStatus { First, Tracked, Bootstrap, Fallback, Lost, GroundTruth };
 const char* toString(TrackStatus status);
 
 struct FrameResult {
@@ -43,7 +43,11 @@ public:
     // is touched here.
     explicit OdometryPipeline(const PipelineConfig& config);
 
-    FrameResult processFrame(const Scan& scan);
+    // `ground_truth` is the frame's pose (sensor to world, relative to the first frame) when
+    // the data has one; with poses.source: ground_truth it replaces registration, and a
+    // missing one is a DataError.
+    FrameResult processFrame(const Scan& scan, const std::optional<SE3>& ground_truth = {});
+    bool usesGroundTruthPoses() const { return config_.poses.groundTruth(); }
 
     // The configuration with every default filled in, as it ran.
     const YAML::Node& resolvedConfig() const { return resolved_; }

@@ -23,7 +23,7 @@ void checkKeys(const ConfigNode& node, const std::set<std::string>& valid) {
 }  // namespace
 
 PipelineConfig PipelineConfig::fromYaml(const ConfigNode& root) {
-    checkKeys(root, {"preprocess", "normals", "registration", "bootstrap", "tracking", "map"});
+    checkKeys(root, {"preprocess", "normals", "registration", "bootstrap", "tracking", "map", "poses"});
     PipelineConfig c;
     c.preprocess = PreprocessConfig::fromYaml(root["preprocess"]);
     c.normals = root["normals"];
@@ -42,6 +42,7 @@ PipelineConfig PipelineConfig::fromYaml(const ConfigNode& root) {
     c.bootstrap_association = boot["association"];
     c.tracking = TrackingConfig::fromYaml(root["tracking"]);
     c.map = root["map"];
+    c.poses = PosesConfig::fromYaml(root["poses"]);
     return c;
 }
 

@@ -9,6 +9,7 @@
 //   bootstrap:    {scans, association: {type, ...}}
 //   tracking:     {min_correspondences, max_jump}
 //   map:          {type: points | ..., ...}
+//   poses:        {source: estimated | ground_truth}
 //   base:         optional: another pipeline file that this one changes (config_layers.hpp)
 
 #include <string>
@@ -71,6 +72,19 @@ struct TrackingConfig : Config<TrackingConfig> {
     }
 };
 
+// Where each frame's pose comes from. `ground_truth` skips registration and integrates every
+// scan at the data's ground-truth pose: the map-only experiment of PUMA's Table I ("map
+// accuracy with ground-truth poses"), and the PPM paper's static wall.
+struct PosesConfig : Config<PosesConfig> {
+    std::string source = "estimated";
+    template <class V>
+    void fields(V& v) {
+        v("source", source, Choices{"estimated", "ground_truth"},
+          "estimated: register every scan; ground_truth: map at the data's poses");
+    }
+    bool groundTruth() const { return source == "ground_truth"; }
+};
+
 struct PipelineConfig {
     PreprocessConfig preprocess;
     ConfigNode normals;
@@ -82,6 +96,7 @@ struct PipelineConfig {
     ConfigNode bootstrap_association;
     TrackingConfig tracking;
     ConfigNode map;
+    PosesConfig poses;
 
     // Rejects unknown sections and keys (quoting file and line); stage types are checked when
     // the pipeline is built.

@@ -83,6 +83,22 @@ RunSummary runSequence(const RunOptions& options) {
                           "; valid: 0:" + std::to_string(source->size()));
     }
 
+    // Ground truth re-expressed relative to the first frame of the range, like the estimate.
+    const auto& gt = source->groundTruth();
+    if (pipeline.usesGroundTruthPoses() && !gt) {
+        throw DataError(options.config_file + ": poses.source is 'ground_truth', but " +
+                        source->description() +
+                        " has no ground-truth poses (a KITTI poses/NN.txt, or --poses FILE for "
+                        "a folder of scans); use poses.source: estimated");
+    }
+    Trajectory truth;
+    if (gt) {
+        const SE3 origin_inv = gt->poses[options.frames.first].inverse();
+        for (std::size_t i = options.frames.first; i < end; ++i) {
+            truth.poses.push_back(origin_inv * gt->poses[i]);
+        }
+    }
+
     RunWriter writer(options.out_dir, OdometryPipeline::stageNames());
     writer.writeConfig(pipeline.resolvedConfig());
     const auto start = std::chrono::steady_clock::now();
@@ -92,7 +108,12 @@ RunSummary runSequence(const RunOptions& options) {
     LocalMeshSaver local_meshes(writer.path("local_meshes"), options.save_local_meshes);
     for (std::size_t i = options.frames.first; i < end; ++i) {
         const Frame frame = source->read(i);
-        const FrameResult result = pipeline.processFrame(frame.scan);
+        // poses.source: ground_truth maps at the true pose; the odometry never sees it otherwise.
+        const std::optional<SE3> given =
+            pipeline.usesGroundTruthPoses()
+                ? std::optional<SE3>(truth.poses[i - options.frames.first])
+                : std::nullopt;
+        const FrameResult result = pipeline.processFrame(frame.scan, given);
         const Map& map = pipeline.map();
         writer.addFrame(i, result.pose, result.timings, toString(result.status),
                         {map.memoryBytes(), map.memoryParts(), map.statistics()});
@@ -125,13 +146,8 @@ RunSummary runSequence(const RunOptions& options) {
     info["mean_hz"] = summary.wall_seconds > 0 ? summary.frames / summary.wall_seconds : 0.0;
     info["lost_frames"] = summary.lost_frames;
     if (options.save_local_meshes > 0) info["local_meshes_saved"] = local_meshes.saved();
-    if (const auto& gt = source->groundTruth()) {
-        // Ground truth re-expressed relative to the first frame of the range, like the estimate.
-        Trajectory truth;
-        const SE3 origin_inv = gt->poses[options.frames.first].inverse();
-        for (std::size_t i = options.frames.first; i < end; ++i) {
-            truth.poses.push_back(origin_inv * gt->poses[i]);
-        }
+    info["poses_source"] = pipeline.usesGroundTruthPoses() ? "ground_truth" : "estimated";
+    if (gt) {
         writeKittiPoses(writer.path("ground_truth.txt"), truth);
         const OdometryErrors e = evaluateOdometry(estimate, truth);
         summary.errors = e;
