@@ -22,7 +22,9 @@
 #include "io/mesh_io.hpp"
 #include "io/point_cloud_io.hpp"
 #include "pipelines/experiment_config.hpp"
+#include "pipelines/experiment_curves.hpp"
 #include "pipelines/experiment_summary.hpp"
+#include "pipelines/experiment_tables.hpp"
 #include "pipelines/odometry_pipeline.hpp"
 #include "pipelines/pipeline_config.hpp"
 #include "sim/simulate_sequence.hpp"
@@ -52,13 +54,13 @@ std::string readText(const fs::path& p) {
 
 // The base pipeline with the variant's overrides, checked by building the pipeline from it.
 std::string resolveVariant(const ExperimentConfig& config, const ExperimentVariant& variant) {
-    const ConfigNode base = loadLayered(config.base, [](const ConfigNode&) {});
+    const ConfigNode base = loadLayered(variant.base, [](const ConfigNode&) {});
     const YAML::Node resolved = overlay(base.yaml(), variant.overrides);
     const std::string origin =
-        config.file + " variant '" + variant.name + "' (overrides on " + config.base + ")";
+        config.file + " variant '" + variant.name + "' (overrides on " + variant.base + ")";
     const PipelineConfig pipeline = PipelineConfig::fromYaml(ConfigNode(resolved, origin, "", 1));
     const OdometryPipeline check(pipeline);
-    return "# " + config.name + " / " + variant.name + ": " + config.base +
+    return "# " + config.name + " / " + variant.name + ": " + variant.base +
            " with the overrides of " + config.file + "\n" + emit(resolved);
 }
 
@@ -229,6 +231,15 @@ double metricOf(const MetricInfo& metric, const fs::path& dir, const nlohmann::j
     if (n == "frame_ms") return 1e3 * csvColumn(dir / "timings.csv", "total", Reduce::Mean);
     if (n == "map_bytes") return csvColumn(dir / "memory.csv", "map_bytes", Reduce::Last);
     if (n == "map_bytes_max") return csvColumn(dir / "memory.csv", "map_bytes", Reduce::Max);
+    if (n == "mesh_bytes") return csvColumn(dir / "memory.csv", "global_mesh", Reduce::Last);
+    if (n.compare(0, 5, "plane") == 0 || n.compare(0, 9, "raw_plane") == 0) {
+        return csvColumn(dir / "map_stats.csv", n, Reduce::Last);
+    }
+    // The devkit's errors need a segment of at least 100 m; without one there is no value.
+    if ((n == "kitti_t_err_percent" || n == "kitti_r_err_deg_per_100m") &&
+        run.contains("metrics") && number(run["metrics"], "kitti_segments") == 0.0) {
+        return NAN;
+    }
     if (run.contains(n)) return number(run, n);
     return run.contains("metrics") ? number(run["metrics"], n) : NAN;
 }
@@ -321,6 +332,7 @@ ExperimentReport runExperiment(const ExperimentOptions& options) {
 
     // Map metrics of the finished runs (computed once, kept in the run folder).
     std::vector<SummaryRow> rows;
+    std::vector<CurveRun> curve_runs;
     for (const Run& run : runs) {
         if (!run.done) continue;
         const std::string& gt = data[run.dataset].ground_truth;
@@ -333,11 +345,16 @@ ExperimentReport runExperiment(const ExperimentOptions& options) {
         row.dataset = config.datasets[run.dataset].name;
         row.variant = config.variants[run.variant].name;
         row.run_dir = fs::relative(run.dir, exp_dir).string();
+        row.base = config.variants[run.variant].base;
+        row.group = config.variants[run.variant].group;
         row.settings = config.variants[run.variant].settings;
         for (const auto& m : config.metrics) row.values.push_back(metricOf(m, run.dir, info, map));
         rows.push_back(row);
+        curve_runs.push_back({row.dataset + "/" + row.variant, run.dir.string()});
     }
     writeSummaries(exp_dir.string(), config, rows);
+    writeLayoutTables(exp_dir.string(), config, rows);
+    writeCurves(exp_dir.string(), config, curve_runs);
     report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
     if (report.failed > 0) {

@@ -8,6 +8,8 @@
 //       log.txt                          the run's output
 //       map_metrics.json                 when the experiment asks for map metrics
 //   OUT/NAME/summary.{md,csv,tex,json}
+//   OUT/NAME/table.{md,csv,tex}          with `layout:`, the paper's layout (experiment_tables.hpp)
+//   OUT/NAME/curves/FILE.COLUMN.csv      with `curves:`, per-frame series (experiment_curves.hpp)
 //
 // Each run is a separate `lidarmesh run` process: the pipeline and its TBB pool are per
 // process, so runs cannot disturb each other, a crash loses one run only, and Ctrl-C (sent to

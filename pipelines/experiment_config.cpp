@@ -34,6 +34,12 @@ const std::vector<MetricInfo>& knownMetrics() {
         {"frame_ms", -1, false},
         {"map_bytes", -1, false},
         {"map_bytes_max", -1, false},
+        {"mesh_bytes", -1, false},  // memory.csv global_mesh: a mesh map's mesh, as PUMA counts
+        // map_stats.csv after the last frame: the PPM's plane fit (the PPM paper's wall)
+        {"plane_rms_m", -1, false},
+        {"plane_correlation", +1, false},
+        {"raw_plane_rms_m", -1, false},
+        {"raw_plane_correlation", +1, false},
         // map_metrics.json (eval/map_metrics.hpp against the dataset's ground-truth cloud)
         {"accuracy_m", -1, true},
         {"completeness_m", -1, true},
@@ -165,10 +171,12 @@ std::vector<std::pair<std::string, YAML::Node>> readOverrides(const ConfigNode& 
     return out;
 }
 
-ExperimentVariant makeVariant(std::string name,
+ExperimentVariant makeVariant(std::string name, std::string base, std::string group,
                               const std::vector<std::pair<std::string, YAML::Node>>& settings) {
     ExperimentVariant v;
     v.name = std::move(name);
+    v.base = std::move(base);
+    v.group = std::move(group);
     v.overrides = YAML::Node(YAML::NodeType::Map);
     for (const auto& [key, value] : settings) {
         setDotted(v.overrides, key, value);
@@ -185,12 +193,56 @@ std::string sanitized(std::string s) {
     return s;
 }
 
+const std::vector<std::string> kTableDimensions{"variant", "dataset", "metric"};
+
+TableLayout readLayout(const ConfigNode& node) {
+    checkKeys(node, {"rows", "columns"});
+    TableLayout layout;
+    auto dimension = [&](const char* key) {
+        const std::string d = scalar(node[key]);
+        if (std::find(kTableDimensions.begin(), kTableDimensions.end(), d) ==
+            kTableDimensions.end()) {
+            node[key].fail("'" + d + "': expected variant, dataset or metric");
+        }
+        return d;
+    };
+    layout.rows = dimension("rows");
+    layout.columns = dimension("columns");
+    if (layout.rows == layout.columns) {
+        node["columns"].fail("rows and columns are both '" + layout.rows +
+                             "'; the third of variant, dataset, metric makes one table each");
+    }
+    return layout;
+}
+
+CurveSpec readCurve(const ConfigNode& node, std::set<std::string>& seen) {
+    static const std::set<std::string> files{"memory", "timings", "map_stats"};
+    const std::string name = scalar(node);
+    const auto dot = name.find('.');
+    const std::string stem = name.substr(0, dot);
+    if (dot == std::string::npos || dot + 1 == name.size() || !files.count(stem)) {
+        node.fail("'" + name +
+                  "': expected FILE.COLUMN with FILE memory, timings or map_stats (the run "
+                  "folder's CSV files), e.g. memory.map_bytes");
+    }
+    if (!seen.insert(name).second) node.fail("'" + name + "' is listed twice");
+    return {name, stem + ".csv", name.substr(dot + 1)};
+}
+
 }  // namespace
+
+std::string TableLayout::tables() const {
+    for (const auto& d : kTableDimensions) {
+        if (d != rows && d != columns) return d;
+    }
+    return "";
+}
 
 ExperimentConfig ExperimentConfig::load(const std::string& file) {
     const ConfigNode root = ConfigNode::load(file);
     checkKeys(root,
-              {"description", "datasets", "base", "variants", "grid", "metrics", "map_metrics"});
+              {"description", "datasets", "base", "variants", "grid", "metrics", "map_metrics",
+               "layout", "curves"});
     ExperimentConfig c;
     c.file = file;
     c.name = fs::path(file).stem().string();
@@ -204,22 +256,41 @@ ExperimentConfig ExperimentConfig::load(const std::string& file) {
         c.datasets.push_back(readDataset(element(datasets, i), file, names));
     }
 
-    c.base = relativeTo(file, scalar(root["base"]));
-    if (!fs::exists(c.base)) root["base"].fail("base pipeline '" + c.base + "' does not exist");
+    auto basePipeline = [&](const ConfigNode& node) {
+        const std::string path = relativeTo(file, scalar(node));
+        if (!fs::exists(path)) node.fail("base pipeline '" + path + "' does not exist");
+        return path;
+    };
+    if (root["base"].defined()) c.base = basePipeline(root["base"]);
 
     // Named variants (or one without overrides), then each combined with every grid point.
-    std::vector<std::pair<std::string, std::vector<std::pair<std::string, YAML::Node>>>> named;
+    struct Named {
+        std::string name, base, group;
+        std::vector<std::pair<std::string, YAML::Node>> settings;
+    };
+    std::vector<Named> named;
     const ConfigNode variants = root["variants"];
     if (variants.defined()) {
-        if (!variants.yaml().IsSequence()) variants.fail("expected a list of {name, overrides}");
+        if (!variants.yaml().IsSequence()) {
+            variants.fail("expected a list of {name, base, overrides}");
+        }
         std::set<std::string> seen;
         for (std::size_t i = 0; i < variants.yaml().size(); ++i) {
             const ConfigNode v = element(variants, i);
-            checkKeys(v, {"name", "overrides"});
-            const std::string name = checkedName(v["name"], seen);
-            named.emplace_back(name, v["overrides"].defined()
-                                         ? readOverrides(v["overrides"])
-                                         : std::vector<std::pair<std::string, YAML::Node>>{});
+            checkKeys(v, {"name", "base", "group", "overrides"});
+            Named n;
+            n.name = checkedName(v["name"], seen);
+            if (v["base"].defined()) {
+                n.base = basePipeline(v["base"]);
+            } else if (c.base.empty()) {
+                v.fail("variant '" + n.name +
+                       "' has no base pipeline: give it `base: FILE`, or give the experiment one");
+            } else {
+                n.base = c.base;
+            }
+            if (v["group"].defined()) n.group = scalar(v["group"]);
+            if (v["overrides"].defined()) n.settings = readOverrides(v["overrides"]);
+            named.push_back(std::move(n));
         }
     }
     std::vector<std::pair<std::string, std::vector<std::pair<std::string, YAML::Node>>>> grid{
@@ -242,18 +313,22 @@ ExperimentConfig ExperimentConfig::load(const std::string& file) {
             grid = std::move(next);
         }
     }
-    if (named.empty()) named.emplace_back("", std::vector<std::pair<std::string, YAML::Node>>{});
+    if (named.empty()) {
+        if (c.base.empty()) root["base"].fail("expected the base pipeline (a YAML file)");
+        named.push_back({"", c.base, "", {}});
+    }
     std::set<std::string> seen;
-    for (const auto& [vname, vsettings] : named) {
+    for (const Named& n : named) {
         for (const auto& [gname, gsettings] : grid) {
-            std::string name = vname.empty() ? gname : gname.empty() ? vname : vname + "-" + gname;
+            std::string name =
+                n.name.empty() ? gname : gname.empty() ? n.name : n.name + "-" + gname;
             if (name.empty()) name = "base";
             if (!seen.insert(name).second) {
                 root["grid"].fail("two variants are both named '" + name + "'");
             }
-            auto settings = vsettings;
+            auto settings = n.settings;
             settings.insert(settings.end(), gsettings.begin(), gsettings.end());
-            c.variants.push_back(makeVariant(name, settings));
+            c.variants.push_back(makeVariant(name, n.base, n.group, settings));
         }
     }
 
@@ -276,6 +351,15 @@ ExperimentConfig ExperimentConfig::load(const std::string& file) {
     }
     if (root["map_metrics"].defined()) {
         c.map_metrics = MapMetricsConfig::fromYaml(root["map_metrics"]);
+    }
+    if (root["layout"].defined()) c.layout = readLayout(root["layout"]);
+    const ConfigNode curves = root["curves"];
+    if (curves.defined()) {
+        if (!curves.yaml().IsSequence()) curves.fail("expected a list such as [memory.map_bytes]");
+        std::set<std::string> seen;
+        for (std::size_t i = 0; i < curves.yaml().size(); ++i) {
+            c.curves.push_back(readCurve(element(curves, i), seen));
+        }
     }
     // Missing data only after the whole file is known to be well-formed.
     for (const auto& d : c.datasets) {

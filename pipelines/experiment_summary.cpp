@@ -18,7 +18,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 bool isCount(const std::string& name) {
-    return name == "map_bytes" || name == "map_bytes_max" || name == "num_frames" ||
+    return name == "map_bytes" || name == "map_bytes_max" || name == "mesh_bytes" || name == "num_frames" ||
            name == "lost_frames" || name == "kitti_segments";
 }
 
@@ -59,7 +59,8 @@ std::vector<std::vector<bool>> bestCells(const std::vector<MetricInfo>& metrics,
     for (std::size_t m = 0; m < metrics.size(); ++m) {
         if (metrics[m].better == 0) continue;
         // Compare the printed values, so values that print alike are tied.
-        std::map<std::string, double> best_of;  // dataset -> best printed value
+        std::map<std::string, double> best_of;  // dataset and group -> best printed value
+        auto key = [&](std::size_t r) { return rows[r].dataset + "\n" + rows[r].group; };
         auto printed = [&](std::size_t r) {
             const std::string s = formatMetric(metrics[m], rows[r].values[m]);
             return s == "-" ? NAN : std::stod(s);
@@ -67,17 +68,16 @@ std::vector<std::vector<bool>> bestCells(const std::vector<MetricInfo>& metrics,
         for (std::size_t r = 0; r < rows.size(); ++r) {
             const double v = printed(r);
             if (!std::isfinite(v)) continue;
-            auto it = best_of.find(rows[r].dataset);
+            auto it = best_of.find(key(r));
             if (it == best_of.end()) {
-                best_of[rows[r].dataset] = v;
+                best_of[key(r)] = v;
             } else if (metrics[m].better * (v - it->second) > 0) {
                 it->second = v;
             }
         }
         for (std::size_t r = 0; r < rows.size(); ++r) {
             const double v = printed(r);
-            best[r][m] =
-                std::isfinite(v) && best_of.count(rows[r].dataset) && v == best_of[rows[r].dataset];
+            best[r][m] = std::isfinite(v) && best_of.count(key(r)) && v == best_of[key(r)];
         }
     }
     return best;
@@ -157,6 +157,8 @@ void writeSummaries(const std::string& dir, const ExperimentConfig& config,
             run["dataset"] = row.dataset;
             run["variant"] = row.variant;
             run["dir"] = row.run_dir;
+            run["base"] = row.base;
+            if (!row.group.empty()) run["group"] = row.group;
             run["overrides"] = nlohmann::json::object();
             for (const auto& [k, v] : row.settings) run["overrides"][k] = v;
             run["metrics"] = nlohmann::json::object();

@@ -25,7 +25,8 @@ void addExperimentCommand(CLI::App& app, Action& action) {
     cmd->footer(
         "Writes OUT/NAME/<dataset>/<variant>/ (a `lidarmesh run` folder with pipeline.yaml, "
         "log.txt, map_metrics.json), OUT/NAME/data/<dataset>/ (simulated data) and "
-        "OUT/NAME/summary.{md,csv,tex,json}. Runs whose run.json exists are reused, so an "
+        "OUT/NAME/summary.{md,csv,tex,json} (with `layout:` also table.{md,csv,tex}, with "
+        "`curves:` curves/*.csv). Runs whose run.json exists are reused, so an "
         "interrupted experiment continues where it stopped.\n"
         "Exit codes: 0 ok, 2 usage or configuration error, 1 data or runtime error.");
     cmd->callback([&action, o] {

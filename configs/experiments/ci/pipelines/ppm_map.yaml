@@ -1,0 +1,5 @@
+# ../../../ablations/ppm_map.yaml on the CI experiments' 16-beam sensor.
+base: ../../../ablations/ppm_map.yaml
+normals: {width: 500, height: 16}   # the 16-beam CI sensor, 500 firings a turn
+tracking: {min_correspondences: 500}
+map: {width: 500, height: 16}

@@ -1,0 +1,4 @@
+# ../../../baselines/tsdf.yaml on the CI experiments' 16-beam sensor.
+base: ../../../baselines/tsdf.yaml
+normals: {width: 500, height: 16}   # the 16-beam CI sensor, 500 firings a turn
+tracking: {min_correspondences: 500}

@@ -1,0 +1,31 @@
+# PUMA's Fig. 4: map memory over frames of PUMA's mesh, a TSDF, surfels and a point map, on an
+# urban (city, like KITTI 07) and a rural (like KITTI 04) simulated sequence. The maps are built
+# at the ground-truth poses (poses.source: ground_truth): the memory of a map depends on what
+# it integrates, not on how the poses were found, and this skips 30 minutes of Poisson re-meshing
+# for the mesh map's odometry. The point map keeps every scan (KISS-ICP's 0.5 m voxels of up to
+# 20 points, no range crop): the "points" of the figure.
+#
+#   lidarmesh experiment configs/experiments/fig4.yaml --workers 1
+#   -> results/fig4/curves/memory.map_bytes.csv    bytes of each map as stored, per frame
+#      results/fig4/curves/memory.global_mesh.csv  the mesh alone, as PUMA counts it
+#                                                  (vertices x 3 x float64 + triangles x 3 x int32)
+#      results/fig4/table.md                       the last frame's bytes (rows: map)
+#
+# 300 frames each (about 300 m). Run time on this 2-core machine, --workers 1: see the README
+# (estimated 12 minutes: 10 Poisson meshes of 30 scans per sequence dominate).
+description: PUMA Fig. 4 - map memory over frames, mesh vs TSDF vs surfels vs points
+datasets:
+  - {name: city, simulate: {world: city, sensor: hdl64, frames: 300, seed: 1,
+                            ground_truth: {enabled: false}}}
+  - {name: rural, simulate: {world: rural, sensor: hdl64, frames: 300, seed: 1,
+                             ground_truth: {enabled: false}}}
+variants:
+  - {name: mesh, base: ../puma.yaml, overrides: {poses.source: ground_truth, map.remesh_every: 30}}
+  - {name: tsdf, base: ../baselines/tsdf.yaml,
+     overrides: {poses.source: ground_truth, map.remesh_every: 100000}}
+  - {name: surfel, base: ../baselines/surfel.yaml, overrides: {poses.source: ground_truth}}
+  - {name: points, base: ../baselines/icp_frame_to_map.yaml,
+     overrides: {poses.source: ground_truth, map.max_range: 0.0}}
+metrics: [map_bytes, map_bytes_max, mesh_bytes, frame_ms]
+layout: {rows: variant, columns: dataset}
+curves: [memory.map_bytes, memory.global_mesh]

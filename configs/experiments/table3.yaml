@@ -1,0 +1,30 @@
+# PUMA's Table III: ray casting (RC) against mesh sampling (MS: the nearest of points sampled
+# on the triangles) for the association, t_err, r_err and registration runtime, as the local
+# mesh grows: windows of N = 10, 20 and 30 scans (PUMA's N; bootstrap and fusion follow N).
+# curves/timings.registration.csv and curves/map_stats.local_triangles.csv show the
+# registration time of every frame next to the size of the mesh it ray-casts or samples.
+#
+#   lidarmesh experiment configs/experiments/table3.yaml --workers 1
+#   -> results/table3/table.{md,csv,tex}  (rows: variant, columns: metric, one table a sequence)
+#
+# 150 frames of the simulated city (about 150 m: the 100 m segments fit), re-meshed every 10
+# scans. Estimated run time on this 2-core machine, --workers 1: about 6 minutes a run, 6 runs,
+# so about 35 minutes (use --workers 1: the table reports times).
+# KITTI: add {name: kitti00, kitti: /data/kitti, sequence: "00", frames: "0:150"}.
+description: PUMA Table III - ray casting vs mesh sampling, as the local mesh grows
+datasets:
+  - {name: city, simulate: {world: city, sensor: hdl64, frames: 150, seed: 1,
+                            ground_truth: {enabled: false}}}
+base: ../puma.yaml
+variants:
+  - {name: N10, overrides: {map.window: 10, map.min_scans: 10, bootstrap.scans: 10,
+                            map.fuser.every: 10, map.remesh_every: 10}}
+  - {name: N20, overrides: {map.window: 20, map.min_scans: 20, bootstrap.scans: 20,
+                            map.fuser.every: 20, map.remesh_every: 10}}
+  - {name: N30, overrides: {map.remesh_every: 10}}
+grid:  # mesh_sample with its defaults: max_distance 1.0 m, 100 samples a square metre
+  registration.association.type: [ray_cast, mesh_sample]
+metrics: [kitti_t_err_percent, kitti_r_err_deg_per_100m, ate_rmse_m, registration_ms,
+          frame_ms]
+layout: {rows: variant, columns: metric}
+curves: [timings.registration, map_stats.local_triangles]
