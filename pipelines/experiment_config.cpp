@@ -240,9 +240,8 @@ std::string TableLayout::tables() const {
 
 ExperimentConfig ExperimentConfig::load(const std::string& file) {
     const ConfigNode root = ConfigNode::load(file);
-    checkKeys(root,
-              {"description", "datasets", "base", "variants", "grid", "metrics", "map_metrics",
-               "layout", "curves"});
+    checkKeys(root, {"description", "datasets", "base", "variants", "grid", "metrics",
+                     "map_metrics", "layout", "curves"});
     ExperimentConfig c;
     c.file = file;
     c.name = fs::path(file).stem().string();

@@ -21,8 +21,8 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 // frame -> the column's text, as the run wrote it; `header` gets the file's columns.
-std::map<long, std::string> readColumn(const std::filesystem::path& file,
-                                       const std::string& column, std::set<std::string>& header) {
+std::map<long, std::string> readColumn(const std::filesystem::path& file, const std::string& column,
+                                       std::set<std::string>& header) {
     std::map<long, std::string> out;
     std::ifstream in(file);
     std::string line;
@@ -53,8 +53,8 @@ void writeCurves(const std::string& dir, const ExperimentConfig& config,
         std::set<std::string> header;
         bool found = false;
         for (const auto& run : runs) {
-            series.push_back(readColumn(std::filesystem::path(run.run_dir) / curve.file,
-                                        curve.column, header));
+            series.push_back(
+                readColumn(std::filesystem::path(run.run_dir) / curve.file, curve.column, header));
             for (const auto& [frame, value] : series.back()) frames.insert(frame);
             found = found || !series.back().empty();
         }
@@ -64,8 +64,8 @@ void writeCurves(const std::string& dir, const ExperimentConfig& config,
                 if (h != "frame") valid += (valid.empty() ? "" : ", ") + h;
             }
             throw ConfigError(config.file + ": curve '" + curve.name + "': no run's " + curve.file +
-                              " has a column '" + curve.column + "' (columns: " +
-                              (valid.empty() ? "none" : valid) + ")");
+                              " has a column '" + curve.column +
+                              "' (columns: " + (valid.empty() ? "none" : valid) + ")");
         }
         AtomicFile f(dir + "/curves/" + curve.name + ".csv");
         auto& out = f.stream();

@@ -18,8 +18,8 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 bool isCount(const std::string& name) {
-    return name == "map_bytes" || name == "map_bytes_max" || name == "mesh_bytes" || name == "num_frames" ||
-           name == "lost_frames" || name == "kitti_segments";
+    return name == "map_bytes" || name == "map_bytes_max" || name == "mesh_bytes" ||
+           name == "num_frames" || name == "lost_frames" || name == "kitti_segments";
 }
 
 std::string texEscape(const std::string& s) {

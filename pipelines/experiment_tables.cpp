@@ -18,9 +18,9 @@ struct Cell {
 
 class Grid {
 public:
-    Grid(const ExperimentConfig& config, const std::vector<SummaryRow>& rows)
-        : config_(config) {
-        for (std::size_t r = 0; r < rows.size(); ++r) index_[{rows[r].dataset, rows[r].variant}] = r;
+    Grid(const ExperimentConfig& config, const std::vector<SummaryRow>& rows) : config_(config) {
+        for (std::size_t r = 0; r < rows.size(); ++r)
+            index_[{rows[r].dataset, rows[r].variant}] = r;
     }
 
     // The names along a dimension, in the experiment file's order.
@@ -76,7 +76,8 @@ void writeLayoutTables(const std::string& dir, const ExperimentConfig& config,
     // The printed cell: "-" where the run did not finish or has no such value.
     auto text = [&](const std::optional<Cell>& c, const char* bold_open, const char* bold_close) {
         if (!c) return std::string("-");
-        const std::string v = formatMetric(config.metrics[c->metric], rows[c->row].values[c->metric]);
+        const std::string v =
+            formatMetric(config.metrics[c->metric], rows[c->row].values[c->metric]);
         return best[c->row][c->metric] ? bold_open + v + bold_close : v;
     };
 
@@ -128,7 +129,8 @@ void writeLayoutTables(const std::string& dir, const ExperimentConfig& config,
             << config.file << "\n";
         for (const auto& t : tables) {
             out << "\n% " << layout.tables() << ": " << texEscape(t) << "\n\\begin{tabular}{l"
-                << std::string(column_names.size(), 'r') << "}\n\\hline\n" << layout.rows;
+                << std::string(column_names.size(), 'r') << "}\n\\hline\n"
+                << layout.rows;
             for (const auto& c : column_names) out << " & " << texEscape(c);
             out << " \\\\\n\\hline\n";
             for (const auto& r : row_names) {

@@ -23,7 +23,8 @@ void checkKeys(const ConfigNode& node, const std::set<std::string>& valid) {
 }  // namespace
 
 PipelineConfig PipelineConfig::fromYaml(const ConfigNode& root) {
-    checkKeys(root, {"preprocess", "normals", "registration", "bootstrap", "tracking", "map", "poses"});
+    checkKeys(root,
+              {"preprocess", "normals", "registration", "bootstrap", "tracking", "map", "poses"});
     PipelineConfig c;
     c.preprocess = PreprocessConfig::fromYaml(root["preprocess"]);
     c.normals = root["normals"];

@@ -112,8 +112,8 @@ const std::vector<std::string> kExperiments{"table1_ci", "table2_ci", "table3_ci
                                             "ppm_wall_ci"};
 
 std::vector<std::string> outputsOf(const fs::path& dir) {
-    std::vector<std::string> files{"summary.md", "summary.csv", "summary.tex", "table.md",
-                                   "table.csv", "table.tex"};
+    std::vector<std::string> files{"summary.md", "summary.csv", "summary.tex",
+                                   "table.md",   "table.csv",   "table.tex"};
     if (fs::exists(dir / "curves")) {
         for (const auto& e : fs::directory_iterator(dir / "curves")) {
             files.push_back("curves/" + e.path().filename().string());
@@ -148,10 +148,10 @@ TEST_CASE("the papers' experiments in CI size tabulate as the papers do, twice a
         CHECK(t.rows == std::vector<std::string>{"tsdf_gt", "surfel_gt", "points_gt", "puma_gt",
                                                  "ppm_gt", "tsdf", "surfel", "points", "puma",
                                                  "ppm"});
-        CHECK(t.columns() ==
-              std::vector<std::string>{"accuracy_m", "completeness_m", "chamfer_l1_m",
-                                       "precision_percent", "recall_percent", "fscore_percent",
-                                       "far_percent", "ate_rmse_m", "map_bytes"});
+        CHECK(t.columns() == std::vector<std::string>{"accuracy_m", "completeness_m",
+                                                      "chamfer_l1_m", "precision_percent",
+                                                      "recall_percent", "fscore_percent",
+                                                      "far_percent", "ate_rmse_m", "map_bytes"});
         for (const auto& row : t.rows) {
             INFO(row);
             const bool gt = row.size() > 3 && row.substr(row.size() - 3) == "_gt";
@@ -180,8 +180,8 @@ TEST_CASE("the papers' experiments in CI size tabulate as the papers do, twice a
                 const bool in_group = group.empty() ? row.find("_gt") == std::string::npos
                                                     : row.find("_gt") != std::string::npos;
                 if (!in_group) continue;
-                if (best_f.empty() || t.at("city", row, "fscore_percent") >
-                                          t.at("city", best_f, "fscore_percent")) {
+                if (best_f.empty() ||
+                    t.at("city", row, "fscore_percent") > t.at("city", best_f, "fscore_percent")) {
                     best_f = row;
                 }
                 if (best_acc.empty() ||
@@ -279,10 +279,9 @@ TEST_CASE("the papers' experiments in CI size tabulate as the papers do, twice a
         CHECK(rms.value(19, "wall/ppm") == Approx(t.at("wall", "ppm", "plane_rms_m")));
         // Lower RMS and higher correlation are better: bold follows each one's direction.
         const std::string md = readText(dir / "table.md");
-        const std::string better_rms = t.at("wall", "ppm", "plane_rms_m") <
-                                               t.at("wall", "capped", "plane_rms_m")
-                                           ? "ppm"
-                                           : "capped";
+        const std::string better_rms =
+            t.at("wall", "ppm", "plane_rms_m") < t.at("wall", "capped", "plane_rms_m") ? "ppm"
+                                                                                       : "capped";
         CHECK_THAT(markdownCell(md, "dataset: wall", better_rms, "plane_rms_m"),
                    Catch::Contains("**"));
     }
