@@ -342,3 +342,30 @@ TEST_CASE("mapping at ground-truth poses without ground truth names the data and
     CHECK_THAT(readText(dir / "res" / "timings.csv"), Catch::Contains("ground_truth"));
     fs::remove_all(dir);
 }
+
+TEST_CASE("a bad layout, curve or missing base fails before running, naming the key",
+          "[experiment][paper]") {
+    const fs::path dir = scratchDir("paper_experiment_bad");
+    const fs::path file = dir / "bad.yaml";
+    const std::string head = "datasets:\n  - {name: city, simulate: {world: city, frames: 3}}\n";
+    const std::string base =
+        "base: " + std::string(LIDARMESH_SOURCE_DIR) + "/configs/frame_to_map.yaml\n";
+    const std::string metrics = "metrics: [ate_rmse_m]\n";
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {head + base + metrics + "layout: {rows: variant, columns: variant}\n", "columns"},
+        {head + base + metrics + "layout: {rows: method, columns: dataset}\n", "method"},
+        {head + base + metrics + "curves: [memory]\n", "FILE.COLUMN"},
+        {head + base + metrics + "curves: [poses.x]\n", "poses.x"},
+        {head + "variants:\n  - {name: alone}\n" + metrics, "alone"},
+    };
+    for (const auto& [text, expected] : cases) {
+        std::ofstream(file) << text;
+        std::string log;
+        INFO(text);
+        CHECK(runCli("experiment " + file.string() + " --out " + (dir / "results").string(),
+                     &log) == 2);
+        CHECK_THAT(log, Catch::Contains(expected) && Catch::Contains("bad.yaml"));
+        CHECK_FALSE(fs::exists(dir / "results" / "bad" / "data"));  // nothing simulated
+    }
+    fs::remove_all(dir);
+}
