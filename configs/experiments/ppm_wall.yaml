@@ -9,7 +9,7 @@
 #   -> results/ppm_wall/curves/map_stats.plane_rms_m.csv (and the correlation, raw and PPM)
 #      results/ppm_wall/table.md  after the last frame (rows: variant, columns: metric)
 #
-# Run time on this 2-core machine: about a minute (see the README).
+# Measured run time on this 2-core machine (shared with other work): 18 s (40 ms a frame).
 description: PPM wall - plane fit of the PPM mesh vs raw triangulation over 200 ToF frames
 datasets:
   - {name: wall, simulate: {world: wall, sensor: tof, frames: 200, seed: 1,
