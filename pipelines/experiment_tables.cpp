@@ -133,7 +133,13 @@ void writeLayoutTables(const std::string& dir, const ExperimentConfig& config,
                 << layout.rows;
             for (const auto& c : column_names) out << " & " << texEscape(c);
             out << " \\\\\n\\hline\n";
-            for (const auto& r : row_names) {
+            for (std::size_t i = 0; i < row_names.size(); ++i) {
+                const auto& r = row_names[i];
+                // A rule between groups of variants (e.g. ground-truth and estimated poses).
+                if (layout.rows == "variant" && i > 0 &&
+                    config.variants[i].group != config.variants[i - 1].group) {
+                    out << "\\hline\n";
+                }
                 out << texEscape(r);
                 for (const auto& c : column_names) {
                     out << " & " << text(grid.at(layout, t, r, c), "\\textbf{", "}");
