@@ -8,8 +8,9 @@
 #   -> results/table3/table.{md,csv,tex}  (rows: variant, columns: metric, one table a sequence)
 #
 # 150 frames of the simulated city (about 150 m: the 100 m segments fit), re-meshed every 10
-# scans. Estimated run time on this 2-core machine, --workers 1: about 6 minutes a run, 6 runs,
-# so about 35 minutes (use --workers 1: the table reports times).
+# scans. Run time on this 2-core machine (shared with other work), --workers 1: N10 with ray
+# casting took 8.8 minutes (measured); the larger windows mesh more points, so the 6 runs take
+# about an hour (estimated). Use --workers 1: the table reports times.
 # KITTI: add {name: kitti00, kitti: /data/kitti, sequence: "00", frames: "0:150"}.
 description: PUMA Table III - ray casting vs mesh sampling, as the local mesh grows
 datasets:
