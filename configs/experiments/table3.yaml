@@ -8,9 +8,9 @@
 #   -> results/table3/table.{md,csv,tex}  (rows: variant, columns: metric, one table a sequence)
 #
 # 150 frames of the simulated city (about 150 m: the 100 m segments fit), re-meshed every 10
-# scans. Run time on this 2-core machine (shared with other work), --workers 1: N10 with ray
-# casting took 8.8 minutes (measured); the larger windows mesh more points, so the 6 runs take
-# about an hour (estimated). Use --workers 1: the table reports times.
+# scans. Measured run time on this 2-core machine (shared with other work), --workers 1:
+# 35 minutes, 4.8 to 8.8 minutes a run. Use --workers 1 (the table reports times) on an
+# otherwise idle machine: here the load of other work changed the registration times by 2x.
 # KITTI: add {name: kitti00, kitti: /data/kitti, sequence: "00", frames: "0:150"}.
 description: PUMA Table III - ray casting vs mesh sampling, as the local mesh grows
 datasets:
