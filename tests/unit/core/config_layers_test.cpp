@@ -97,3 +97,16 @@ TEST_CASE("mesh_all_points.yaml differs from puma.yaml in the vertex map only",
     all["normals"]["vertex_map"] = "scan";
     CHECK(YAML::Dump(all) == YAML::Dump(puma));
 }
+
+TEST_CASE("bootstrap_frame_to_map.yaml differs from puma.yaml in the bootstrap map only",
+          "[config][layers][ablations]") {
+    const std::string dir = std::string(LIDARMESH_SOURCE_DIR) + "/configs/";
+    YAML::Node puma = OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
+    YAML::Node boot =
+        OdometryPipeline(PipelineConfig::load(dir + "ablations/bootstrap_frame_to_map.yaml"))
+            .resolvedConfig();
+    CHECK(puma["bootstrap"]["map"]["type"].as<std::string>() == "last_scan");
+    CHECK(boot["bootstrap"]["map"]["type"].as<std::string>() == "points");
+    boot["bootstrap"]["map"] = puma["bootstrap"]["map"];
+    CHECK(YAML::Dump(boot) == YAML::Dump(puma));
+}
