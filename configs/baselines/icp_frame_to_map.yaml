@@ -4,8 +4,7 @@
 # icp_frame_to_map_p2p.yaml is the point-to-point variant. No bootstrap: the map exists from
 # the first scan on.
 preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.0}
-normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0,
-          vertex_map: scan}
+normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0}
 registration:
   association: {type: point_map, max_distance: 1.0}
   metric: {type: point_to_plane}

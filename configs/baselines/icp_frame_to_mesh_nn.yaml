@@ -2,8 +2,7 @@
 # with one stage changed - each scan point is paired with the nearest vertex of the local
 # mesh and its vertex normal (nearest_neighbor) instead of the first ray-cast hit (ray_cast).
 preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.0}
-normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0,
-          vertex_map: scan}
+normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0}
 registration:
   association: {type: nearest_neighbor, max_distance: 1.0}
   metric: {type: point_to_plane}

@@ -5,8 +5,7 @@
 # of 50 city scans costs about ten integrations; BM_BaselineMap). No bootstrap: the field has
 # a surface after the first scan.
 preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.0}
-normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0,
-          vertex_map: scan}
+normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0}
 registration:
   association: {type: ray_cast, max_distance: 1.0}
   metric: {type: point_to_plane}

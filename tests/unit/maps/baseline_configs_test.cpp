@@ -52,8 +52,14 @@ TEST_CASE("baselines: the shipped configurations build and change only PUMA's st
         CHECK(r["registration"]["association"]["type"].as<std::string>() == stages[0]);
         CHECK(r["registration"]["metric"]["type"].as<std::string>() == stages[1]);
         CHECK(r["map"]["type"].as<std::string>() == stages[2]);
-        // Everything that is not a stage choice is PUMA's.
-        for (const char* section : {"preprocess", "normals", "tracking"}) {
+        // Everything that is not a stage choice is PUMA's, except that the baselines map
+        // every point: PUMA's reference replaces the scan by its range image's vertex map
+        // (about half the points), which no baseline of its Table I does.
+        CHECK(r["normals"]["vertex_map"].as<std::string>() == "none");
+        YAML::Node normals = YAML::Clone(r["normals"]);
+        normals["vertex_map"] = puma["normals"]["vertex_map"];
+        CHECK(YAML::Dump(normals) == YAML::Dump(puma["normals"]));
+        for (const char* section : {"preprocess", "tracking"}) {
             INFO(section);
             CHECK(YAML::Dump(r[section]) == YAML::Dump(puma[section]));
         }
