@@ -15,7 +15,6 @@
 #include "core/scan.hpp"
 #include "core/se3.hpp"
 #include "core/timings.hpp"
-#include "maps/last_scan_map.hpp"
 #include "maps/map.hpp"
 #include "normals/normal_estimator.hpp"
 #include "pipelines/pipeline_config.hpp"
