@@ -11,9 +11,9 @@
 # of every scan (a depth-10 Poisson of the 30-scan window costs about 20 s of CPU here; with
 # ground-truth poses only the fused windows, every 30 scans, are meshed); the TSDF with
 # ground-truth poses extracts its mesh only at the end. Measured run time on this 2-core
-# machine (shared with other work), --workers 1: 12.2 minutes - the ten runs 11 s (PPM, TSDF
-# at ground-truth poses) to 142 s (the 5 cm point map registering against itself), 8.5 minutes
-# together, then the simulation and the ten map evaluations (10^7 samples a mesh).
+# machine (shared with a build and other runs), --workers 1: 8.6 minutes - the ten runs 4 s
+# (surfels at ground-truth poses) to 118 s (the 5 cm point map registering against itself),
+# then the simulation and the ten map evaluations (10^7 samples a mesh).
 # Real data: add a dataset with `kitti: PATH, sequence: "00", frames: "0:60", ground_truth:
 # CLOUD.ply` (a dense ground-truth cloud in the LiDAR frame of the first scan).
 description: PUMA Table I - map accuracy with ground-truth and estimated poses, simulated city
