@@ -21,12 +21,9 @@ import os
 import subprocess
 import sys
 
+from plot_common import fail
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def fail(message):
-    print(f"{os.path.basename(sys.argv[0])}: error: {message}", file=sys.stderr)
-    sys.exit(1)
 
 
 def read_summary(folder):

@@ -13,20 +13,7 @@ import csv
 import os
 import sys
 
-
-
-def fail(message):
-    print(f"{os.path.basename(sys.argv[0])}: error: {message}", file=sys.stderr)
-    sys.exit(1)
-
-
-def pyplot():
-    """matplotlib's pyplot on the file-only Agg backend, imported once the inputs have been
-    read, so that bad input fails at once."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
+from plot_common import fail, pyplot
 
 
 def memory_file(path):

@@ -22,23 +22,11 @@ import csv
 import os
 import sys
 
+from plot_common import fail, pyplot
+
 
 COLUMNS = ["frame", "plane_rms_m", "plane_correlation", "raw_plane_rms_m",
            "raw_plane_correlation"]
-
-
-def fail(message):
-    print(f"{os.path.basename(sys.argv[0])}: error: {message}", file=sys.stderr)
-    sys.exit(1)
-
-
-def pyplot():
-    """matplotlib's pyplot on the file-only Agg backend, imported once the inputs have been
-    read, so that bad input fails at once."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
 
 
 def read_stats(path):

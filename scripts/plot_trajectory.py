@@ -18,22 +18,10 @@ import sys
 
 import numpy as np
 
+from plot_common import fail, pyplot
+
 
 AXES = {"xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
-
-
-def fail(message):
-    print(f"{os.path.basename(sys.argv[0])}: error: {message}", file=sys.stderr)
-    sys.exit(1)
-
-
-def pyplot():
-    """matplotlib's pyplot on the file-only Agg backend, imported once the inputs have been
-    read, so that bad input fails at once."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
 
 
 def read_positions(path):

@@ -24,25 +24,13 @@ import sys
 
 import numpy as np
 
+from plot_common import fail, pyplot
+
 
 PLY_TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2",
              "int16": "i2", "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4",
              "uint": "u4", "uint32": "u4", "float": "f4", "float32": "f4", "double": "f8",
              "float64": "f8"}
-
-
-def fail(message):
-    print(f"{os.path.basename(sys.argv[0])}: error: {message}", file=sys.stderr)
-    sys.exit(1)
-
-
-def pyplot():
-    """matplotlib's pyplot on the file-only Agg backend, imported once the inputs have been
-    read, so that bad input fails at once."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
 
 
 # --- reading -------------------------------------------------------------------------------

@@ -199,6 +199,7 @@ def main():
     # The views are oriented as documented: top = x right, y up; --azimuth 0 --elevation 0 =
     # looking along +x (the wall), z up, +y on the left.
     sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+    sys.path.insert(0, SCRIPTS)  # as when the script runs: its own folder first (plot_common)
     spec = importlib.util.spec_from_file_location(
         "render_mesh_errors", os.path.join(SCRIPTS, "render_mesh_errors.py"))
     render = importlib.util.module_from_spec(spec)
