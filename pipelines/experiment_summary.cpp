@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
+#include "pipelines/table_text.hpp"
 
 namespace lidarmesh {
 
@@ -20,22 +21,6 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 bool isCount(const std::string& name) {
     return name == "map_bytes" || name == "map_bytes_max" || name == "mesh_bytes" ||
            name == "num_frames" || name == "lost_frames" || name == "kitti_segments";
-}
-
-std::string texEscape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        if (c == '_' || c == '%' || c == '&' || c == '#' || c == '$') out += '\\';
-        out += c;
-    }
-    return out;
-}
-
-std::string csvField(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string out = "\"";
-    for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return out + "\"";
 }
 
 }  // namespace
@@ -115,11 +100,7 @@ void writeSummaries(const std::string& dir, const ExperimentConfig& config,
         for (const auto& row : rows) {
             out << csvField(row.dataset) << "," << csvField(row.variant) << ","
                 << csvField(row.run_dir);
-            for (double v : row.values) {
-                char buf[64];
-                std::snprintf(buf, sizeof buf, "%.9g", v);
-                out << "," << (std::isfinite(v) ? buf : "");
-            }
+            for (double v : row.values) out << "," << csvNumber(v);
             out << "\n";
         }
         f.commit();

@@ -1,11 +1,11 @@
 #include "pipelines/experiment_tables.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <optional>
 
 #include "io/atomic_file.hpp"
+#include "pipelines/table_text.hpp"
 
 namespace lidarmesh {
 
@@ -52,15 +52,6 @@ private:
     const ExperimentConfig& config_;
     std::map<std::pair<std::string, std::string>, std::size_t> index_;
 };
-
-std::string texEscape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        if (c == '_' || c == '%' || c == '&' || c == '#' || c == '$') out += '\\';
-        out += c;
-    }
-    return out;
-}
 
 }  // namespace
 
@@ -112,10 +103,7 @@ void writeLayoutTables(const std::string& dir, const ExperimentConfig& config,
                 out << t << "," << r;
                 for (const auto& c : column_names) {
                     const auto cell = grid.at(layout, t, r, c);
-                    const double v = cell ? rows[cell->row].values[cell->metric] : NAN;
-                    char buf[64];
-                    std::snprintf(buf, sizeof buf, "%.9g", v);
-                    out << "," << (std::isfinite(v) ? buf : "");
+                    out << "," << csvNumber(cell ? rows[cell->row].values[cell->metric] : NAN);
                 }
                 out << "\n";
             }
