@@ -128,11 +128,13 @@ std::vector<std::string> outputsOf(const fs::path& dir) {
 TEST_CASE("the papers' experiments in CI size tabulate as the papers do, twice alike",
           "[experiment][paper]") {
     const fs::path out = scratchDir("paper_experiments");
+    auto command = [&](const std::string& name) {
+        return "experiment " + std::string(LIDARMESH_SOURCE_DIR) + "/configs/experiments/ci/" +
+               name + ".yaml --workers 2 --out " + out.string();
+    };
     std::map<std::string, std::map<std::string, std::string>> first;  // experiment -> file -> text
     for (const auto& name : kExperiments) {
-        const std::string cmd = "experiment " + std::string(LIDARMESH_SOURCE_DIR) +
-                                "/configs/experiments/ci/" + name + ".yaml --workers 2 --out " +
-                                out.string();
+        const std::string cmd = command(name);
         std::string log;
         INFO(name);
         REQUIRE(runCli(cmd, &log) == 0);
@@ -288,9 +290,7 @@ TEST_CASE("the papers' experiments in CI size tabulate as the papers do, twice a
 
     // Again: every run is reused and every table and curve is the same bytes.
     for (const auto& name : kExperiments) {
-        const std::string cmd = "experiment " + std::string(LIDARMESH_SOURCE_DIR) +
-                                "/configs/experiments/ci/" + name + ".yaml --workers 2 --out " +
-                                out.string();
+        const std::string cmd = command(name);
         std::string log;
         INFO(name);
         REQUIRE(runCli(cmd, &log) == 0);
