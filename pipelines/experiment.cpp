@@ -25,6 +25,7 @@
 #include "pipelines/experiment_curves.hpp"
 #include "pipelines/experiment_summary.hpp"
 #include "pipelines/experiment_tables.hpp"
+#include "pipelines/map_metrics_json.hpp"
 #include "pipelines/odometry_pipeline.hpp"
 #include "pipelines/pipeline_config.hpp"
 #include "sim/simulate_sequence.hpp"
@@ -204,16 +205,7 @@ void writeMapMetrics(const fs::path& run_dir, const std::string& ground_truth,
     j["map"] = map_file;
     j["ground_truth"] = ground_truth;
     j["config_yaml"] = emit(config.toYaml());
-    j["metrics"] = {{"accuracy_m", m.accuracy},
-                    {"completeness_m", m.completeness},
-                    {"chamfer_l1_m", m.chamfer_l1},
-                    {"chamfer_l2_m", m.chamfer_l2},
-                    {"precision_percent", m.precision},
-                    {"recall_percent", m.recall},
-                    {"fscore_percent", m.fscore},
-                    {"far_percent", m.far_fraction},
-                    {"reconstruction_points", m.reconstruction_points},
-                    {"ground_truth_points", m.ground_truth_points}};
+    j["metrics"] = mapMetricsJson(m);
     AtomicFile f((run_dir / "map_metrics.json").string());
     f.stream() << j.dump(2) << "\n";
     f.commit();

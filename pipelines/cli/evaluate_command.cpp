@@ -20,6 +20,7 @@
 #include "io/atomic_file.hpp"
 #include "io/mesh_io.hpp"
 #include "io/point_cloud_io.hpp"
+#include "pipelines/map_metrics_json.hpp"
 #include "io/trajectory_io.hpp"
 
 namespace lidarmesh::cli {
@@ -210,22 +211,13 @@ int evaluateMapFiles(const MapOptions& o) {
         nlohmann::json settings;
         JsonFields writer{settings};
         config.fields(writer);
-        // NaN (no model point within truncation_accuracy) is written as null.
-        writeJson(o.json, {{"model", o.mesh.empty() ? o.cloud : o.mesh},
-                           {"model_type", o.mesh.empty() ? "cloud" : "mesh"},
-                           {"ground_truth", o.truth},
-                           {"config", settings},
-                           {"accuracy_m", m.accuracy},
-                           {"completeness_m", m.completeness},
-                           {"chamfer_l1_m", m.chamfer_l1},
-                           {"chamfer_l2_m", m.chamfer_l2},
-                           {"precision_percent", m.precision},
-                           {"recall_percent", m.recall},
-                           {"fscore_percent", m.fscore},
-                           {"far_fraction_percent", m.far_fraction},
-                           {"reconstruction_points", m.reconstruction_points},
-                           {"ground_truth_points", m.ground_truth_points},
-                           {"seconds", seconds}});
+        nlohmann::json j = {{"model", o.mesh.empty() ? o.cloud : o.mesh},
+                            {"model_type", o.mesh.empty() ? "cloud" : "mesh"},
+                            {"ground_truth", o.truth},
+                            {"config", settings}};
+        j.update(mapMetricsJson(m));
+        j["seconds"] = seconds;
+        writeJson(o.json, j);
     }
     return 0;
 }

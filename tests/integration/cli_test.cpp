@@ -183,7 +183,7 @@ TEST_CASE("evaluate map: a mesh or a cloud against a ground-truth cloud", "[cli]
     CHECK(j["accuracy_m"].get<double>() == Approx(0.05).epsilon(1e-6));
     CHECK(j["completeness_m"].get<double>() == Approx(0.05).epsilon(1e-6));
     CHECK(j["fscore_percent"].get<double>() == Approx(100.0));
-    CHECK(j["far_fraction_percent"].get<double>() == Approx(100.0));
+    CHECK(j["far_percent"].get<double>() == Approx(100.0));
     CHECK(j["config"]["threshold"] == 0.1);
     // A flag overrides the defaults: at a 4 cm threshold nothing is within reach.
     REQUIRE(runCli("evaluate map --gt " + g + " --cloud " + c + " --threshold 0.04 --json " +

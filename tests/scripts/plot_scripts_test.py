@@ -222,7 +222,7 @@ def main():
     # with `lidarmesh evaluate map` against 10^6 samples (1 mm apart on the 1 m^2 wall),
     # which can only be higher, by a few points at most.
     with open(j("map.json")) as f:
-        sampled = json.load(f)["far_fraction_percent"]
+        sampled = json.load(f)["far_percent"]
     share = re.search(r": ([0-9.]+) % of [0-9]+ ground-truth points farther than 0.03 m",
                       done[6].stdout)
     check(share and sampled - 0.5 <= float(share.group(1)) <= sampled + 0.01,

@@ -1,0 +1,18 @@
+#include "pipelines/map_metrics_json.hpp"
+
+namespace lidarmesh {
+
+nlohmann::json mapMetricsJson(const MapMetrics& m) {
+    return {{"accuracy_m", m.accuracy},
+            {"completeness_m", m.completeness},
+            {"chamfer_l1_m", m.chamfer_l1},
+            {"chamfer_l2_m", m.chamfer_l2},
+            {"precision_percent", m.precision},
+            {"recall_percent", m.recall},
+            {"fscore_percent", m.fscore},
+            {"far_percent", m.far_fraction},
+            {"reconstruction_points", m.reconstruction_points},
+            {"ground_truth_points", m.ground_truth_points}};
+}
+
+}  // namespace lidarmesh

@@ -1,0 +1,14 @@
+#pragma once
+// The map metrics as JSON: one set of key names for `lidarmesh evaluate map --json` and the
+// map_metrics.json of every experiment run, so a script reads either file the same way.
+// NaN (no model point within truncation_accuracy) is written as null.
+
+#include <nlohmann/json.hpp>
+
+#include "eval/map_metrics.hpp"
+
+namespace lidarmesh {
+
+nlohmann::json mapMetricsJson(const MapMetrics& m);
+
+}  // namespace lidarmesh
