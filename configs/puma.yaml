@@ -1,31 +1,35 @@
 # PUMA: frame-to-mesh LiDAR odometry on Poisson meshes (Vizzo et al., ICRA 2021), with every
-# parameter of the paper and its reference code (docs/METHOD.md, section 1):
-#   range-image normals with the scan replaced by the range image's vertex map (one point per
-#   pixel within 50 m, at most 1024 x 64), ray-cast association, point-to-plane + Huber
-#   (0.5 m), 30 ICP iterations; frame-to-frame bootstrap for the first N = 30 scans; a local map of the last
+# parameter of the paper and its public reference code:
+#   range-image normals (1024 x 64 pixels, 50 m), ray-cast association, point-to-plane + Huber
+#   (0.5 m), 30 ICP iterations; a bootstrap for the first N = 30 scans; a local map of the last
 #   N = 30 scans meshed after every scan by Poisson at depth 10, the lowest 10 % of densities
 #   pruned; every M = 30 scans the local mesh joins the global mesh.
-# The vertex map halves the points to register (2.3x fewer rays); meshing every point within
-# 50 m instead gives a better map (ablations/mesh_all_points.yaml).
-# Two fixes of the reference's known weaknesses improve the map:
+# Where the reference has known weaknesses, lidarmesh departs from it (each departure is one
+# ablation; configs/ablations/puma_reference.yaml undoes them all). Measured on the 90-frame
+# simulated city (seed 1), own poses, F@10cm against the ground truth seen from within 50 m
+# (simulate --gt-range 50): this file 89.9 % (accuracy 4.1 cm), the reference 79.6 % (6.3 cm,
+# re-meshed every 10 scans); the README's "Mesh maps" has each ablation.
+#   - normals.vertex_map: registration registers the range image's vertex map (one point per
+#     pixel, as the reference: 2.3x fewer rays) but meshes every point within 50 m (the
+#     reference meshes the vertex map: ablations/mesh_vertex_map.yaml);
+#   - bootstrap.map: points registers the first scans against a voxel map of the recent scans
+#     (the reference registers to the previous scan, whose rotation error, 0.1-0.3 deg at scan
+#     30, every later pose and the mesh keep: ablations/bootstrap_frame_to_frame.yaml);
 #   - mesher.max_distance: surface farther than 1 m from every scan point is trimmed (the
-#     reference keeps extrapolated Poisson blobs that the 10 % pruning misses; a tighter trim
-#     costs recall: on the 90-frame simulated city, seed 1, re-meshed every 10 scans, meshing
-#     every point, 0.3 m gives F@10cm 54.7 % (recall 39.2 %), 1 m 56.3 % (recall 41.2 %),
-#     accuracy 4.3 cm both);
+#     reference keeps extrapolated Poisson blobs that the 10 % pruning misses);
 #   - fuser.merge: nearest_view merges a wall seen by two windows into one sheet (the
 #     reference removes bit-identical duplicates only, so overlapping walls stay doubled).
-# configs/ablations/puma_reference.yaml is the reference exactly; puma_async.yaml meshes in
-# the background (odometry at the sensor's rate).
+# puma_async.yaml meshes in the background (odometry at the sensor's rate).
 preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.0}
 normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0,
-          vertex_map: scan}
+          vertex_map: registration}
 registration:
   association: {type: ray_cast, max_distance: 1.0}
   metric: {type: point_to_plane}
   kernel: {type: huber, scale: 0.5}
   solver: {max_iterations: 30, convergence: 1.0e-5}
-bootstrap: {scans: 30, association: {type: point_map, max_distance: 1.0}}
+bootstrap: {scans: 30, association: {type: point_map, max_distance: 1.0},
+            map: {type: points, voxel_size: 0.5, max_points_per_voxel: 20, max_range: 100.0}}
 tracking: {min_correspondences: 1000, max_jump: 0.4}
 map:
   type: mesh

@@ -1,6 +1,7 @@
 #include "pipelines/odometry_pipeline.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "core/deskew.hpp"
 #include "core/error.hpp"
@@ -189,7 +190,8 @@ FrameResult OdometryPipeline::processFrame(const Scan& input,
     }
     {
         ScopedTimer t(out.timings, "preprocess");
-        source = voxelDownsample(scan, config_.preprocess.voxel);
+        const std::optional<Scan> vertex_map = normals_->registrationSource(scan);
+        source = voxelDownsample(vertex_map ? *vertex_map : scan, config_.preprocess.voxel);
     }
     {
         ScopedTimer t(out.timings, "registration");

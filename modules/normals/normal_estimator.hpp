@@ -2,6 +2,8 @@
 // Stage `normals`: per-point surface normals of a scan, in the sensor frame, oriented towards
 // the sensor. Points without a reliable normal get the zero vector.
 
+#include <optional>
+
 #include "core/registry.hpp"
 #include "core/scan.hpp"
 
@@ -14,6 +16,10 @@ public:
     virtual void compute(Scan& scan) const = 0;
     // False for `none`: metrics that need normals refuse to run with it.
     virtual bool producesNormals() const { return true; }
+    // The points to register, when they are not the scan that compute() filled: only
+    // range_image with vertex_map: registration returns one (the scan's vertex map, while the
+    // map receives every point). nullopt: register the scan itself.
+    virtual std::optional<Scan> registrationSource(const Scan& /*scan*/) const { return std::nullopt; }
 };
 
 // Every built-in normal estimator; see registry.cpp.

@@ -100,4 +100,9 @@ void RangeImageNormals::compute(Scan& scan) const {
     if (config_.vertex_map == "scan") scan = vertexMap(scan, winner);
 }
 
+std::optional<Scan> RangeImageNormals::registrationSource(const Scan& scan) const {
+    if (config_.vertex_map != "registration") return std::nullopt;
+    return vertexMap(scan, project(scan).winner);
+}
+
 }  // namespace lidarmesh

@@ -9,7 +9,18 @@
 // point of their pixel drop out, leaving at most W x H points (65536 at 1024 x 64).
 //   vertex_map: none    every point keeps its place and gets its pixel's normal;
 //   vertex_map: scan    the scan is replaced by its vertex map, for registration and mapping
-//                       alike (the reference).
+//                       alike (the reference);
+//   vertex_map: registration
+//                       registration uses the vertex map (half the rays), the map receives
+//                       every point with its normal (a denser mesh).
+//
+// max_gap: two neighbouring pixels are the same surface when they lie within max_gap x range
+// of each other. The ground is the surface seen at the most grazing angle: from a sensor h
+// above it, two beams dtheta apart meet it about d^2 dtheta / h apart at range d, which for a
+// 64-beam sensor (dtheta 0.42-0.5 deg, h 1.73 m) is 0.21-0.25 d at 50 m. The default 0.3
+// keeps the ground out to 50-60 m; at 0.1 every ground point beyond about 25 m lost its
+// normal, so the mesher never saw it (on the simulated city, the Poisson map's recall of the
+// ground 30-50 m from the path fell to 15-45 %).
 
 #include <string>
 #include <vector>
@@ -27,7 +38,7 @@ public:
         double fov_down = -25.0;  // degrees
         double max_range = 50.0;  // metres; farther points get no normal
         // Neighbours farther apart than this (relative to range) are not the same surface.
-        double max_gap = 0.1;  // fraction of the range
+        double max_gap = 0.3;  // fraction of the range
         std::string vertex_map = "none";
         template <class V>
         void fields(V& v) {
@@ -37,13 +48,15 @@ public:
             v("fov_down", fov_down, "lower edge of the vertical field of view [deg]");
             v("max_range", max_range, "points beyond this range get no normal [m]");
             v("max_gap", max_gap, "largest neighbour distance, as a fraction of the range");
-            v("vertex_map", vertex_map, Choices{"none", "scan"},
-              "none | scan: the scan becomes its range image's vertex map (the reference)");
+            v("vertex_map", vertex_map, Choices{"none", "scan", "registration"},
+              "none | scan: the scan becomes its range image's vertex map (the reference) | "
+              "registration: register the vertex map, map every point");
         }
         void validate(const ConfigNode& node) const;
     };
     explicit RangeImageNormals(const Config& config) : config_(config) {}
     void compute(Scan& scan) const override;
+    std::optional<Scan> registrationSource(const Scan& scan) const override;
 
 private:
     struct Projection {

@@ -4,12 +4,13 @@
 // is tuned to these frames: the configurations are the shipped configs/kitti/*.yaml (the
 // generic ones plus deskewing, which KITTI's scans need).
 //
-// The finding on these frames (README, "The shared KITTI frames"): every ICP measures
-// 0.69-0.78 m a frame, rising steadily, where the ground truth has a constant 0.86 m, so both
-// ICPs are about 13 cm a frame from the truth and within 2 mm of each other. lidarmesh must be
-// as close to the truth as the reference up to 0.5 mm of mean step error and 0.1 % of drift:
-// equally valid ICP settings (metric, normals, voxel) spread over 126-137 mm here, so a finer
-// ordering of two ICPs would be noise.
+// The finding on these frames (README, "A note on the shared KITTI frames"): every ICP
+// measures 0.69-0.78 m a frame, rising steadily, where the ground truth has a constant 0.86 m,
+// so both ICPs are about 13 cm a frame from the truth and within a few mm of each other.
+// lidarmesh must be at least as close to the truth as the reference, in mean step error and in
+// final drift. Measured: 125.3 mm / 14.49 % against Open3D's 128.0 mm / 14.76 %. (Twelve
+// equally valid ICP settings spread over 126-137 mm, measured before the range-image normals'
+// max_gap became 0.3, so the margin is small against that spread.)
 #include <catch2/catch.hpp>
 
 #include "eval/odometry_metrics.hpp"
@@ -65,8 +66,8 @@ TEST_CASE("KITTI 00 frames 0-7: frame-to-frame ICP vs the Open3D reference",
          << ours.mean_step_error << " m, drift " << 100 * ours.final_drift
          << " %; Open3D reference " << theirs.mean_step_error << " m, " << 100 * theirs.final_drift
          << " %");
-    CHECK(ours.mean_step_error <= theirs.mean_step_error + 0.0005);
-    CHECK(ours.final_drift <= theirs.final_drift + 0.001);
+    CHECK(ours.mean_step_error <= theirs.mean_step_error);
+    CHECK(ours.final_drift <= theirs.final_drift);
     // And the two ICPs agree with each other far better than either agrees with the truth.
     const Errors between = errorsAgainst(run.estimate, reference);
     CHECK(between.mean_step_error < 0.05);
@@ -82,6 +83,6 @@ TEST_CASE("KITTI 00 frames 0-7: frame-to-map ICP", "[integration][kitti]") {
     const Errors theirs = errorsAgainst(reference, run.truth);
     WARN("frame-to-map vs ground truth: mean step error " << ours.mean_step_error << " m, drift "
                                                           << 100 * ours.final_drift << " %");
-    CHECK(ours.mean_step_error <= theirs.mean_step_error + 0.0005);
-    CHECK(ours.final_drift <= theirs.final_drift + 0.001);
+    CHECK(ours.mean_step_error <= theirs.mean_step_error);
+    CHECK(ours.final_drift <= theirs.final_drift);
 }

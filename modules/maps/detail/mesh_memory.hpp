@@ -1,5 +1,5 @@
 #pragma once
-// A mesh's bytes split as PUMA counts them (Fig. 4; docs/METHOD.md: vertices x 3 x float64 +
+// A mesh's bytes split as PUMA counts them (Fig. 4 and its reference code: vertices x 3 x float64 +
 // triangles x 3 x int32) and the rest lidarmesh stores with it (normals, vertex attributes).
 // The two add up to TriangleMesh::memoryBytes().
 

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include <catch2/catch.hpp>
@@ -86,27 +87,32 @@ TEST_CASE("each odometry ablation differs from puma.yaml in its own stages only"
     }
 }
 
-TEST_CASE("mesh_all_points.yaml differs from puma.yaml in the vertex map only",
+TEST_CASE("mesh_vertex_map.yaml and register_all_points.yaml differ from puma.yaml in the "
+          "vertex map only",
           "[config][layers][ablations]") {
     const std::string dir = std::string(LIDARMESH_SOURCE_DIR) + "/configs/";
     YAML::Node puma = OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
-    YAML::Node all = OdometryPipeline(PipelineConfig::load(dir + "ablations/mesh_all_points.yaml"))
-                         .resolvedConfig();
-    CHECK(puma["normals"]["vertex_map"].as<std::string>() == "scan");
-    CHECK(all["normals"]["vertex_map"].as<std::string>() == "none");
-    all["normals"]["vertex_map"] = "scan";
-    CHECK(YAML::Dump(all) == YAML::Dump(puma));
+    CHECK(puma["normals"]["vertex_map"].as<std::string>() == "registration");
+    for (const auto& [file, mode] : std::map<std::string, std::string>{
+             {"ablations/mesh_vertex_map.yaml", "scan"},
+             {"ablations/register_all_points.yaml", "none"}}) {
+        INFO(file);
+        YAML::Node ablation = OdometryPipeline(PipelineConfig::load(dir + file)).resolvedConfig();
+        CHECK(ablation["normals"]["vertex_map"].as<std::string>() == mode);
+        ablation["normals"]["vertex_map"] = "registration";
+        CHECK(YAML::Dump(ablation) == YAML::Dump(puma));
+    }
 }
 
-TEST_CASE("bootstrap_frame_to_map.yaml differs from puma.yaml in the bootstrap map only",
+TEST_CASE("bootstrap_frame_to_frame.yaml differs from puma.yaml in the bootstrap map only",
           "[config][layers][ablations]") {
     const std::string dir = std::string(LIDARMESH_SOURCE_DIR) + "/configs/";
     YAML::Node puma = OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
     YAML::Node boot =
-        OdometryPipeline(PipelineConfig::load(dir + "ablations/bootstrap_frame_to_map.yaml"))
+        OdometryPipeline(PipelineConfig::load(dir + "ablations/bootstrap_frame_to_frame.yaml"))
             .resolvedConfig();
-    CHECK(puma["bootstrap"]["map"]["type"].as<std::string>() == "last_scan");
-    CHECK(boot["bootstrap"]["map"]["type"].as<std::string>() == "points");
+    CHECK(puma["bootstrap"]["map"]["type"].as<std::string>() == "points");
+    CHECK(boot["bootstrap"]["map"]["type"].as<std::string>() == "last_scan");
     boot["bootstrap"]["map"] = puma["bootstrap"]["map"];
     CHECK(YAML::Dump(boot) == YAML::Dump(puma));
 }

@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -158,4 +159,61 @@ TEST_CASE("range-image normals: the vertex map keeps the nearest point of each p
     const NormalErrors e = compareWithWorld(scan);
     CHECK(e.quantile(0.8) < 1.0);
     CHECK(e.facing_away == 0);
+}
+
+TEST_CASE("range-image normals reach the ground out to max_range", "[normals][range_image]") {
+    // Two beams 0.42 deg apart meet the ground from 1.73 m about 0.2 x range apart at 50 m; the
+    // default max_gap must take them for the same surface, or the mesher never sees that ground.
+    const Scan input = cityScan(false);
+    const sim::Simulator& sim = simulator(false);
+    const SE3 pose = sim.sensorPose(sim.frameTime(2));
+    auto groundWithNormal = [&](const RangeImageNormals::Config& c) {
+        Scan scan = input;
+        RangeImageNormals{c}.compute(scan);
+        std::size_t ground = 0, with_normal = 0;
+        for (std::size_t i = 0; i < scan.size(); ++i) {
+            const double range = (scan.points[i] - scan.origin).norm();
+            // Ground: well below the sensor, 35-48 m away (the road and pavements are flat).
+            if (range < 35.0 || range > 48.0) continue;
+            if ((pose * scan.points[i]).z() > (pose * scan.origin).z() - 1.5) continue;
+            ++ground;
+            if (!scan.normals[i].isZero()) ++with_normal;
+        }
+        REQUIRE(ground > 200);
+        return static_cast<double>(with_normal) / static_cast<double>(ground);
+    };
+    RangeImageNormals::Config strict;
+    strict.max_gap = 0.1;
+    const double fraction = groundWithNormal(RangeImageNormals::Config{});
+    const double strict_fraction = groundWithNormal(strict);
+    CAPTURE(fraction, strict_fraction);
+    CHECK(fraction > 0.8);
+    CHECK(strict_fraction < 0.5);  // why the default is not 0.1
+}
+
+TEST_CASE("range-image normals: vertex_map registration keeps every point for the map",
+          "[normals][range_image][vertex_map]") {
+    const Scan input = cityScan(false);
+    RangeImageNormals::Config c;
+    c.vertex_map = "scan";
+    Scan replaced = input;
+    RangeImageNormals{c}.compute(replaced);
+    Scan every = input;
+    RangeImageNormals{RangeImageNormals::Config{}}.compute(every);
+    CHECK_FALSE(RangeImageNormals{RangeImageNormals::Config{}}.registrationSource(every));
+
+    c.vertex_map = "registration";
+    Scan scan = input;
+    const RangeImageNormals normals{c};
+    normals.compute(scan);
+    // The map's scan is untouched but for its normals, the same as with vertex_map: none...
+    REQUIRE(scan.size() == input.size());
+    CHECK(scan.points == input.points);
+    CHECK(scan.normals == every.normals);
+    // ... and registration gets exactly the vertex map of vertex_map: scan.
+    const std::optional<Scan> source = normals.registrationSource(scan);
+    REQUIRE(source);
+    CHECK(source->points == replaced.points);
+    CHECK(source->normals == replaced.normals);
+    CHECK(source->pixels == replaced.pixels);
 }

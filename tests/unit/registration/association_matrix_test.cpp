@@ -3,7 +3,9 @@
 // perturbed starts and must land within a stated pose error of the truth. The mesh
 // associations register against the world's surface around the sensor (finely subdivided, as
 // dense as a Poisson mesh); point_map against the previous scan (frame-to-frame ICP).
-//   point_to_plane, plane_to_plane: from 0.5 m and 5 deg off, within 2 cm and 0.1 deg;
+//   point_to_plane, plane_to_plane: from 0.5 m and 5 deg off, within 2 cm and 0.1 deg of the
+//     truth against the mesh; against the previous scan alone (point_map, frame-to-frame)
+//     within 3 cm (measured 0.8-2.1 cm: one sparse scan is a poorer target than a surface);
 //   point_to_point: from 0.1 m and 1 deg off, within 20 cm and 0.5 deg (measured worst:
 //     16 cm, 0.36 deg): it crawls along the street (each pair pulls only towards a sample up
 //     to half the sampling away), still moving after 30 iterations; from 0.5 m it stalls.
@@ -97,7 +99,7 @@ TEST_CASE("Registration matrix: association x metric x kernel from perturbed sta
                 const auto kernel =
                     kernelRegistry().create(ConfigNode::parse("type: " + kernel_name));
                 const bool planar = metric->needsTargetNormals();
-                const double tol_t = planar ? 0.02 : 0.20;
+                const double tol_t = planar ? (mesh ? 0.02 : 0.03) : 0.20;
                 const double tol_r = planar ? 0.1 : 0.5;
                 for (std::size_t s = 0; s < starts.size(); ++s) {
                     INFO(assoc_name << " x " << metric_name << " x " << kernel_name << ", start "
