@@ -176,6 +176,7 @@ FrameResult OdometryPipeline::processFrame(const Scan& input,
     FrameResult out;
     Scan scan;
     Scan source;
+    std::optional<Scan> vertex_map;  // what registration uses instead of `scan`, if anything
     // Constant-velocity model: the last motion, repeated (identity until two poses exist).
     const SE3 motion = poses_.size() > 1 ? poses_[poses_.size() - 2].inverse() * poses_.back()
                                          : SE3::identity();
@@ -186,11 +187,10 @@ FrameResult OdometryPipeline::processFrame(const Scan& input,
     }
     {
         ScopedTimer t(out.timings, "normals");
-        normals_->compute(scan);
+        vertex_map = normals_->computeWithSource(scan);
     }
     {
         ScopedTimer t(out.timings, "preprocess");
-        const std::optional<Scan> vertex_map = normals_->registrationSource(scan);
         source = voxelDownsample(vertex_map ? *vertex_map : scan, config_.preprocess.voxel);
     }
     {

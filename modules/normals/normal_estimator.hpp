@@ -16,10 +16,13 @@ public:
     virtual void compute(Scan& scan) const = 0;
     // False for `none`: metrics that need normals refuse to run with it.
     virtual bool producesNormals() const { return true; }
-    // The points to register, when they are not the scan that compute() filled: only
-    // range_image with vertex_map: registration returns one (the scan's vertex map, while the
-    // map receives every point). nullopt: register the scan itself.
-    virtual std::optional<Scan> registrationSource(const Scan& /*scan*/) const { return std::nullopt; }
+    // compute(), returning the points to register when they are not the scan it filled: only
+    // range_image with vertex_map: registration returns them (the scan's vertex map, made from
+    // the same projection, while the map receives every point). nullopt: register the scan.
+    virtual std::optional<Scan> computeWithSource(Scan& scan) const {
+        compute(scan);
+        return std::nullopt;
+    }
 };
 
 // Every built-in normal estimator; see registry.cpp.

@@ -58,10 +58,10 @@ Scan RangeImageNormals::vertexMap(const Scan& scan, const std::vector<int>& winn
     return vertices;
 }
 
-void RangeImageNormals::compute(Scan& scan) const {
+RangeImageNormals::Projection RangeImageNormals::fillNormals(Scan& scan) const {
     const int W = config_.width;
     const int H = config_.height;
-    const Projection proj = project(scan);
+    Projection proj = project(scan);
     const std::vector<int>& winner = proj.winner;
     const std::vector<double>& range = proj.range;
 
@@ -97,12 +97,19 @@ void RangeImageNormals::compute(Scan& scan) const {
             scan.normals[i] = pixel_normal[pix];
         }
     }
-    if (config_.vertex_map == "scan") scan = vertexMap(scan, winner);
+    return proj;
 }
 
-std::optional<Scan> RangeImageNormals::registrationSource(const Scan& scan) const {
-    if (config_.vertex_map != "registration") return std::nullopt;
-    return vertexMap(scan, project(scan).winner);
+void RangeImageNormals::compute(Scan& scan) const {
+    const Projection proj = fillNormals(scan);
+    if (config_.vertex_map == "scan") scan = vertexMap(scan, proj.winner);
+}
+
+std::optional<Scan> RangeImageNormals::computeWithSource(Scan& scan) const {
+    const Projection proj = fillNormals(scan);
+    if (config_.vertex_map == "registration") return vertexMap(scan, proj.winner);
+    if (config_.vertex_map == "scan") scan = vertexMap(scan, proj.winner);
+    return std::nullopt;
 }
 
 }  // namespace lidarmesh

@@ -56,7 +56,7 @@ public:
     };
     explicit RangeImageNormals(const Config& config) : config_(config) {}
     void compute(Scan& scan) const override;
-    std::optional<Scan> registrationSource(const Scan& scan) const override;
+    std::optional<Scan> computeWithSource(Scan& scan) const override;
 
 private:
     struct Projection {
@@ -65,6 +65,8 @@ private:
         std::vector<double> range;  // per point
     };
     Projection project(const Scan& scan) const;
+    // Fills scan.normals; the projection it made, for the vertex map.
+    Projection fillNormals(Scan& scan) const;
     Scan vertexMap(const Scan& scan, const std::vector<int>& winner) const;
     Config config_;
 };

@@ -199,19 +199,19 @@ TEST_CASE("range-image normals: vertex_map registration keeps every point for th
     Scan replaced = input;
     RangeImageNormals{c}.compute(replaced);
     Scan every = input;
-    RangeImageNormals{RangeImageNormals::Config{}}.compute(every);
-    CHECK_FALSE(RangeImageNormals{RangeImageNormals::Config{}}.registrationSource(every));
+    CHECK_FALSE(RangeImageNormals{RangeImageNormals::Config{}}.computeWithSource(every));
+    Scan again = input;  // with vertex_map: scan the replaced scan itself registers
+    CHECK_FALSE(RangeImageNormals{c}.computeWithSource(again));
+    CHECK(again.points == replaced.points);
 
     c.vertex_map = "registration";
     Scan scan = input;
-    const RangeImageNormals normals{c};
-    normals.compute(scan);
+    const std::optional<Scan> source = RangeImageNormals{c}.computeWithSource(scan);
     // The map's scan is untouched but for its normals, the same as with vertex_map: none...
     REQUIRE(scan.size() == input.size());
     CHECK(scan.points == input.points);
     CHECK(scan.normals == every.normals);
     // ... and registration gets exactly the vertex map of vertex_map: scan.
-    const std::optional<Scan> source = normals.registrationSource(scan);
     REQUIRE(source);
     CHECK(source->points == replaced.points);
     CHECK(source->normals == replaced.normals);
