@@ -19,8 +19,9 @@
 // above it, two beams dtheta apart meet it about d^2 dtheta / h apart at range d, which for a
 // 64-beam sensor (dtheta 0.42-0.5 deg, h 1.73 m) is 0.21-0.25 d at 50 m. The default 0.3
 // keeps the ground out to 50-60 m; at 0.1 every ground point beyond about 25 m lost its
-// normal, so the mesher never saw it (on the simulated city, the Poisson map's recall of the
-// ground 30-50 m from the path fell to 15-45 %).
+// normal, so the mesher never saw it (on the simulated city at ground-truth poses, the Poisson
+// map recalled 30 % of the ground truth 30-40 m from the path and 12 % at 40-60 m, where the
+// raw points recalled 69 % and 50 %).
 
 #include <string>
 #include <vector>
