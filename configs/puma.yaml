@@ -37,8 +37,8 @@ map:
   min_scans: 30         # the first mesh is of the first N scans, when the bootstrap ends
   remesh_every: 1       # k: re-mesh after every scan, as the reference
   async: false          # true: re-mesh in the background, register on the latest mesh
-  voxel: 0.0            # no downsampling of the window before Poisson
-  mesher: {type: poisson, backend: open3d, depth: 10, scale: 1.1, linear_fit: false, threads: 1,
-           max_distance: 1.0}
+  voxel: 0.1            # one point a 10 cm voxel in the window before Poisson
+  mesher: {type: poisson, backend: pcl, density: support, density_radius: 0.0, depth: 10,
+           scale: 1.1, threads: 1, max_distance: 1.0}
   pruner: {type: density_quantile, quantile: 0.1}
   fuser: {type: mesh_window, every: 30, merge: nearest_view, distance: 0.1, normal_angle: 45.0}

@@ -8,5 +8,6 @@ base: ../puma.yaml
 normals: {vertex_map: scan}
 bootstrap: {map: {type: last_scan}}
 map:
-  mesher: {max_distance: 0.0}
+  voxel: 0.0
+  mesher: {backend: open3d, density: octree, max_distance: 0.0}
   fuser: {merge: none}

@@ -67,21 +67,19 @@ TriangleMesh PoissonMesher::reconstruct(const PointCloud& input) const {
     Eigen::Vector3d centre;
     const PointCloud points = usablePoints(input, centre);
     if (points.size() < 10) return {};
-    // One kd-tree over the input serves the pcl density and the trimming.
+    // One kd-tree over the input serves the support density and the trimming.
     std::unique_ptr<meshing_detail::PointSupport> support;
     auto near_input = [&]() -> const meshing_detail::PointSupport& {
         if (!support) support = std::make_unique<meshing_detail::PointSupport>(points.points);
         return *support;
     };
-    TriangleMesh mesh;
-    if (config_.backend == "pcl") {
-        mesh = meshing_detail::poissonPcl(points, config_);
+    TriangleMesh mesh = config_.backend == "pcl" ? meshing_detail::poissonPcl(points, config_)
+                                                 : meshing_detail::poissonOpen3d(points, config_);
+    if (config_.density == "support") {
         const double radius = config_.density_radius > 0.0
                                   ? config_.density_radius
                                   : 2.0 * meshing_detail::finestCell(points, config_);
         mesh.vertex_attributes["density"] = near_input().supportDensity(mesh.vertices, radius);
-    } else {
-        mesh = meshing_detail::poissonOpen3d(points, config_);
     }
     if (config_.max_distance > 0.0 && !mesh.vertices.empty()) {
         mesh.keepVertices(near_input().anyWithin(mesh.vertices, config_.max_distance));

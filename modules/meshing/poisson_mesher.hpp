@@ -1,12 +1,12 @@
 #pragma once
 // mesher: {type: poisson} - screened Poisson surface reconstruction (Kazhdan and Hoppe 2013)
 // of a local map, PUMA's mesher (Vizzo et al. 2021, Sec. III-C). Every vertex carries a
-// "density" attribute for the pruner:
-//   backend open3d: Open3D's PoissonRecon port, density = the octree sample density it returns
-//                   (what PUMA's reference code prunes on);
-//   backend pcl:    pcl::Poisson, density = the number of input points within density_radius
-//                   of the vertex (a kd-tree count: PCL returns no densities); a vertex with
-//                   none gets minus its distance to the nearest input point.
+// "density" attribute for the pruner, by `density`:
+//   octree:  the octree sample density at the vertex, which Open3D's PoissonRecon port
+//            returns (what PUMA's reference code prunes on); backend open3d only;
+//   support: the number of input points within density_radius of the vertex (a kd-tree
+//            count); a vertex with none gets minus its distance to the nearest input point.
+//            Either backend: pcl::Poisson returns no densities, so it needs this.
 // Triangle normals are computed, so the mesh can be a ray-casting target as it is.
 
 #include <string>
@@ -20,6 +20,7 @@ class PoissonMesher : public Mesher {
 public:
     struct Config : lidarmesh::Config<Config> {
         std::string backend = "open3d";
+        std::string density = "octree";
         int depth = 10;           // octree depth: a grid of at most 2^depth cells per side
         double scale = 1.1;       // reconstruction cube / bounding cube of the samples
         bool linear_fit = false;  // open3d: place iso-vertices by linear interpolation
@@ -27,7 +28,7 @@ public:
         // triangle or two from run to run), and no OpenMP threads spinning against the
         // odometry's TBB threads when meshing runs in the background. 0 = all cores.
         int threads = 1;
-        // pcl: radius of the density count [m]; 0 = two cells of the finest octree level.
+        // density support: radius of the count [m]; 0 = two cells of the finest octree level.
         double density_radius = 0.0;
         // Drop vertices farther than this from every input point [m], with their triangles;
         // 0 keeps them (the reference). Removes Poisson's extrapolated membranes outright.
@@ -35,12 +36,14 @@ public:
         template <class V>
         void fields(V& v) {
             v("backend", backend, Choices{"open3d", "pcl"}, "Poisson implementation");
+            v("density", density, Choices{"octree", "support"},
+              "vertex density: octree sample density (open3d) or input points nearby");
             v("depth", depth, "octree depth (PUMA: 10)");
             v("scale", scale, "reconstruction cube / bounding cube of the points");
             v("linear_fit", linear_fit, "open3d: linear interpolation of iso-vertices");
             v("threads", threads, "OpenMP threads, 0 = all cores (not bit-reproducible)");
             v("density_radius", density_radius,
-              "pcl: density = input points within this radius [m], 0 = 2 finest cells");
+              "density support: count radius [m], 0 = 2 finest cells");
             v("max_distance", max_distance,
               "drop vertices farther than this from the input points [m], 0 = keep all");
         }
@@ -49,6 +52,9 @@ public:
             require(scale >= 1.0, node, "scale", ">= 1", scale);
             require(threads >= 0, node, "threads", ">= 0", threads);
             require(density_radius >= 0.0, node, "density_radius", ">= 0", density_radius);
+            require(!(backend == "pcl" && density == "octree"), node, "density",
+                    "support with backend pcl (pcl::Poisson returns no octree densities)",
+                    density);
             require(max_distance >= 0.0, node, "max_distance", ">= 0", max_distance);
         }
     };

@@ -111,7 +111,7 @@ double fractionWithin5cm(const TriangleMesh& mesh, const TriangleMesh& reference
     return static_cast<double>(near) / static_cast<double>(samples.size());
 }
 
-// Args: backend (0 = open3d, 1 = pcl), depth, threads (0 = all cores), max_distance [cm],
+// Args: variant (0 = open3d, 1 = pcl, 2 = open3d with density support), depth, threads (0 = all cores), max_distance [cm],
 // voxel [cm] (the map's downsampling of the window, timed with the meshing).
 void BM_PoissonWindow(benchmark::State& state) {
     const CityWindow& w = cityWindow();
@@ -121,7 +121,8 @@ void BM_PoissonWindow(benchmark::State& state) {
     }
     const double voxel = 0.01 * static_cast<double>(state.range(4));
     PoissonMesher::Config c;
-    c.backend = state.range(0) == 0 ? "open3d" : "pcl";
+    c.backend = state.range(0) == 1 ? "pcl" : "open3d";
+    c.density = state.range(0) == 0 ? "octree" : "support";
     c.depth = static_cast<int>(state.range(1));
     c.threads = static_cast<int>(state.range(2));
     c.max_distance = 0.01 * static_cast<double>(state.range(3));
@@ -139,14 +140,14 @@ void BM_PoissonWindow(benchmark::State& state) {
         benchmark::DoNotOptimize(mesh.vertices.data());
     }
     DensityQuantilePruner(DensityQuantilePruner::Config{}).prune(mesh);
-    state.SetLabel(c.backend);
+    state.SetLabel(c.backend + " " + c.density);
     state.counters["points"] = double(points);
     state.counters["vertices"] = double(mesh.vertices.size());
     state.counters["MB"] = double(mesh.memoryBytes()) / 1e6;
     state.counters["within_5cm"] = fractionWithin5cm(mesh, w.world);
 }
 BENCHMARK(BM_PoissonWindow)
-    ->ArgNames({"pcl", "depth", "threads", "trim_cm", "voxel_cm"})
+    ->ArgNames({"variant", "depth", "threads", "trim_cm", "voxel_cm"})
     ->Args({0, 9, 1, 0, 0})
     ->Args({1, 9, 1, 0, 0})
     ->Args({0, 10, 1, 0, 0})
@@ -155,9 +156,12 @@ BENCHMARK(BM_PoissonWindow)
     ->Args({1, 10, 0, 0, 0})
     ->Args({0, 10, 1, 100, 0})
     ->Args({1, 10, 1, 100, 0})
+    ->Args({2, 10, 1, 100, 0})
     ->Args({0, 10, 1, 30, 0})
     ->Args({1, 10, 1, 30, 0})
     ->Args({0, 10, 1, 100, 10})
+    ->Args({1, 10, 1, 100, 10})
+    ->Args({2, 10, 1, 100, 10})
     ->Args({0, 10, 1, 100, 5})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond)

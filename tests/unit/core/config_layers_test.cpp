@@ -87,32 +87,62 @@ TEST_CASE("each odometry ablation differs from puma.yaml in its own stages only"
     }
 }
 
-TEST_CASE("mesh_vertex_map.yaml and register_all_points.yaml differ from puma.yaml in the "
-          "vertex map only",
-          "[config][layers][ablations]") {
-    const std::string dir = std::string(LIDARMESH_SOURCE_DIR) + "/configs/";
-    YAML::Node puma = OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
-    CHECK(puma["normals"]["vertex_map"].as<std::string>() == "registration");
-    for (const auto& [file, mode] : std::map<std::string, std::string>{
-             {"ablations/mesh_vertex_map.yaml", "scan"},
-             {"ablations/register_all_points.yaml", "none"}}) {
-        INFO(file);
-        YAML::Node ablation = OdometryPipeline(PipelineConfig::load(dir + file)).resolvedConfig();
-        CHECK(ablation["normals"]["vertex_map"].as<std::string>() == mode);
-        ablation["normals"]["vertex_map"] = "registration";
-        CHECK(YAML::Dump(ablation) == YAML::Dump(puma));
+namespace {
+// The dotted paths of the leaves in which two resolved configurations differ; a stage whose
+// type changed counts as one leaf (its other keys belong to the type).
+void differingPaths(const YAML::Node& a, const YAML::Node& b, const std::string& path,
+                    std::set<std::string>& out) {
+    if (a.IsMap() && b.IsMap() && YAML::Dump(a["type"]) == YAML::Dump(b["type"])) {
+        std::set<std::string> keys;
+        for (const auto& kv : a) keys.insert(kv.first.as<std::string>());
+        for (const auto& kv : b) keys.insert(kv.first.as<std::string>());
+        for (const auto& key : keys) {
+            differingPaths(a[key], b[key], path.empty() ? key : path + "." + key, out);
+        }
+    } else if (YAML::Dump(a) != YAML::Dump(b)) {
+        out.insert(path);
     }
 }
+}  // namespace
 
-TEST_CASE("bootstrap_frame_to_frame.yaml differs from puma.yaml in the bootstrap map only",
+TEST_CASE("each departure of puma.yaml from the reference has an ablation that undoes only it",
           "[config][layers][ablations]") {
     const std::string dir = std::string(LIDARMESH_SOURCE_DIR) + "/configs/";
-    YAML::Node puma = OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
-    YAML::Node boot =
-        OdometryPipeline(PipelineConfig::load(dir + "ablations/bootstrap_frame_to_frame.yaml"))
-            .resolvedConfig();
-    CHECK(puma["bootstrap"]["map"]["type"].as<std::string>() == "points");
-    CHECK(boot["bootstrap"]["map"]["type"].as<std::string>() == "last_scan");
-    boot["bootstrap"]["map"] = puma["bootstrap"]["map"];
-    CHECK(YAML::Dump(boot) == YAML::Dump(puma));
+    const YAML::Node puma = OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
+    const std::set<std::string> vertex_map{"normals.vertex_map"};
+    const std::set<std::string> bootstrap{"bootstrap.map"};
+    const std::set<std::string> mesher{"map.mesher.backend", "map.mesher.density"};
+    const std::set<std::string> voxel{"map.voxel"};
+    const std::set<std::string> trim{"map.mesher.max_distance"};
+    const std::set<std::string> merge{"map.fuser.merge"};
+    std::set<std::string> reference;
+    for (const auto* part : {&vertex_map, &bootstrap, &mesher, &voxel, &trim, &merge}) {
+        reference.insert(part->begin(), part->end());
+    }
+    const std::map<std::string, std::set<std::string>> ablations{
+        {"mesh_vertex_map.yaml", vertex_map},
+        {"register_all_points.yaml", vertex_map},
+        {"bootstrap_frame_to_frame.yaml", bootstrap},
+        {"mesh_open3d.yaml", mesher},
+        {"mesh_full_window.yaml", voxel},
+        {"puma_async.yaml", {"map.async", "map.remesh_every"}},
+        {"puma_reference.yaml", reference}};
+    for (const auto& [file, paths] : ablations) {
+        INFO(file);
+        const YAML::Node a =
+            OdometryPipeline(PipelineConfig::load(dir + "ablations/" + file)).resolvedConfig();
+        std::set<std::string> differ;
+        differingPaths(a, puma, "", differ);
+        CHECK(differ == paths);
+    }
+    // The reference's values.
+    const YAML::Node ref =
+        OdometryPipeline(PipelineConfig::load(dir + "ablations/puma_reference.yaml")).resolvedConfig();
+    CHECK(ref["normals"]["vertex_map"].as<std::string>() == "scan");
+    CHECK(ref["bootstrap"]["map"]["type"].as<std::string>() == "last_scan");
+    CHECK(ref["map"]["mesher"]["backend"].as<std::string>() == "open3d");
+    CHECK(ref["map"]["mesher"]["density"].as<std::string>() == "octree");
+    CHECK(ref["map"]["voxel"].as<double>() == 0.0);
+    CHECK(ref["map"]["mesher"]["max_distance"].as<double>() == 0.0);
+    CHECK(ref["map"]["fuser"]["merge"].as<std::string>() == "none");
 }

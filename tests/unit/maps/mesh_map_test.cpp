@@ -34,7 +34,8 @@ std::vector<Scan> walkAlongWall(int count, double drift, int drift_from) {
 std::string wallMap(const std::string& merge = "nearest_view", int remesh_every = 3) {
     return "type: mesh\nwindow: 3\nremesh_every: " + std::to_string(remesh_every) +
            "\n"
-           "mesher: {type: poisson, backend: pcl, depth: 7, threads: 1, max_distance: 0.15}\n"
+           "mesher: {type: poisson, backend: pcl, density: support, depth: 7, threads: 1, "
+           "max_distance: 0.15}\n"
            "pruner: {type: density_quantile, quantile: 0.1}\n"
            "fuser: {type: mesh_window, every: 3, merge: " +
            merge + "}\n";
@@ -66,6 +67,9 @@ TEST_CASE("mesh map: sub-stages are checked by their own registries", "[maps][me
                             Catch::Contains("poisson"));
     REQUIRE_THROWS_WITH(buildMap("type: mesh\nmesher: {type: poisson, depht: 9}\n"),
                         Catch::Contains("mesher.depht") && Catch::Contains("valid keys here"));
+    // pcl::Poisson returns no octree densities.
+    REQUIRE_THROWS_WITH(buildMap("type: mesh\nmesher: {type: poisson, backend: pcl}\n"),
+                        Catch::Contains("mesher.density") && Catch::Contains("support"));
     REQUIRE_THROWS_WITH(buildMap("type: mesh\nwindow: 10\nfuser: {type: mesh_window, every: 30}\n"),
                         Catch::Contains("fuser") && Catch::Contains("every <= window"));
     REQUIRE_THROWS_WITH(buildMap("type: mesh\nwindow: 10\nmin_scans: 11\nfuser: {type: none}\n"),
@@ -84,7 +88,7 @@ TEST_CASE("mesh map: the target is empty until the first mesh, then a mesh with 
     const auto scans = walkAlongWall(3, 0.0, 3);
     const auto map = buildMap(
         "type: mesh\nwindow: 3\nremesh_every: 2\n"
-        "mesher: {type: poisson, backend: pcl, depth: 6, max_distance: 0.15}\n"
+        "mesher: {type: poisson, backend: pcl, density: support, depth: 6, max_distance: 0.15}\n"
         "fuser: {type: mesh_window, every: 3}\n");
     CHECK_FALSE(map->target().has(TargetKind::Mesh));
     map->integrate(scans[0], SE3::identity());

@@ -19,9 +19,11 @@ const test::SimScans& cityWindow() {
     return scans;
 }
 
-PoissonMesher::Config poissonConfig(const std::string& backend, int depth, double max_distance) {
+// backend "open3d" (octree density), "pcl" or "open3d_support" (input points nearby).
+PoissonMesher::Config poissonConfig(const std::string& variant, int depth, double max_distance) {
     PoissonMesher::Config c;
-    c.backend = backend;
+    c.backend = variant == "pcl" ? "pcl" : "open3d";
+    c.density = variant == "open3d" ? "octree" : "support";
     c.depth = depth;
     c.threads = 1;
     c.max_distance = max_distance;
@@ -34,7 +36,7 @@ TEST_CASE("poisson: the mesh of a simulated city lies within 5 cm of the world",
           "[meshing][poisson]") {
     // Depth 8 on a 45 m cube: 19 cm cells. PUMA's 10 % density pruning, and the surface
     // farther than 30 cm from every scan point trimmed (mesher max_distance).
-    const auto backend = GENERATE(as<std::string>{}, "open3d", "pcl");
+    const auto backend = GENERATE(as<std::string>{}, "open3d", "pcl", "open3d_support");
     INFO("backend " << backend);
     const test::SimScans& s = cityWindow();
     const PointCloud cloud = test::worldCloud(s);
