@@ -7,7 +7,7 @@
 # Where the reference has known weaknesses, lidarmesh departs from it (each departure is one
 # ablation; configs/ablations/puma_reference.yaml undoes them all). Measured on the 90-frame
 # simulated city (seed 1), own poses, F@10cm against the ground truth seen from within 50 m
-# (simulate --gt-range 50): this file 89.9 % (accuracy 4.1 cm), the reference 79.6 % (6.3 cm,
+# (simulate --gt-range 50): this file 94.75 % (accuracy 3.6 cm), the reference 79.6 % (6.3 cm,
 # re-meshed every 10 scans); the README's "Mesh maps" has each ablation.
 #   - normals.vertex_map: registration registers the range image's vertex map (one point per
 #     pixel, as the reference: 2.3x fewer rays) but meshes every point within 50 m (the
@@ -15,6 +15,13 @@
 #   - bootstrap.map: points registers the first scans against a voxel map of the recent scans
 #     (the reference registers to the previous scan, whose rotation error, 0.1-0.3 deg at scan
 #     30, every later pose and the mesh keep: ablations/bootstrap_frame_to_frame.yaml);
+#   - mesher: pcl::Poisson pruned on the count of window points that support each vertex
+#     (density: support; the reference prunes Open3D's octree sample density: at ground-truth
+#     poses F 89.8 % against 94.3 %, ablations/mesh_open3d.yaml);
+#   - map.voxel: 0.1 averages the window to one point a 10 cm voxel before Poisson (3.2 M
+#     points become 0.34 M: pcl meshes a window in 13 s instead of 30 s, and F rises to
+#     94.9 % at ground-truth poses; the reference splats every point:
+#     ablations/mesh_full_window.yaml);
 #   - mesher.max_distance: surface farther than 1 m from every scan point is trimmed (the
 #     reference keeps extrapolated Poisson blobs that the 10 % pruning misses);
 #   - fuser.merge: nearest_view merges a wall seen by two windows into one sheet (the

@@ -167,8 +167,9 @@ BENCHMARK(BM_PoissonWindow)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// The odometry on 60 simulated frames with the mesh map (window 30, Poisson depth 9, 10 %
-// pruning, fused every 30). Arg: async (0 / 1). Per-frame registration and map ms (the map
+// The odometry on 60 simulated frames with configs/puma.yaml's mesh map at Poisson depth 9
+// (window 30 in 10 cm voxels, pcl::Poisson, support density, 10 % pruning, 1 m trim, fused
+// every 30). Arg: async (0 / 1). Per-frame registration and map ms (the map
 // stage's time in the frame), and the mean time of one local mesh (mesh + prune; with async it
 // runs in the background while frames go on).
 void BM_MeshMapPipeline(benchmark::State& state) {
@@ -185,7 +186,8 @@ map:
   type: mesh
   window: 30
   remesh_every: 1
-  mesher: {type: poisson, depth: 9, threads: 1}
+  voxel: 0.1
+  mesher: {type: poisson, backend: pcl, density: support, depth: 9, threads: 1, max_distance: 1.0}
   pruner: {type: density_quantile, quantile: 0.1}
   fuser: {type: mesh_window, every: 30}
   async: )") + (async ? "true" : "false") +

@@ -183,6 +183,13 @@ TEST_CASE("mesh map: the same configuration twice gives the same mesh", "[maps][
     // The whole pipeline with its own poses (frame-to-frame bootstrap, then ray casting onto
     // the mesh) on 6 simulated city sweeps: the odometry's parallel sums, Poisson (one thread)
     // and the fuser are deterministic, so the global meshes are identical.
+    // Both backends: configs/puma.yaml's (pcl on 10 cm voxels, support density) and Open3D's.
+    const std::string mesher = GENERATE(
+        as<std::string>{},
+        "voxel: 0.1\n  mesher: {type: poisson, backend: pcl, density: support, depth: 7, "
+        "threads: 1, max_distance: 1.0}",
+        "mesher: {type: poisson, backend: open3d, depth: 7, threads: 1, max_distance: 1.0}");
+    INFO(mesher);
     const test::SimScans s = test::cityScans(6, 1, 0, 15.0);
     const std::string yaml = R"(
 normals: {type: range_image}
@@ -194,7 +201,7 @@ map:
   window: 3
   min_scans: 3
   remesh_every: 3
-  mesher: {type: poisson, backend: open3d, depth: 7, threads: 1, max_distance: 1.0}
+  )" + mesher + R"(
   pruner: {type: density_quantile, quantile: 0.1}
   fuser: {type: mesh_window, every: 3}
 )";
