@@ -19,7 +19,7 @@
 #     (density: support; the reference prunes Open3D's octree sample density: at ground-truth
 #     poses F 89.8 % against 94.3 %, ablations/mesh_open3d.yaml);
 #   - map.voxel: 0.1 averages the window to one point a 10 cm voxel before Poisson (3.2 M
-#     points become 0.34 M: pcl meshes a window in 13 s instead of 30 s, and F rises to
+#     points become 0.34 M: pcl meshes a window in 18 s instead of 30 s, and F rises to
 #     94.9 % at ground-truth poses; the reference splats every point:
 #     ablations/mesh_full_window.yaml);
 #   - mesher.max_distance: surface farther than 1 m from every scan point is trimmed (the

@@ -8,7 +8,7 @@
 #   -> results/table1/table.{md,csv,tex}  (rows: map, columns: metric)
 #
 # 60 frames of the city (about 50 m of street), seed 1. PUMA re-meshes every 10 scans instead
-# of every scan (a depth-10 Poisson of the 30-scan window costs about 20 s of CPU here; with
+# of every scan (a depth-10 Poisson of the 30-scan window costs 13 to 18 s of CPU here; with
 # ground-truth poses only the fused windows, every 30 scans, are meshed); the TSDF with
 # ground-truth poses extracts its mesh only at the end. Measured run time on this 2-core
 # machine (shared with a build and other runs), --workers 1: 8.6 minutes - the ten runs 4 s

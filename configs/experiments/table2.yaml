@@ -8,10 +8,11 @@
 #
 # Two simulated sequences of 200 frames (about 200 m each: segments of 100 and 200 m fit):
 # the city (urban, like KITTI 07) and the rural road (like KITTI 04). The mesh variants
-# re-mesh every 10 scans instead of every scan (a depth-10 Poisson costs about 20 s of CPU
+# re-mesh every 10 scans instead of every scan (a depth-10 Poisson costs 13 to 18 s of CPU
 # here): 18 re-meshes a run. Estimated run time on this 2-core machine (shared with other
-# work), --workers 1, from the measured Table I and Table III runs: 10 to 12 minutes per mesh
-# run (4 of them per sequence) and 1 to 3 minutes per ICP or surfel run, so 1.5 to 2 hours.
+# work), --workers 1, from the measured Table I and Table III runs before puma.yaml's 10 cm
+# voxels (a re-mesh then cost about 20 s): 10 to 12 minutes per mesh run (4 of them per
+# sequence) and 1 to 3 minutes per ICP or surfel run, so 1.5 to 2 hours; less now.
 #
 # KITTI: uncomment the datasets below (the root holds sequences/NN/velodyne and poses/NN.txt)
 # and set the variants' bases to configs/kitti/*.yaml for deskewed scans if wanted.

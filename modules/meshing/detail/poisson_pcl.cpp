@@ -1,5 +1,6 @@
 // pcl::Poisson (PoissonRecon as ported to PCL). It returns no densities: poisson_mesher.cpp
-// counts the input points near each vertex instead.
+// counts the input points near each vertex instead. Its diagnostics on stdout are silenced
+// (silenced_stdout.hpp); its warnings on stderr are left alone.
 #include <algorithm>
 #include <thread>
 
@@ -8,6 +9,7 @@
 #include <pcl/surface/poisson.h>
 
 #include "meshing/detail/poisson_backends.hpp"
+#include "meshing/detail/silenced_stdout.hpp"
 
 namespace lidarmesh::meshing_detail {
 
@@ -32,7 +34,10 @@ TriangleMesh poissonPcl(const PointCloud& points, const PoissonMesher::Config& c
     poisson.setInputCloud(cloud);
     pcl::PointCloud<pcl::PointNormal> vertices;
     std::vector<pcl::Vertices> polygons;
-    poisson.reconstruct(vertices, polygons);
+    {
+        const SilencedStdout quiet;
+        poisson.reconstruct(vertices, polygons);
+    }
 
     TriangleMesh out;
     out.vertices.reserve(vertices.size());

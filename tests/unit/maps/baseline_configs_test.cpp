@@ -36,6 +36,7 @@ TEST_CASE("baselines: the shipped configurations build and change only PUMA's st
         {"icp_frame_to_frame.yaml", {"point_map", "point_to_plane", "last_scan"}},
         {"icp_frame_to_map.yaml", {"point_map", "point_to_plane", "points"}},
         {"icp_frame_to_map_p2p.yaml", {"point_map", "point_to_point", "points"}},
+        {"icp_frame_to_mesh_nn.yaml", {"nearest_neighbor", "point_to_plane", "mesh"}},
         {"tsdf.yaml", {"ray_cast", "point_to_plane", "tsdf"}},
         {"surfel.yaml", {"point_map", "point_to_plane", "surfel"}},
     };
