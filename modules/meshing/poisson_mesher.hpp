@@ -53,8 +53,7 @@ public:
             require(threads >= 0, node, "threads", ">= 0", threads);
             require(density_radius >= 0.0, node, "density_radius", ">= 0", density_radius);
             require(!(backend == "pcl" && density == "octree"), node, "density",
-                    "support with backend pcl (pcl::Poisson returns no octree densities)",
-                    density);
+                    "support with backend pcl (pcl::Poisson returns no octree densities)", density);
             require(max_distance >= 0.0, node, "max_distance", ">= 0", max_distance);
         }
     };

@@ -111,8 +111,9 @@ double fractionWithin5cm(const TriangleMesh& mesh, const TriangleMesh& reference
     return static_cast<double>(near) / static_cast<double>(samples.size());
 }
 
-// Args: variant (0 = open3d, 1 = pcl, 2 = open3d with density support), depth, threads (0 = all cores), max_distance [cm],
-// voxel [cm] (the map's downsampling of the window, timed with the meshing).
+// Args: variant (0 = open3d, 1 = pcl, 2 = open3d with density support), depth, threads (0 = all
+// cores), max_distance [cm], voxel [cm] (the map's downsampling of the window, timed with the
+// meshing).
 void BM_PoissonWindow(benchmark::State& state) {
     const CityWindow& w = cityWindow();
     maps_detail::WindowSnapshot snapshot;

@@ -26,8 +26,8 @@ TEST_CASE("overlay merges maps and replaces a stage whose type changes", "[confi
     const YAML::Node base = YAML::Load(
         "a: {type: ray_cast, max_distance: 1.0, range_margin: 1.5}\n"
         "b: {type: huber, scale: 0.5}\nc: [1, 2]\nd: 4\n");
-    const YAML::Node merged = overlay(
-        base, YAML::Load("a: {type: point_map}\nb: {scale: 0.2}\nc: [3]\ne: 5\n"));
+    const YAML::Node merged =
+        overlay(base, YAML::Load("a: {type: point_map}\nb: {scale: 0.2}\nc: [3]\ne: 5\n"));
     CHECK(merged["a"]["type"].as<std::string>() == "point_map");
     CHECK_FALSE(merged["a"]["range_margin"]);  // belonged to ray_cast
     CHECK(merged["b"]["type"].as<std::string>() == "huber");
@@ -38,8 +38,7 @@ TEST_CASE("overlay merges maps and replaces a stage whose type changes", "[confi
     CHECK(base["b"]["scale"].as<double>() == 0.5);  // the base is unchanged
 }
 
-TEST_CASE("base files resolve relative to the file, and bad bases are named",
-          "[config][layers]") {
+TEST_CASE("base files resolve relative to the file, and bad bases are named", "[config][layers]") {
     const auto dir = test::scratchDir("config_layers");
     std::filesystem::create_directories(dir / "sub");
     write(dir / "base.yaml", "preprocess: {voxel: 0.5}\nmap: {type: points, voxel_size: 1.0}\n");
@@ -65,7 +64,8 @@ TEST_CASE("base files resolve relative to the file, and bad bases are named",
 TEST_CASE("each odometry ablation differs from puma.yaml in its own stages only",
           "[config][layers][ablations]") {
     const std::string dir = std::string(LIDARMESH_SOURCE_DIR) + "/configs/";
-    const YAML::Node puma = OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
+    const YAML::Node puma =
+        OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
     // Point-to-point also changes the association: ray casting cannot drive it.
     const std::vector<std::pair<std::string, std::set<std::string>>> ablations{
         {"association_nearest_neighbor.yaml", {"association"}},
@@ -77,11 +77,13 @@ TEST_CASE("each odometry ablation differs from puma.yaml in its own stages only"
         INFO(file);
         const YAML::Node a =
             OdometryPipeline(PipelineConfig::load(dir + "ablations/" + file)).resolvedConfig();
-        for (const std::string section : {"preprocess", "normals", "bootstrap", "tracking", "map"}) {
+        for (const std::string section :
+             {"preprocess", "normals", "bootstrap", "tracking", "map"}) {
             CHECK(YAML::Dump(a[section]) == YAML::Dump(puma[section]));
         }
         for (const std::string s : {"association", "metric", "kernel", "solver"}) {
-            const bool same = YAML::Dump(a["registration"][s]) == YAML::Dump(puma["registration"][s]);
+            const bool same =
+                YAML::Dump(a["registration"][s]) == YAML::Dump(puma["registration"][s]);
             CHECK(same == (stages.count(s) == 0));
         }
     }
@@ -108,7 +110,8 @@ void differingPaths(const YAML::Node& a, const YAML::Node& b, const std::string&
 TEST_CASE("each departure of puma.yaml from the reference has an ablation that undoes only it",
           "[config][layers][ablations]") {
     const std::string dir = std::string(LIDARMESH_SOURCE_DIR) + "/configs/";
-    const YAML::Node puma = OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
+    const YAML::Node puma =
+        OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
     const std::set<std::string> vertex_map{"normals.vertex_map"};
     const std::set<std::string> bootstrap{"bootstrap.map"};
     const std::set<std::string> mesher{"map.mesher.backend", "map.mesher.density"};
@@ -124,6 +127,7 @@ TEST_CASE("each departure of puma.yaml from the reference has an ablation that u
         {"register_all_points.yaml", vertex_map},
         {"bootstrap_frame_to_frame.yaml", bootstrap},
         {"mesh_open3d.yaml", mesher},
+        {"mesh_open3d_support.yaml", {"map.mesher.backend"}},
         {"mesh_full_window.yaml", voxel},
         {"puma_async.yaml", {"map.async", "map.remesh_every"}},
         {"puma_reference.yaml", reference}};
@@ -137,7 +141,8 @@ TEST_CASE("each departure of puma.yaml from the reference has an ablation that u
     }
     // The reference's values.
     const YAML::Node ref =
-        OdometryPipeline(PipelineConfig::load(dir + "ablations/puma_reference.yaml")).resolvedConfig();
+        OdometryPipeline(PipelineConfig::load(dir + "ablations/puma_reference.yaml"))
+            .resolvedConfig();
     CHECK(ref["normals"]["vertex_map"].as<std::string>() == "scan");
     CHECK(ref["bootstrap"]["map"]["type"].as<std::string>() == "last_scan");
     CHECK(ref["map"]["mesher"]["backend"].as<std::string>() == "open3d");
