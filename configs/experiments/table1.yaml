@@ -11,9 +11,9 @@
 # of every scan (a depth-10 Poisson of the 30-scan window costs 13 to 18 s of CPU here; with
 # ground-truth poses only the fused windows, every 30 scans, are meshed); the TSDF with
 # ground-truth poses extracts its mesh only at the end. Measured run time on this 2-core
-# machine (shared with a build and other runs), --workers 1: 8.6 minutes - the ten runs 4 s
-# (surfels at ground-truth poses) to 118 s (the 5 cm point map registering against itself),
-# then the simulation and the ten map evaluations (10^7 samples a mesh).
+# machine, --workers 1: 7.0 minutes at f3deaf0 - the ten runs 4 s (surfels at ground-truth
+# poses) to 92 s (the 5 cm point map registering against itself), then the simulation and the
+# ten map evaluations (10^7 samples a mesh).
 # Real data: add a dataset with `kitti: PATH, sequence: "00", frames: "0:60", ground_truth:
 # CLOUD.ply` (a dense ground-truth cloud in the LiDAR frame of the first scan).
 description: PUMA Table I - map accuracy with ground-truth and estimated poses, simulated city
