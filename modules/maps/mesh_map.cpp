@@ -36,6 +36,7 @@ void MeshMap::Config::validate(const ConfigNode& node) const {
     require(window >= 1, node, "window", ">= 1", window);
     require(min_scans >= 1 && min_scans <= window, node, "min_scans", "in [1, window]", min_scans);
     require(remesh_every >= 1, node, "remesh_every", ">= 1", remesh_every);
+    require(max_target_age >= 0, node, "max_target_age", ">= 0", max_target_age);
     require(voxel >= 0.0, node, "voxel", ">= 0", voxel);
     const auto m = mesher.create();
     const auto p = pruner.create();
@@ -77,6 +78,7 @@ void MeshMap::integrate(const Scan& scan, const SE3& pose) {
         window_bytes_ -= window_.front()->memoryBytes();
         window_.pop_front();
     }
+    ++integrated_;
     ++since_remesh_;
     ++since_fusion_;
     const int every = fuser_->every();
@@ -87,7 +89,7 @@ void MeshMap::integrate(const Scan& scan, const SE3& pose) {
 }
 
 void MeshMap::submit(bool then_fuse) {
-    maps_detail::RemeshJob job{{window_.begin(), window_.end()}, then_fuse};
+    maps_detail::RemeshJob job{{window_.begin(), window_.end()}, then_fuse, integrated_};
     since_remesh_ = 0;
     if (then_fuse) since_fusion_ = 0;
     if (worker_) {
@@ -114,6 +116,7 @@ void MeshMap::run(const maps_detail::RemeshJob& job) {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         local_ = mesh;
+        local_newest_ = job.newest;
         local_sizes_ = sizesOf(*mesh);
         mesh_update_s_ = seconds;
         ++version_;
@@ -133,6 +136,10 @@ void MeshMap::fuse(const TriangleMesh& local, const maps_detail::WindowSnapshot&
 
 RegistrationTarget MeshMap::target() const {
     std::lock_guard<std::mutex> lock(mutex_);
+    const auto age = integrated_ - local_newest_;
+    if (config_.max_target_age > 0 && age > static_cast<std::uint64_t>(config_.max_target_age)) {
+        return {nullptr, nullptr, version_};
+    }
     return {local_, nullptr, version_};
 }
 

@@ -10,6 +10,7 @@
 //     min_scans: 1        # scans before the first mesh (the reference: N, with bootstrap N)
 //     remesh_every: 1     # k; 1 re-meshes after every scan, as the reference does
 //     async: false        # true: re-mesh in a background thread, register on the latest mesh
+//     max_target_age: 0   # > 0: no target from a mesh whose newest scan is older than this
 //     voxel: 0.0          # > 0: one point per voxel before meshing (speed; the reference: 0)
 //     mesher: {type: poisson, depth: 10}
 //     pruner: {type: density_quantile, quantile: 0.1}
@@ -18,6 +19,10 @@
 // Until the first mesh exists target() is empty, and the pipeline registers frame to frame.
 // With async: true, target() returns the latest finished mesh and never waits for meshing;
 // fusion jobs are never skipped, so once finish() returns, mesh() equals the synchronous map's.
+// max_target_age > 0 withholds a mesh whose window ended more than that many scans ago (the
+// pipeline then registers against its bootstrap map): with async meshing on 2 cores the
+// first mesh of the simulated city arrived 50 scans after its window ended, and registering
+// on it cost up to 22 cm a frame.
 
 #include <deque>
 #include <memory>
@@ -37,6 +42,7 @@ public:
         int min_scans = 1;
         int remesh_every = 1;
         bool async = false;
+        int max_target_age = 0;
         double voxel = 0.0;
         StageSpec<MesherSlot> mesher;
         StageSpec<PrunerSlot> pruner;
@@ -47,6 +53,8 @@ public:
             v("min_scans", min_scans, "scans in the window before the first mesh");
             v("remesh_every", remesh_every, "re-mesh the local map every k scans");
             v("async", async, "re-mesh in a background thread (false: as the paper)");
+            v("max_target_age", max_target_age,
+              "register only on a mesh whose newest scan is at most this old [scans], 0 = any");
             v("voxel", voxel, "voxel-downsample the window before meshing [m], 0 = off");
             v("mesher", mesher, "meshes the window (lidarmesh stages mesher)");
             v("pruner", pruner, "prunes every local mesh (lidarmesh stages pruner)");
@@ -93,6 +101,7 @@ private:
     // Owned by the caller's thread.
     std::deque<std::shared_ptr<const maps_detail::WindowScan>> window_;
     std::size_t window_bytes_ = 0;
+    std::uint64_t integrated_ = 0;  // scans integrated so far
     int since_remesh_ = 0;
     int since_fusion_ = 0;
 
@@ -101,6 +110,7 @@ private:
     // changes it in place (taken before mutex_, never after).
     mutable std::mutex mutex_;
     std::shared_ptr<const TriangleMesh> local_;
+    std::uint64_t local_newest_ = 0;  // integrated_ when local_'s window was taken
     std::uint64_t version_ = 0;
     mutable std::mutex global_mutex_;
     TriangleMesh global_;

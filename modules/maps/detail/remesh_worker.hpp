@@ -6,6 +6,7 @@
 // the worker takes the first, which bounds the memory held by queued window snapshots.
 
 #include <condition_variable>
+#include <cstdint>
 #include <deque>
 #include <exception>
 #include <functional>
@@ -18,7 +19,8 @@ namespace lidarmesh::maps_detail {
 
 struct RemeshJob {
     WindowSnapshot scans;
-    bool fuse = false;  // hand the mesh to the fuser afterwards
+    bool fuse = false;         // hand the mesh to the fuser afterwards
+    std::uint64_t newest = 0;  // the number of scans integrated when the job was made
 };
 
 class RemeshWorker {

@@ -122,6 +122,39 @@ TEST_CASE("mesh map: the target is empty until the first mesh, then a mesh with 
     CHECK_THROWS_AS(map->integrate(no_normals, SE3::identity()), DataError);
 }
 
+TEST_CASE("mesh map: max_target_age withholds a mesh whose window ended too long ago",
+          "[maps][mesh]") {
+    // Meshes after scans 2 and 4 (k = 2); with max_target_age 1 a mesh is a target for the
+    // scan that made it and the next one only, which k = 2 never exceeds; with 0 it always is.
+    const auto scans = walkAlongWall(5, 0.0, 5);
+    for (const int max_age : {0, 1}) {
+        INFO("max_target_age " << max_age);
+        const auto map = buildMap(
+            "type: mesh\nwindow: 3\nremesh_every: 2\nmax_target_age: " + std::to_string(max_age) +
+            "\nmesher: {type: poisson, backend: pcl, density: support, depth: 6, "
+            "max_distance: 0.15}\nfuser: {type: none}\n");
+        std::vector<bool> has;
+        for (const auto& s : scans) {
+            map->integrate(s, SE3::identity());
+            has.push_back(map->target().has(TargetKind::Mesh));
+        }
+        CHECK(has == std::vector<bool>{false, true, true, true, true});
+    }
+    // k = 3 with max_target_age 1: the scan after the next one finds no target.
+    const auto map = buildMap(
+        "type: mesh\nwindow: 3\nremesh_every: 3\nmax_target_age: 1\n"
+        "mesher: {type: poisson, backend: pcl, density: support, depth: 6, max_distance: 0.15}\n"
+        "fuser: {type: none}\n");
+    std::vector<bool> has;
+    for (const auto& s : scans) {
+        map->integrate(s, SE3::identity());
+        has.push_back(map->target().has(TargetKind::Mesh));
+    }
+    CHECK(has == std::vector<bool>{false, false, true, true, false});
+    REQUIRE_THROWS_WITH(buildMap("type: mesh\nmax_target_age: -1\n"),
+                        Catch::Contains("max_target_age") && Catch::Contains(">= 0"));
+}
+
 TEST_CASE("mesh map: a drifting wall seen by two windows is one sheet in the global mesh",
           "[maps][mesh][fus]") {
     // Scans 0-2 see the wall at x = 0, scans 3-5 (the second window) at x = 3 cm.
