@@ -127,30 +127,24 @@ TEST_CASE("mesh map: max_target_age withholds a mesh whose window ended too long
     // Meshes after scans 2 and 4 (k = 2); with max_target_age 1 a mesh is a target for the
     // scan that made it and the next one only, which k = 2 never exceeds; with 0 it always is.
     const auto scans = walkAlongWall(5, 0.0, 5);
-    for (const int max_age : {0, 1}) {
-        INFO("max_target_age " << max_age);
-        const auto map = buildMap(
-            "type: mesh\nwindow: 3\nremesh_every: 2\nmax_target_age: " + std::to_string(max_age) +
-            "\nmesher: {type: poisson, backend: pcl, density: support, depth: 6, "
-            "max_distance: 0.15}\nfuser: {type: none}\n");
+    // Whether the map offers a mesh target after each scan.
+    const auto targets = [&](int remesh_every, int max_age) {
+        const auto map =
+            buildMap("type: mesh\nwindow: 3\nremesh_every: " + std::to_string(remesh_every) +
+                     "\nmax_target_age: " + std::to_string(max_age) +
+                     "\nmesher: {type: poisson, backend: pcl, density: support, "
+                     "depth: 6, max_distance: 0.15}\nfuser: {type: none}\n");
         std::vector<bool> has;
         for (const auto& s : scans) {
             map->integrate(s, SE3::identity());
             has.push_back(map->target().has(TargetKind::Mesh));
         }
-        CHECK(has == std::vector<bool>{false, true, true, true, true});
-    }
+        return has;
+    };
+    CHECK(targets(2, 0) == std::vector<bool>{false, true, true, true, true});
+    CHECK(targets(2, 1) == std::vector<bool>{false, true, true, true, true});
     // k = 3 with max_target_age 1: the scan after the next one finds no target.
-    const auto map = buildMap(
-        "type: mesh\nwindow: 3\nremesh_every: 3\nmax_target_age: 1\n"
-        "mesher: {type: poisson, backend: pcl, density: support, depth: 6, max_distance: 0.15}\n"
-        "fuser: {type: none}\n");
-    std::vector<bool> has;
-    for (const auto& s : scans) {
-        map->integrate(s, SE3::identity());
-        has.push_back(map->target().has(TargetKind::Mesh));
-    }
-    CHECK(has == std::vector<bool>{false, false, true, true, false});
+    CHECK(targets(3, 1) == std::vector<bool>{false, false, true, true, false});
     REQUIRE_THROWS_WITH(buildMap("type: mesh\nmax_target_age: -1\n"),
                         Catch::Contains("max_target_age") && Catch::Contains(">= 0"));
 }
