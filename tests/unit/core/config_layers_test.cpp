@@ -1,5 +1,5 @@
 // A configuration file that changes a few keys of a base file: the merge rules, and the
-// shipped odometry ablations, each differing from configs/puma.yaml in exactly its stage.
+// shipped ablations, each differing from configs/puma.yaml in exactly its own keys.
 
 #include <filesystem>
 #include <fstream>
@@ -61,34 +61,6 @@ TEST_CASE("base files resolve relative to the file, and bad bases are named", "[
                         Catch::Contains("bad_base.yaml:1") && Catch::Contains("preprocess.voxels"));
 }
 
-TEST_CASE("each odometry ablation differs from puma.yaml in its own stages only",
-          "[config][layers][ablations]") {
-    const std::string dir = std::string(LIDARMESH_SOURCE_DIR) + "/configs/";
-    const YAML::Node puma =
-        OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
-    // Point-to-point also changes the association: ray casting cannot drive it.
-    const std::vector<std::pair<std::string, std::set<std::string>>> ablations{
-        {"association_nearest_neighbor.yaml", {"association"}},
-        {"association_mesh_sample.yaml", {"association"}},
-        {"metric_point_to_point.yaml", {"metric", "association"}},
-        {"metric_plane_to_plane.yaml", {"metric"}},
-        {"kernel_none.yaml", {"kernel"}}};
-    for (const auto& [file, stages] : ablations) {
-        INFO(file);
-        const YAML::Node a =
-            OdometryPipeline(PipelineConfig::load(dir + "ablations/" + file)).resolvedConfig();
-        for (const std::string section :
-             {"preprocess", "normals", "bootstrap", "tracking", "map"}) {
-            CHECK(YAML::Dump(a[section]) == YAML::Dump(puma[section]));
-        }
-        for (const std::string s : {"association", "metric", "kernel", "solver"}) {
-            const bool same =
-                YAML::Dump(a["registration"][s]) == YAML::Dump(puma["registration"][s]);
-            CHECK(same == (stages.count(s) == 0));
-        }
-    }
-}
-
 namespace {
 // The dotted paths of the leaves in which two resolved configurations differ; a stage whose
 // type changed counts as one leaf (its other keys belong to the type).
@@ -107,8 +79,10 @@ void differingPaths(const YAML::Node& a, const YAML::Node& b, const std::string&
 }
 }  // namespace
 
-TEST_CASE("each departure of puma.yaml from the reference has an ablation that undoes only it",
-          "[config][layers][ablations]") {
+TEST_CASE(
+    "each ablation differs from puma.yaml in its own keys only, and the reference "
+    "undoes every departure",
+    "[config][layers][ablations]") {
     const std::string dir = std::string(LIDARMESH_SOURCE_DIR) + "/configs/";
     const YAML::Node puma =
         OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
@@ -122,7 +96,13 @@ TEST_CASE("each departure of puma.yaml from the reference has an ablation that u
     for (const auto* part : {&vertex_map, &bootstrap, &mesher, &voxel, &trim, &merge}) {
         reference.insert(part->begin(), part->end());
     }
+    // Point-to-point also changes the association: ray casting cannot drive it.
     const std::map<std::string, std::set<std::string>> ablations{
+        {"association_nearest_neighbor.yaml", {"registration.association"}},
+        {"association_mesh_sample.yaml", {"registration.association"}},
+        {"metric_point_to_point.yaml", {"registration.metric", "registration.association"}},
+        {"metric_plane_to_plane.yaml", {"registration.metric"}},
+        {"kernel_none.yaml", {"registration.kernel"}},
         {"mesh_vertex_map.yaml", vertex_map},
         {"register_all_points.yaml", vertex_map},
         {"bootstrap_frame_to_frame.yaml", bootstrap},
