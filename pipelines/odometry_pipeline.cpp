@@ -45,7 +45,9 @@ bool overlaps(const std::vector<TargetKind>& a, const std::vector<TargetKind>& b
 bool pairsHaveNormals(const Association& association, const NormalEstimator& normals) {
     if (association.providesNormals()) return true;
     const auto kinds = association.accepts();
-    const bool points = std::find(kinds.begin(), kinds.end(), TargetKind::Points) != kinds.end();
+    const bool points = std::any_of(kinds.begin(), kinds.end(), [](TargetKind k) {
+        return k == TargetKind::Points || k == TargetKind::Voxels;
+    });
     return points && normals.producesNormals();
 }
 
@@ -121,18 +123,20 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
                                    "'; use normals range_image or pca");
     }
     const auto boot_provides = previous_->provides();
-    if (std::find(boot_provides.begin(), boot_provides.end(), TargetKind::Points) ==
-        boot_provides.end()) {
+    const auto points_kinds = std::vector<TargetKind>{TargetKind::Points, TargetKind::Voxels};
+    if (!overlaps(boot_provides, points_kinds)) {
         config.bootstrap_map["type"].fail(
             "the bootstrap registers with point_map association, but map '" +
             typeOf(boot["map"]) + "' provides " + join(boot_provides) +
             "; use last_scan or points");
     }
     const auto f2f = frame_to_frame_->accepts();
-    if (std::find(f2f.begin(), f2f.end(), TargetKind::Points) == f2f.end()) {
+    if (!overlaps(f2f, boot_provides)) {
         config.bootstrap_association["type"].fail(
-            "the frame-to-frame association registers against the previous scan's points, but '" +
-            typeOf(boot["association"]) + "' searches " + join(f2f) + "; use point_map");
+            "the frame-to-frame association registers against the bootstrap map '" +
+            typeOf(boot["map"]) + "', which provides " + join(boot_provides) + ", but '" +
+            typeOf(boot["association"]) + "' searches " + join(f2f) +
+            "; use point_map (or voxel_hash with bootstrap.map points)");
     }
     if (metric_->needsTargetNormals() && !pairsHaveNormals(*frame_to_frame_, *normals_)) {
         config.metric["type"].fail(

@@ -5,8 +5,11 @@
 namespace lidarmesh {
 
 void PointMapAssociation::setTarget(const RegistrationTarget& target) {
-    if (cloud_ && target.points == cloud_ && target.version == version_) return;
-    cloud_ = target.points;
+    const bool flat = target.has(TargetKind::Points) || !target.voxels;
+    const void* source = flat ? static_cast<const void*>(target.points.get()) : target.voxels.get();
+    if (cloud_ && source == source_ && target.version == version_) return;
+    cloud_ = flat ? target.points : std::make_shared<const PointCloud>(target.voxels->toCloud());
+    source_ = source;
     version_ = target.version;
     tree_ = cloud_ && !cloud_->empty() ? std::make_unique<KdTree3d>(cloud_->points) : nullptr;
 }

@@ -1,8 +1,10 @@
 #pragma once
 // association: {type: point_map} - the nearest point of a point map (frame-to-frame and
 // frame-to-map ICP), by an exact kd-tree search over the target's points, rebuilt only when
-// the target changes. The target normals are those of the map's points, which exist when the
-// pipeline computes scan normals (the pipeline checks that case before running).
+// the target changes. On a voxel-hash target (map: points) it builds the kd-tree over the
+// hash's points, as exact as before and as slow: association voxel_hash searches the hash
+// itself. The target normals are those of the map's points, which exist when the pipeline
+// computes scan normals (the pipeline checks that case before running).
 
 #include <memory>
 
@@ -25,7 +27,9 @@ public:
     };
     explicit PointMapAssociation(const Config& config) : config_(config) {}
 
-    std::vector<TargetKind> accepts() const override { return {TargetKind::Points}; }
+    std::vector<TargetKind> accepts() const override {
+        return {TargetKind::Points, TargetKind::Voxels};
+    }
     bool providesNormals() const override { return false; }
     void setTarget(const RegistrationTarget& target) override;
     void associate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
@@ -34,6 +38,7 @@ public:
 private:
     Config config_;
     std::shared_ptr<const PointCloud> cloud_;
+    const void* source_ = nullptr;  // the target's cloud or voxel hash the tree was built from
     std::uint64_t version_ = 0;
     std::unique_ptr<KdTree3d> tree_;
 };

@@ -3,6 +3,7 @@
 #include "association/nearest_neighbor_association.hpp"
 #include "association/point_map_association.hpp"
 #include "association/ray_cast_association.hpp"
+#include "association/voxel_hash_association.hpp"
 
 namespace lidarmesh {
 
@@ -12,7 +13,8 @@ Registry<Association>& associationRegistry() {
         r.add<RayCastAssociation>("ray_cast", "first hit of the ray through each point (PUMA)");
         r.add<NearestNeighborAssociation>("nearest_neighbor", "nearest mesh vertex");
         r.add<MeshSampleAssociation>("mesh_sample", "nearest point sampled on the triangles");
-        r.add<PointMapAssociation>("point_map", "nearest point of a point map");
+        r.add<PointMapAssociation>("point_map", "nearest point of a point map (kd-tree)");
+        r.add<VoxelHashAssociation>("voxel_hash", "nearest point in the 27 voxels of a voxel map");
         return r;
     }();
     return registry;

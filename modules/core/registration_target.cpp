@@ -2,6 +2,16 @@
 
 namespace lidarmesh {
 
-std::string toString(TargetKind kind) { return kind == TargetKind::Mesh ? "mesh" : "points"; }
+std::string toString(TargetKind kind) {
+    switch (kind) {
+        case TargetKind::Mesh:
+            return "mesh";
+        case TargetKind::Points:
+            return "points";
+        case TargetKind::Voxels:
+            return "voxel points";
+    }
+    return "?";
+}
 
 }  // namespace lidarmesh

@@ -1,9 +1,8 @@
 #include "core/scan_filters.hpp"
 
-#include <unordered_map>
 #include <vector>
 
-#include "core/voxel_hash.hpp"
+#include "core/voxel_table.hpp"
 
 namespace lidarmesh {
 
@@ -41,23 +40,23 @@ Scan voxelDownsample(const Scan& scan, double voxel) {
     if (voxel <= 0.0) return scan;
     // The first point of each voxel keeps its per-point data; its position (and normal)
     // becomes the mean over the voxel, which averages the range noise away.
-    std::unordered_map<Voxel, std::size_t, VoxelHash> slot;
-    slot.reserve(scan.size());
+    VoxelTable slot;
     std::vector<std::size_t> keep;
     std::vector<Eigen::Vector3d> sum, normal_sum;
     std::vector<int> count;
     const bool normals = scan.hasNormals();
     for (std::size_t i = 0; i < scan.size(); ++i) {
-        const auto [it, inserted] = slot.try_emplace(voxelOf(scan.points[i], voxel), keep.size());
+        const auto [k, inserted] =
+            slot.insert(voxelOf(scan.points[i], voxel), static_cast<std::uint32_t>(keep.size()));
         if (inserted) {
             keep.push_back(i);
             sum.push_back(Eigen::Vector3d::Zero());
             normal_sum.push_back(Eigen::Vector3d::Zero());
             count.push_back(0);
         }
-        sum[it->second] += scan.points[i];
-        if (normals) normal_sum[it->second] += scan.normals[i];
-        ++count[it->second];
+        sum[k] += scan.points[i];
+        if (normals) normal_sum[k] += scan.normals[i];
+        ++count[k];
     }
     Scan out = selectPoints(scan, keep);
     for (std::size_t k = 0; k < keep.size(); ++k) {

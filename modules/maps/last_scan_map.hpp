@@ -34,7 +34,7 @@ public:
         cloud_ = std::move(cloud);
         ++version_;
     }
-    RegistrationTarget target() const override { return {nullptr, cloud_, version_}; }
+    RegistrationTarget target() const override { return RegistrationTarget::ofPoints(cloud_, version_); }
     std::size_t memoryBytes() const override {
         return (cloud_->points.size() + cloud_->normals.size()) * sizeof(Eigen::Vector3d);
     }

@@ -138,9 +138,9 @@ RegistrationTarget MeshMap::target() const {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto age = integrated_ - local_newest_;
     if (config_.max_target_age > 0 && age > static_cast<std::uint64_t>(config_.max_target_age)) {
-        return {nullptr, nullptr, version_};
+        return RegistrationTarget::ofMesh(nullptr, version_);
     }
-    return {local_, nullptr, version_};
+    return RegistrationTarget::ofMesh(local_, version_);
 }
 
 std::shared_ptr<const TriangleMesh> MeshMap::localMesh() const {

@@ -23,7 +23,7 @@ public:
 
     std::vector<TargetKind> provides() const override { return {TargetKind::Mesh}; }
     void integrate(const Scan& scan, const SE3& pose) override;
-    RegistrationTarget target() const override { return {target_, nullptr, version_}; }
+    RegistrationTarget target() const override { return RegistrationTarget::ofMesh(target_, version_); }
     // The mesh and the published target (a copy, or the part within local_radius).
     std::size_t memoryBytes() const override;
     // mesh (vertices x 3 x float64 + triangles x 3 x int32, as PUMA counts a mesh),

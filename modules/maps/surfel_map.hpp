@@ -88,7 +88,7 @@ public:
     std::vector<TargetKind> provides() const override { return {TargetKind::Points}; }
     // Needs scan normals (a normals stage); DataError otherwise.
     void integrate(const Scan& scan, const SE3& pose) override;
-    RegistrationTarget target() const override { return {nullptr, cloud_, version_}; }
+    RegistrationTarget target() const override { return RegistrationTarget::ofPoints(cloud_, version_); }
     std::size_t memoryBytes() const override { return count_ * sizeof(Surfel); }
     std::optional<TriangleMesh> mesh() const override;
     std::optional<PointCloud> cloud() const override { return *cloud_; }

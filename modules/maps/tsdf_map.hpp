@@ -62,7 +62,7 @@ public:
 
     std::vector<TargetKind> provides() const override { return {TargetKind::Mesh}; }
     void integrate(const Scan& scan, const SE3& pose) override;
-    RegistrationTarget target() const override { return {target_, nullptr, version_}; }
+    RegistrationTarget target() const override { return RegistrationTarget::ofMesh(target_, version_); }
     std::size_t memoryBytes() const override;
     // tsdf_grid, weight_grid.
     std::vector<std::pair<std::string, std::size_t>> memoryParts() const override;

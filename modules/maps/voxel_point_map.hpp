@@ -1,12 +1,15 @@
 #pragma once
 // map: {type: points} - a raw point map: at most `max_points_per_voxel` points per voxel, in a
-// voxel hash (the map of KISS-ICP, Vizzo et al. 2023), optionally cropped to `max_range`
-// around the sensor. With max_range: 0 it keeps everything: the "points" baseline of PUMA's
-// Fig. 4 memory comparison; with a crop it is the target of frame-to-map ICP.
+// voxel hash updated in place (the map of KISS-ICP, Vizzo et al. 2023), optionally cropped to
+// `max_range` around the sensor. With max_range: 0 it keeps everything: the "points" baseline
+// of PUMA's Fig. 4 memory comparison; with a crop it is the target of frame-to-map ICP.
+//
+// Target: the voxel hash itself (voxel_hash association, or point_map, which builds a kd-tree
+// over its points).
 
-#include <unordered_map>
+#include <memory>
 
-#include "core/voxel_hash.hpp"
+#include "core/voxel_hash_map.hpp"
 #include "maps/map.hpp"
 
 namespace lidarmesh {
@@ -25,29 +28,25 @@ public:
         }
         void validate(const ConfigNode& node) const {
             require(voxel_size > 0.0, node, "voxel_size", "> 0", voxel_size);
-            require(max_points_per_voxel >= 1, node, "max_points_per_voxel", ">= 1",
-                    max_points_per_voxel);
+            require(max_points_per_voxel >= 1 && max_points_per_voxel <= 1000, node,
+                    "max_points_per_voxel", "in [1, 1000]", max_points_per_voxel);
             require(max_range >= 0.0, node, "max_range", ">= 0", max_range);
         }
     };
-    explicit VoxelPointMap(const Config& config) : config_(config) {}
+    explicit VoxelPointMap(const Config& config)
+        : config_(config),
+          voxels_(std::make_shared<VoxelHashMap>(config.voxel_size, config.max_points_per_voxel)) {}
 
-    std::vector<TargetKind> provides() const override { return {TargetKind::Points}; }
+    std::vector<TargetKind> provides() const override { return {TargetKind::Voxels}; }
     void integrate(const Scan& scan, const SE3& pose) override;
-    RegistrationTarget target() const override { return {nullptr, cloud_, version_}; }
-    std::size_t memoryBytes() const override;
-    std::optional<PointCloud> cloud() const override { return *cloud_; }
+    RegistrationTarget target() const override { return RegistrationTarget::ofVoxels(voxels_, version_); }
+    std::size_t memoryBytes() const override { return voxels_->memoryBytes(); }
+    std::optional<PointCloud> cloud() const override { return voxels_->toCloud(); }
 
 private:
-    struct Cell {
-        std::vector<Eigen::Vector3d> points;
-        std::vector<Eigen::Vector3d> normals;
-    };
     Config config_;
-    std::unordered_map<Voxel, Cell, VoxelHash> voxels_;
-    std::shared_ptr<PointCloud> cloud_ = std::make_shared<PointCloud>();
+    std::shared_ptr<VoxelHashMap> voxels_;
     std::uint64_t version_ = 0;
-    bool with_normals_ = false;
 };
 
 }  // namespace lidarmesh

@@ -4,6 +4,9 @@
 #include <limits>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "core/scan_filters.hpp"
 
 namespace lidarmesh {
@@ -25,20 +28,27 @@ RangeImageNormals::Projection RangeImageNormals::project(const Scan& scan) const
     p.pixel_of.assign(scan.size(), -1);
     p.winner.assign(static_cast<std::size_t>(W) * H, -1);
     p.range.resize(scan.size());
+    // The spherical projection in parallel (its trigonometry is most of the cost), then the
+    // winner of each pixel in point order, so the result does not depend on the schedule.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scan.size(), 4096), [&](const auto& b) {
+        for (std::size_t i = b.begin(); i != b.end(); ++i) {
+            const Eigen::Vector3d d = scan.points[i] - scan.origin;
+            const double r = d.norm();
+            p.range[i] = r;
+            if (r <= 0.0 || r > config_.max_range) continue;
+            const double yaw = std::atan2(d.y(), d.x());
+            const double pitch = std::asin(d.z() / r);
+            const int u = static_cast<int>(std::floor(0.5 * (1.0 - yaw / M_PI) * W)) % W;
+            const int v = static_cast<int>(std::floor((up - pitch) / fov * H));
+            if (v < 0 || v >= H) continue;
+            p.pixel_of[i] = v * W + u;
+        }
+    });
     for (std::size_t i = 0; i < scan.size(); ++i) {
-        const Eigen::Vector3d d = scan.points[i] - scan.origin;
-        const double r = d.norm();
-        p.range[i] = r;
-        if (r <= 0.0 || r > config_.max_range) continue;
-        const double yaw = std::atan2(d.y(), d.x());
-        const double pitch = std::asin(d.z() / r);
-        const int u = static_cast<int>(std::floor(0.5 * (1.0 - yaw / M_PI) * W)) % W;
-        const int v = static_cast<int>(std::floor((up - pitch) / fov * H));
-        if (v < 0 || v >= H) continue;
-        const int pix = v * W + u;
-        p.pixel_of[i] = pix;
+        const int pix = p.pixel_of[i];
+        if (pix < 0) continue;
         int& w = p.winner[static_cast<std::size_t>(pix)];
-        if (w < 0 || r < p.range[static_cast<std::size_t>(w)]) w = static_cast<int>(i);
+        if (w < 0 || p.range[i] < p.range[static_cast<std::size_t>(w)]) w = static_cast<int>(i);
     }
     return p;
 }
@@ -67,7 +77,7 @@ RangeImageNormals::Projection RangeImageNormals::fillNormals(Scan& scan) const {
 
     // Normal of each pixel from its right (wrapping) and lower neighbours.
     std::vector<Eigen::Vector3d> pixel_normal(winner.size(), Eigen::Vector3d::Zero());
-    for (int v = 0; v + 1 < H; ++v) {
+    tbb::parallel_for(0, H - 1, [&](int v) {
         for (int u = 0; u < W; ++u) {
             const int c = winner[v * W + u];
             const int r = winner[v * W + (u + 1) % W];
@@ -85,18 +95,20 @@ RangeImageNormals::Projection RangeImageNormals::fillNormals(Scan& scan) const {
             if (n.dot(p - scan.origin) > 0.0) n = -n;  // towards the sensor
             pixel_normal[v * W + u] = n;
         }
-    }
+    });
 
     // Each point takes its pixel's normal when it lies on the winner's surface.
     scan.normals.assign(scan.size(), Eigen::Vector3d::Zero());
-    for (std::size_t i = 0; i < scan.size(); ++i) {
-        const int pix = proj.pixel_of[i];
-        if (pix < 0) continue;
-        const int w = winner[pix];
-        if ((scan.points[i] - scan.points[w]).norm() <= config_.max_gap * range[w]) {
-            scan.normals[i] = pixel_normal[pix];
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scan.size(), 4096), [&](const auto& b) {
+        for (std::size_t i = b.begin(); i != b.end(); ++i) {
+            const int pix = proj.pixel_of[i];
+            if (pix < 0) continue;
+            const int w = winner[pix];
+            if ((scan.points[i] - scan.points[w]).norm() <= config_.max_gap * range[w]) {
+                scan.normals[i] = pixel_normal[pix];
+            }
         }
-    }
+    });
     return proj;
 }
 

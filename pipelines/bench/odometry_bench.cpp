@@ -66,7 +66,7 @@ BENCHMARK_CAPTURE(BM_OdometryNormals, pca, "pca")->Unit(benchmark::kMillisecond)
 void BM_OdometryRayCastAssociation(benchmark::State& state) {
     const CityScans& city = cityScans();
     RayCastAssociation association(RayCastAssociation::Config{});
-    association.setTarget({city.local, nullptr, 1});
+    association.setTarget(RegistrationTarget::ofMesh(city.local, 1));
     const Scan& scan = city.scans[0];
     std::vector<Eigen::Vector3d> world(scan.size());
     for (std::size_t i = 0; i < scan.size(); ++i) world[i] = city.poses[1] * scan.points[i];
@@ -107,7 +107,7 @@ Scan registrationSource(const Scan& scan, Source kind) {
 void BM_OdometryRegistration(benchmark::State& state, Source kind) {
     const CityScans& city = cityScans();
     RayCastAssociation association(RayCastAssociation::Config{});
-    association.setTarget({city.local, nullptr, 1});
+    association.setTarget(RegistrationTarget::ofMesh(city.local, 1));
     const PointToPlane metric(PointToPlane::Config{});
     const HuberKernel kernel(KernelScaleConfig{});
     const Scan source = registrationSource(city.scans[1], kind);

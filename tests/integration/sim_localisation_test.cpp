@@ -24,7 +24,7 @@ TEST_CASE("Localisation on the simulated city mesh: every frame within 2 cm, 0.0
     auto mesh = std::make_shared<TriangleMesh>(sim.world().static_mesh);
     mesh->computeTriangleNormals();
     RayCastAssociation association(RayCastAssociation::Config{});
-    association.setTarget({mesh, nullptr, 1});
+    association.setTarget(RegistrationTarget::ofMesh(mesh, 1));
     const PointToPlane metric(PointToPlane::Config{});
     const HuberKernel kernel(KernelScaleConfig{});
 

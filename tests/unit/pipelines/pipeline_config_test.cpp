@@ -50,9 +50,15 @@ TEST_CASE("Stages that do not fit together are refused at build time", "[pipelin
     REQUIRE_THROWS_WITH(
         build("registration:\n  association: {type: ray_cast}\nmap: {type: points}\n"),
         Catch::Contains("association 'ray_cast' searches mesh targets") &&
-            Catch::Contains("map 'points' provides points"));
+            Catch::Contains("map 'points' provides voxel points"));
+    REQUIRE_THROWS_WITH(
+        build("registration:\n  association: {type: voxel_hash}\nmap: {type: last_scan}\n"),
+        Catch::Contains("association 'voxel_hash' searches voxel points targets") &&
+            Catch::Contains("map 'last_scan' provides points"));
+    CHECK_NOTHROW(build("registration:\n  association: {type: voxel_hash}\nmap: {type: points}\n"));
     REQUIRE_THROWS_WITH(build("bootstrap: {association: {type: nearest_neighbor}}\n"),
-                        Catch::Contains("previous scan") && Catch::Contains("point_map"));
+                        Catch::Contains("bootstrap map 'last_scan'") &&
+                            Catch::Contains("point_map"));
     CHECK_NOTHROW(
         build("normals: {type: none}\nregistration:\n  metric: {type: point_to_point}\n"));
 }

@@ -2,7 +2,8 @@
 // metric x kernel aligns a simulated city scan (HDL-64E, 2 cm noise, 0.75 m voxels) from two
 // perturbed starts and must land within a stated pose error of the truth. The mesh
 // associations register against the world's surface around the sensor (finely subdivided, as
-// dense as a Poisson mesh); point_map against the previous scan (frame-to-frame ICP).
+// dense as a Poisson mesh); point_map against the previous scan (frame-to-frame ICP), and
+// voxel_hash against the same scan kept as map: points keeps it (0.5 m voxels, 20 a voxel).
 //   point_to_plane, plane_to_plane: from 0.5 m and 5 deg off, within 2 cm and 0.1 deg of the
 //     truth against the mesh; against the previous scan alone (point_map, frame-to-frame)
 //     within 3 cm (measured 0.8-2.1 cm: one sparse scan is a poorer target than a surface);
@@ -38,6 +39,7 @@ struct ScanPair {
     SE3 truth;    // its pose
     RegistrationTarget mesh;
     RegistrationTarget previous;  // the scan before, in the world frame, with normals
+    RegistrationTarget voxels;    // the same scan in a voxel hash
 };
 
 const ScanPair& cityPair() {
@@ -63,10 +65,14 @@ const ScanPair& cityPair() {
             cloud->points.push_back(pose * before.points[i]);
             cloud->normals.push_back(pose.rotation() * before.normals[i]);
         }
-        p.previous = {nullptr, cloud, 1};
-        p.mesh = {std::make_shared<TriangleMesh>(sim::localSurface(
-                      sim.world().static_mesh, p.truth.translation(), 50.0, 0.25)),
-                  nullptr, 1};
+        p.previous = RegistrationTarget::ofPoints(cloud, 1);
+        auto voxels = std::make_shared<VoxelHashMap>(0.5, 20);
+        voxels->insert(cloud->points, cloud->normals);
+        p.voxels = RegistrationTarget::ofVoxels(voxels, 1);
+        p.mesh = RegistrationTarget::ofMesh(
+            std::make_shared<TriangleMesh>(sim::localSurface(
+                sim.world().static_mesh, p.truth.translation(), 50.0, 0.25)),
+            1);
         return p;
     }();
     return pair;
@@ -90,8 +96,10 @@ TEST_CASE("Registration matrix: association x metric x kernel from perturbed sta
         const auto association =
             associationRegistry().create(ConfigNode::parse("type: " + assoc_name));
         const bool along_rays = association->pairsAlongRays();
-        const bool mesh = association->accepts().front() == TargetKind::Mesh;
-        association->setTarget(mesh ? pair.mesh : pair.previous);
+        const TargetKind kind = association->accepts().front();
+        const bool mesh = kind == TargetKind::Mesh;
+        association->setTarget(mesh ? pair.mesh
+                                    : (kind == TargetKind::Voxels ? pair.voxels : pair.previous));
         for (const auto& metric_name : metricRegistry().names()) {
             const auto metric = metricRegistry().create(ConfigNode::parse("type: " + metric_name));
             if (along_rays && !metric->needsTargetNormals()) continue;  // refused, see below
@@ -151,6 +159,9 @@ TEST_CASE("Registration matrix: combinations that do not fit are refused at buil
         CHECK_FALSE(builds(pipelineYaml("range_image", "ray_cast", metric, "points")));
         CHECK(builds(pipelineYaml("range_image", "point_map", metric, "points")));
         CHECK_FALSE(builds(pipelineYaml("range_image", "point_map", metric, "mesh")));
+        CHECK(builds(pipelineYaml("range_image", "voxel_hash", metric, "points")));
+        CHECK_FALSE(builds(pipelineYaml("range_image", "voxel_hash", metric, "last_scan")));
+        CHECK_FALSE(builds(pipelineYaml("range_image", "voxel_hash", metric, "mesh")));
         // Without scan normals only point-to-point works (the planar metrics need source or
         // point-map normals, also for the frame-to-frame bootstrap).
         CHECK(builds(pipelineYaml("none", "point_map", metric, "points")) == p2p);

@@ -40,7 +40,7 @@ TEST_CASE("Gauss-Newton matrix: every metric x kernel converges", "[registration
     const PointCloud source = roomScan(rng);  // a different sampling of the same surfaces
     PointMapAssociation association(PointMapAssociation::Config{});
     auto shared = std::make_shared<PointCloud>(target);
-    association.setTarget({nullptr, shared, 1});
+    association.setTarget(RegistrationTarget::ofPoints(shared, 1));
 
     Vector6d xi;
     xi << 0.3, -0.2, 0.1, 0.01, -0.02, 0.04;
