@@ -40,7 +40,7 @@ Scan voxelDownsample(const Scan& scan, double voxel) {
     if (voxel <= 0.0) return scan;
     // The first point of each voxel keeps its per-point data; its position (and normal)
     // becomes the mean over the voxel, which averages the range noise away.
-    VoxelTable slot;
+    VoxelTable slot(scan.size() / 4);
     std::vector<std::size_t> keep;
     std::vector<Eigen::Vector3d> sum, normal_sum;
     std::vector<int> count;
@@ -63,7 +63,8 @@ Scan voxelDownsample(const Scan& scan, double voxel) {
         out.points[k] = sum[k] / count[k];
         if (normals) {
             const double len = normal_sum[k].norm();
-            out.normals[k] = len > 0.0 ? Eigen::Vector3d(normal_sum[k] / len) : Eigen::Vector3d::Zero();
+            out.normals[k] =
+                len > 0.0 ? Eigen::Vector3d(normal_sum[k] / len) : Eigen::Vector3d::Zero();
         }
     }
     return out;

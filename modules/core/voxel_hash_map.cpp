@@ -1,7 +1,6 @@
 #include "core/voxel_hash_map.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cstdlib>
 
 namespace lidarmesh {
@@ -32,6 +31,35 @@ const std::array<Voxel, 27> kOffsets = neighbourOffsets();
 VoxelHashMap::VoxelHashMap(double voxel_size, int max_points_per_voxel)
     : voxel_size_(voxel_size), capacity_(static_cast<std::size_t>(max_points_per_voxel)) {}
 
+std::uint32_t* VoxelHashMap::cellSlot(const Voxel& v) {
+    const std::uint32_t b = brick_table_.find(brickOf(v));
+    return b == VoxelTable::kNone ? nullptr : &bricks_[b][indexInBrick(v)];
+}
+
+std::uint32_t VoxelHashMap::findCell(const Voxel& v) const {
+    const std::uint32_t b = brick_table_.find(brickOf(v));
+    return b == VoxelTable::kNone ? VoxelTable::kNone : bricks_[b][indexInBrick(v)];
+}
+
+std::uint32_t VoxelHashMap::findOrAddCell(const Voxel& v) {
+    const auto [b, new_brick] =
+        brick_table_.insert(brickOf(v), static_cast<std::uint32_t>(bricks_.size()));
+    if (new_brick) {
+        bricks_.emplace_back();
+        bricks_.back().fill(VoxelTable::kNone);
+        brick_keys_.push_back(brickOf(v));
+        brick_cells_.push_back(0);
+    }
+    std::uint32_t& entry = bricks_[b][indexInBrick(v)];
+    if (entry == VoxelTable::kNone) {
+        entry = static_cast<std::uint32_t>(cells_.size());
+        cells_.push_back({v, 0});
+        blocks_.resize(cells_.size() * 6 * capacity_);
+        ++brick_cells_[b];
+    }
+    return entry;
+}
+
 void VoxelHashMap::insert(const std::vector<Eigen::Vector3d>& points,
                           const std::vector<Eigen::Vector3d>& normals) {
     if (points.empty()) return;
@@ -39,94 +67,138 @@ void VoxelHashMap::insert(const std::vector<Eigen::Vector3d>& points,
         with_normals_ = normals.size() == points.size();
         decided_ = true;
     }
-    const bool given = normals.size() == points.size();
+    const bool given = with_normals_ && normals.size() == points.size();
     for (std::size_t i = 0; i < points.size(); ++i) {
-        const Eigen::Vector3d& p = points[i];
-        const Voxel v = voxelOf(p, voxel_size_);
-        const auto [c, inserted] = table_.insert(v, static_cast<std::uint32_t>(cells_.size()));
-        if (inserted) {
-            cells_.push_back({v, 0});
-            offsets_.resize(cells_.size() * capacity_);
-            if (with_normals_) normals_.resize(cells_.size() * capacity_);
-        }
+        const Voxel v = voxelOf(points[i], voxel_size_);
+        const std::uint32_t c = findOrAddCell(v);
         Cell& cell = cells_[c];
         if (cell.count >= capacity_) continue;
-        const std::size_t k = c * capacity_ + cell.count++;
-        offsets_[k] = (p - corner(v)).cast<float>();
-        if (with_normals_) {
-            normals_[k] = given ? normals[i].cast<float>() : Eigen::Vector3f::Zero();
+        const std::size_t k = cell.count++;
+        const Eigen::Vector3d offset = points[i] - corner(v);
+        float* b = block(c);
+        for (std::size_t a = 0; a < 3; ++a) {
+            b[a * capacity_ + k] = static_cast<float>(offset[a]);
+            b[(3 + a) * capacity_ + k] = given ? static_cast<float>(normals[i][a]) : 0.0F;
         }
         ++num_points_;
     }
 }
 
 void VoxelHashMap::removeCell(std::size_t c) {
+    const Voxel v = cells_[c].voxel;
     num_points_ -= cells_[c].count;
-    table_.erase(cells_[c].voxel);
+    const std::uint32_t b = brick_table_.find(brickOf(v));
+    bricks_[b][indexInBrick(v)] = VoxelTable::kNone;
+    if (--brick_cells_[b] == 0) {
+        // The brick is empty: the last brick takes its place.
+        brick_table_.erase(brick_keys_[b]);
+        if (b + 1 != bricks_.size()) {
+            bricks_[b] = bricks_.back();
+            brick_keys_[b] = brick_keys_.back();
+            brick_cells_[b] = brick_cells_.back();
+            brick_table_.assign(brick_keys_[b], b);
+        }
+        bricks_.pop_back();
+        brick_keys_.pop_back();
+        brick_cells_.pop_back();
+    }
     const std::size_t last = cells_.size() - 1;
     if (c != last) {
         cells_[c] = cells_[last];
-        std::copy_n(offsets_.begin() + last * capacity_, capacity_,
-                    offsets_.begin() + c * capacity_);
-        if (with_normals_) {
-            std::copy_n(normals_.begin() + last * capacity_, capacity_,
-                        normals_.begin() + c * capacity_);
-        }
-        table_.assign(cells_[c].voxel, static_cast<std::uint32_t>(c));
+        std::copy_n(block(last), 6 * capacity_, block(c));
+        *cellSlot(cells_[c].voxel) = static_cast<std::uint32_t>(c);
     }
     cells_.pop_back();
-    offsets_.resize(cells_.size() * capacity_);
-    if (with_normals_) normals_.resize(cells_.size() * capacity_);
+    blocks_.resize(cells_.size() * 6 * capacity_);
 }
 
 void VoxelHashMap::removeFartherThan(const Eigen::Vector3d& centre, double radius) {
     const double r2 = radius * radius;
+    // From the back: a cell moved into a freed place has already been kept.
     for (std::size_t c = cells_.size(); c-- > 0;) {
-        const Eigen::Vector3d first =
-            corner(cells_[c].voxel) + offsets_[c * capacity_].cast<double>();
-        if ((first - centre).squaredNorm() > r2) removeCell(c);
+        if ((pointOf(c, 0) - centre).squaredNorm() > r2) removeCell(c);
     }
 }
 
+Eigen::Vector3d VoxelHashMap::pointOf(std::size_t c, std::size_t k) const {
+    const float* b = block(c);
+    return corner(cells_[c].voxel) + Eigen::Vector3d(b[k], b[capacity_ + k], b[2 * capacity_ + k]);
+}
+
+Eigen::Vector3d VoxelHashMap::normalOf(std::size_t c, std::size_t k) const {
+    const float* b = block(c) + 3 * capacity_;
+    return {b[k], b[capacity_ + k], b[2 * capacity_ + k]};
+}
+
 bool VoxelHashMap::nearest(const Eigen::Vector3d& q, double max_distance, Neighbor& out) const {
+    constexpr int m = (1 << kBrickBits) - 1;
     const Voxel centre = voxelOf(q, voxel_size_);
     const Eigen::Vector3d rel = q - corner(centre);  // in [0, voxel)^3
-    const Eigen::Vector3d rel_far = Eigen::Vector3d::Constant(voxel_size_) - rel;
-    double best = max_distance * max_distance;
-    std::size_t best_k = 0;
-    bool found = false;
+    // Per axis, the squared gap from q to the neighbour below, its own voxel, the one above.
+    double gap[3][3];
+    for (int a = 0; a < 3; ++a) {
+        gap[a][0] = rel[a] * rel[a];
+        gap[a][1] = 0.0;
+        gap[a][2] = (voxel_size_ - rel[a]) * (voxel_size_ - rel[a]);
+    }
+    // The (at most 8) bricks the 27 voxels fall in, looked up once each, on first use.
+    const Brick* bricks[27];
+    bool looked_up[27] = {};
+    float best = static_cast<float>(max_distance * max_distance);
+    constexpr std::size_t kNotFound = ~std::size_t{0};
+    std::size_t best_cell = 0, best_k = kNotFound;
+    float d2[1024];  // capacity_ <= 1000 (the map's config)
     for (const Voxel& d : kOffsets) {
         // Squared distance from q to the neighbour's box: a lower bound for its points.
-        double bound = 0.0;
-        for (int a = 0; a < 3; ++a) {
-            const double gap = d[a] < 0 ? rel[a] : (d[a] > 0 ? rel_far[a] : 0.0);
-            bound += gap * gap;
-        }
+        const double bound = gap[0][d.x() + 1] + gap[1][d.y() + 1] + gap[2][d.z() + 1];
         if (bound >= best) continue;
-        const std::uint32_t c = table_.find(centre + d);
+        const Voxel v = centre + d;
+        int slot = 0;
+        for (int a = 0; a < 3; ++a) {
+            const int local = (centre[a] & m) + d[a];
+            slot = 3 * slot + (local < 0 ? 0 : (local > m ? 2 : 1));
+        }
+        if (!looked_up[slot]) {
+            const std::uint32_t index = brick_table_.find(brickOf(v));
+            bricks[slot] = index == VoxelTable::kNone ? nullptr : &bricks_[index];
+            looked_up[slot] = true;
+        }
+        if (bricks[slot] == nullptr) continue;
+        const std::uint32_t c = (*bricks[slot])[indexInBrick(v)];
         if (c == VoxelTable::kNone) continue;
-        const Eigen::Vector3f qf = (rel - d.cast<double>() * voxel_size_).cast<float>();
-        const std::size_t begin = c * capacity_, end = begin + cells_[c].count;
-        for (std::size_t k = begin; k < end; ++k) {
-            const double d2 = (offsets_[k] - qf).squaredNorm();
-            if (d2 < best) {
-                best = d2;
+        const Eigen::Vector3d qv = rel - d.cast<double>() * voxel_size_;
+        const float qx = static_cast<float>(qv.x()), qy = static_cast<float>(qv.y()),
+                    qz = static_cast<float>(qv.z());
+        const float* x = block(c);
+        const float* y = x + capacity_;
+        const float* z = y + capacity_;
+        const std::size_t n = cells_[c].count;
+        // The distances vectorise (structure of arrays); the arg-min runs over them after.
+        for (std::size_t k = 0; k < n; ++k) {
+            const float dx = x[k] - qx, dy = y[k] - qy, dz = z[k] - qz;
+            d2[k] = dx * dx + dy * dy + dz * dz;
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+            if (d2[k] < best) {
+                best = d2[k];
+                best_cell = c;
                 best_k = k;
-                found = true;
             }
         }
     }
+    const bool found = best_k != kNotFound;
     if (!found) return false;
-    const Voxel& v = cells_[best_k / capacity_].voxel;
-    out.point = corner(v) + offsets_[best_k].cast<double>();
-    out.normal = with_normals_ ? normals_[best_k].cast<double>() : Eigen::Vector3d::Zero();
+    out.point = pointOf(best_cell, best_k);
+    out.normal = with_normals_ ? normalOf(best_cell, best_k) : Eigen::Vector3d::Zero();
     out.squared_distance = best;
     return true;
 }
 
 std::size_t VoxelHashMap::memoryBytes() const {
-    return cells_.capacity() * sizeof(Cell) + offsets_.capacity() * sizeof(Eigen::Vector3f) +
-           normals_.capacity() * sizeof(Eigen::Vector3f) + table_.memoryBytes();
+    return cells_.capacity() * sizeof(Cell) + blocks_.capacity() * sizeof(float) +
+           bricks_.capacity() * sizeof(Brick) +
+           brick_keys_.capacity() * (sizeof(Voxel) + sizeof(std::uint32_t)) +
+           brick_table_.memoryBytes();
 }
 
 PointCloud VoxelHashMap::toCloud() const {
@@ -134,10 +206,9 @@ PointCloud VoxelHashMap::toCloud() const {
     cloud.points.reserve(num_points_);
     if (with_normals_) cloud.normals.reserve(num_points_);
     for (std::size_t c = 0; c < cells_.size(); ++c) {
-        const Eigen::Vector3d base = corner(cells_[c].voxel);
-        for (std::size_t k = c * capacity_; k < c * capacity_ + cells_[c].count; ++k) {
-            cloud.points.push_back(base + offsets_[k].cast<double>());
-            if (with_normals_) cloud.normals.push_back(normals_[k].cast<double>());
+        for (std::size_t k = 0; k < cells_[c].count; ++k) {
+            cloud.points.push_back(pointOf(c, k));
+            if (with_normals_) cloud.normals.push_back(normalOf(c, k));
         }
     }
     return cloud;

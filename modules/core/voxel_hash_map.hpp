@@ -3,14 +3,19 @@
 // et al., RA-L 2023, Sec. III-C), updated in place - each scan inserts into voxels that have
 // room and removes voxels that left the range around the sensor; nothing is rebuilt.
 //
-// Layout, for the search: cells are dense (a removed cell is replaced by the last one), each
-// with a fixed block of N points, stored as float offsets from the voxel's corner (exact to
-// 1e-7 of a voxel wherever the map is) next to float normals; a VoxelTable maps voxels to cells.
+// Layout, for the search (perf showed it bound by the work per query, not by the table):
+// voxels are grouped in bricks of 8^3 (voxblox's blocks, Oleynikova et al., IROS 2017), found
+// through a VoxelTable; a brick is a dense array of cell indices, so the 27 voxels around a
+// query mostly resolve in one brick instead of 27 hash probes. Cells are dense (a removed cell
+// is replaced by the last one), each a fixed block of N points stored as structure of arrays
+// (x..., y..., z..., then the normals), float offsets from the voxel's corner (exact to 1e-7 of
+// a voxel wherever the map is), so the distance loop over a voxel's points vectorises.
 //
 // nearest() visits the query's voxel and its 26 neighbours, skipping any whose box lies
 // farther than the best distance found so far: it returns the exact nearest map point whenever
 // that point is within one voxel of the query, and otherwise the nearest among those 27 voxels.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -46,17 +51,32 @@ public:
     bool empty() const { return num_points_ == 0; }
     std::size_t numPoints() const { return num_points_; }
     std::size_t numVoxels() const { return cells_.size(); }
-    // Bytes held: the cells' blocks and the table.
+    // Bytes held: the cells' point blocks, the bricks and the table.
     std::size_t memoryBytes() const;
     // Every point (and normal) in world coordinates, cell by cell.
     PointCloud toCloud() const;
 
 private:
+    static constexpr int kBrickBits = 3;  // 8^3 voxels a brick
+    static constexpr int kBrickVoxels = 1 << (3 * kBrickBits);
+    using Brick = std::array<std::uint32_t, kBrickVoxels>;  // cell index or kNone
     struct Cell {
         Voxel voxel;
         std::uint32_t count;
     };
+
+    static Voxel brickOf(const Voxel& v) {
+        return {v.x() >> kBrickBits, v.y() >> kBrickBits, v.z() >> kBrickBits};
+    }
+    static std::size_t indexInBrick(const Voxel& v) {
+        constexpr int m = (1 << kBrickBits) - 1;
+        return static_cast<std::size_t>(((v.x() & m) << (2 * kBrickBits)) |
+                                        ((v.y() & m) << kBrickBits) | (v.z() & m));
+    }
     Eigen::Vector3d corner(const Voxel& v) const { return v.cast<double>() * voxel_size_; }
+    std::uint32_t* cellSlot(const Voxel& v);  // the brick entry of v, or nullptr
+    std::uint32_t findCell(const Voxel& v) const;
+    std::uint32_t findOrAddCell(const Voxel& v);
     void removeCell(std::size_t c);
 
     double voxel_size_;
@@ -65,9 +85,17 @@ private:
     bool decided_ = false;
     std::size_t num_points_ = 0;
     std::vector<Cell> cells_;
-    std::vector<Eigen::Vector3f> offsets_;  // cells_.size() * capacity_, from the voxel corner
-    std::vector<Eigen::Vector3f> normals_;  // the same size, or empty
-    VoxelTable table_;
+    // Cell c's block: 6 * capacity_ floats from c * 6 * capacity_: offsets from the voxel's
+    // corner x, y, z, then normal x, y, z (zero without normals), capacity_ of each.
+    std::vector<float> blocks_;
+    const float* block(std::size_t c) const { return blocks_.data() + c * 6 * capacity_; }
+    float* block(std::size_t c) { return blocks_.data() + c * 6 * capacity_; }
+    Eigen::Vector3d pointOf(std::size_t c, std::size_t k) const;
+    Eigen::Vector3d normalOf(std::size_t c, std::size_t k) const;
+    std::vector<Brick> bricks_;
+    std::vector<Voxel> brick_keys_;           // bricks_[b]'s brick coordinate
+    std::vector<std::uint32_t> brick_cells_;  // cells in bricks_[b]
+    VoxelTable brick_table_;
 };
 
 }  // namespace lidarmesh

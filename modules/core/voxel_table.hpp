@@ -21,7 +21,12 @@ class VoxelTable {
 public:
     static constexpr std::uint32_t kNone = ~std::uint32_t{0};
 
-    VoxelTable() { rehash(64); }
+    // Room for `expected` voxels before the first rehash.
+    explicit VoxelTable(std::size_t expected = 32) {
+        std::size_t capacity = 64;
+        while (capacity < 2 * expected) capacity *= 2;
+        rehash(capacity);
+    }
 
     // The slot stored for v, or kNone.
     std::uint32_t find(const Voxel& v) const {

@@ -22,26 +22,41 @@ public:
     explicit LastScanMap(const Config& config) : config_(config) {}
 
     std::vector<TargetKind> provides() const override { return {TargetKind::Points}; }
+    // Keeps the scan and its pose; the world cloud is made when a target is first asked for,
+    // since frame-to-map pipelines keep this map only for the lost-track fallback.
     void integrate(const Scan& input, const SE3& pose) override {
-        const Scan scan = voxelDownsample(input, config_.voxel_size);
-        auto cloud = std::make_shared<PointCloud>();
-        cloud->points.reserve(scan.size());
-        for (const auto& p : scan.points) cloud->points.push_back(pose * p);
-        if (scan.hasNormals()) {
-            cloud->normals.reserve(scan.size());
-            for (const auto& n : scan.normals) cloud->normals.push_back(pose.rotation() * n);
-        }
-        cloud_ = std::move(cloud);
+        scan_ = input;
+        pose_ = pose;
+        cloud_.reset();
         ++version_;
     }
-    RegistrationTarget target() const override { return RegistrationTarget::ofPoints(cloud_, version_); }
+    RegistrationTarget target() const override {
+        return RegistrationTarget::ofPoints(worldCloud(), version_);
+    }
     std::size_t memoryBytes() const override {
-        return (cloud_->points.size() + cloud_->normals.size()) * sizeof(Eigen::Vector3d);
+        const auto cloud = worldCloud();
+        return (cloud->points.size() + cloud->normals.size()) * sizeof(Eigen::Vector3d);
     }
 
 private:
+    std::shared_ptr<const PointCloud> worldCloud() const {
+        if (cloud_) return cloud_;
+        const Scan scan = voxelDownsample(scan_, config_.voxel_size);
+        auto cloud = std::make_shared<PointCloud>();
+        cloud->points.reserve(scan.size());
+        for (const auto& p : scan.points) cloud->points.push_back(pose_ * p);
+        if (scan.hasNormals()) {
+            cloud->normals.reserve(scan.size());
+            for (const auto& n : scan.normals) cloud->normals.push_back(pose_.rotation() * n);
+        }
+        cloud_ = std::move(cloud);
+        return cloud_;
+    }
+
     Config config_;
-    std::shared_ptr<PointCloud> cloud_ = std::make_shared<PointCloud>();
+    Scan scan_;
+    SE3 pose_;
+    mutable std::shared_ptr<const PointCloud> cloud_;  // scan_ in the world frame, once asked
     std::uint64_t version_ = 0;
 };
 

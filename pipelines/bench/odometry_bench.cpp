@@ -37,7 +37,8 @@ const CityScans& cityScans() {
         const sim::Simulator sim(c);
         CityScans s;
         for (std::size_t i = 9; i <= 11; ++i) s.poses.push_back(sim.sensorPose(sim.frameTime(i)));
-        for (std::size_t i = 10; i <= 11; ++i) s.scans.push_back(cropRange(sim.frame(i).scan, 2.0, 100.0));
+        for (std::size_t i = 10; i <= 11; ++i)
+            s.scans.push_back(cropRange(sim.frame(i).scan, 2.0, 100.0));
         s.local = std::make_shared<TriangleMesh>(
             sim::localSurface(sim.world().static_mesh, s.poses[1].translation(), 50.0, 0.3));
         return s;

@@ -34,7 +34,7 @@ int runOdometrySequence(const OdometrySequenceOptions& options) {
     const sim::Simulator sim(sc);
 
     std::map<std::string, std::vector<double>> stage_ms;
-    std::vector<double> frame_ms;
+    std::vector<double> frame_ms, iterations, pairs;
     Trajectory estimate, truth;
     double wall = 0.0;
     sim::Measurement m;
@@ -46,7 +46,10 @@ int runOdometrySequence(const OdometrySequenceOptions& options) {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         wall += s;
         frame_ms.push_back(1e3 * s);
-        for (const auto& [stage, seconds] : r.timings.stages) stage_ms[stage].push_back(1e3 * seconds);
+        iterations.push_back(r.iterations);
+        pairs.push_back(static_cast<double>(r.correspondences));
+        for (const auto& [stage, seconds] : r.timings.stages)
+            stage_ms[stage].push_back(1e3 * seconds);
         estimate.poses.push_back(r.pose);
         truth.poses.push_back(sim.sensorPose(sim.frameTime(0)).inverse() *
                               sim.sensorPose(sim.frameTime(i)));
@@ -66,15 +69,20 @@ int runOdometrySequence(const OdometrySequenceOptions& options) {
     }
     std::printf("  %-14s %10.2f %10.2f\n", "frame", percentile(frame_ms, 0.5),
                 percentile(frame_ms, 0.95));
-    std::printf("  %.2f Hz over the sequence (%.1f s); background map work after the last "
-                "frame: %.2f s\n",
-                double(options.frames) / wall, wall, finish_s);
+    std::printf(
+        "  %.2f Hz over the sequence (%.1f s); background map work after the last "
+        "frame: %.2f s\n",
+        double(options.frames) / wall, wall, finish_s);
+    std::printf("  ICP iterations a frame: median %.0f, p95 %.0f; correspondences: median %.0f\n",
+                percentile(iterations, 0.5), percentile(iterations, 0.95), percentile(pairs, 0.5));
     const OdometryErrors e = evaluateOdometry(estimate, truth);
-    const double drift = (truth.poses.back().inverse() * estimate.poses.back()).translation().norm();
-    std::printf("  per-frame error: %.2f cm, %.4f deg (mean); final drift %.3f %% of %.1f m; "
-                "ATE %.3f m\n",
-                100.0 * e.rpe_t_mean, e.rpe_r_mean, 100.0 * drift / e.path_length, e.path_length,
-                e.ate_rmse);
+    const double drift =
+        (truth.poses.back().inverse() * estimate.poses.back()).translation().norm();
+    std::printf(
+        "  per-frame error: %.2f cm, %.4f deg (mean); final drift %.3f %% of %.1f m; "
+        "ATE %.3f m\n",
+        100.0 * e.rpe_t_mean, e.rpe_r_mean, 100.0 * drift / e.path_length, e.path_length,
+        e.ate_rmse);
     return 0;
 }
 

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 #include <tuple>
@@ -69,19 +71,14 @@ TEST_CASE("VoxelHashMap nearest equals brute force within one voxel", "[core][vo
     for (auto& q : queries) {
         q += offset;
         double best = 1e18;
-        Eigen::Vector3d nearest;
-        for (const auto& p : points) {
-            if ((p - q).squaredNorm() < best) {
-                best = (p - q).squaredNorm();
-                nearest = p;
-            }
-        }
+        for (const auto& p : points) best = std::min(best, (p - q).squaredNorm());
         VoxelHashMap::Neighbor n;
         const bool found = map.nearest(q, voxel, n);
         if (std::sqrt(best) <= voxel * (1.0 - 1e-6)) {
             REQUIRE(found);
-            CHECK(std::abs(n.squared_distance - best) < 1e-9);
-            CHECK((n.point - nearest).norm() < 1e-6);
+            // The map stores float offsets within a voxel: distances agree to 1e-6 m.
+            CHECK(std::abs(std::sqrt(n.squared_distance) - std::sqrt(best)) < 1e-6);
+            CHECK(std::abs((n.point - q).norm() - std::sqrt(best)) < 1e-6);
             ++found_within_voxel;
         } else {
             CHECK_FALSE(found);
@@ -90,8 +87,7 @@ TEST_CASE("VoxelHashMap nearest equals brute force within one voxel", "[core][vo
     CHECK(found_within_voxel > 1000);
 }
 
-TEST_CASE("VoxelHashMap caps points per voxel, keeps normals, removes by range",
-          "[core][voxel]") {
+TEST_CASE("VoxelHashMap caps points per voxel, keeps normals, removes by range", "[core][voxel]") {
     VoxelHashMap map(1.0, 3);
     std::vector<Eigen::Vector3d> points, normals;
     for (int i = 0; i < 5; ++i) {
