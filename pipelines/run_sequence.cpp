@@ -99,7 +99,10 @@ RunSummary runSequence(const RunOptions& options) {
         }
     }
 
-    RunWriter writer(options.out_dir, OdometryPipeline::stageNames());
+    // timings.csv: reading the frame, then the pipeline's stages (the whole frame's cost).
+    std::vector<std::string> stages{"read"};
+    for (const auto& stage : OdometryPipeline::stageNames()) stages.push_back(stage);
+    RunWriter writer(options.out_dir, stages);
     writer.writeConfig(pipeline.resolvedConfig());
     const auto start = std::chrono::steady_clock::now();
     Progress progress("run", end - options.frames.first);
@@ -107,7 +110,12 @@ RunSummary runSequence(const RunOptions& options) {
     Trajectory estimate;
     LocalMeshSaver local_meshes(writer.path("local_meshes"), options.save_local_meshes);
     for (std::size_t i = options.frames.first; i < end; ++i) {
-        const Frame frame = source->read(i);
+        FrameTimings timings;
+        Frame frame;
+        {
+            ScopedTimer t(timings, "read");
+            frame = source->read(i);
+        }
         // poses.source: ground_truth maps at the true pose; the odometry never sees it otherwise.
         const std::optional<SE3> given =
             pipeline.usesGroundTruthPoses()
@@ -115,7 +123,8 @@ RunSummary runSequence(const RunOptions& options) {
                 : std::nullopt;
         const FrameResult result = pipeline.processFrame(frame.scan, given);
         const Map& map = pipeline.map();
-        writer.addFrame(i, result.pose, result.timings, toString(result.status),
+        for (const auto& [stage, seconds] : result.timings.stages) timings.add(stage, seconds);
+        writer.addFrame(i, result.pose, timings, toString(result.status),
                         {map.memoryBytes(), map.memoryParts(), map.statistics()});
         local_meshes.update(map.target(), i);
         estimate.poses.push_back(result.pose);

@@ -1,5 +1,6 @@
 #include "core/scan_filters.hpp"
 
+#include <tuple>
 #include <vector>
 
 #include "core/voxel_table.hpp"
@@ -45,9 +46,19 @@ Scan voxelDownsample(const Scan& scan, double voxel) {
     std::vector<Eigen::Vector3d> sum, normal_sum;
     std::vector<int> count;
     const bool normals = scan.hasNormals();
+    // Consecutive points of a sweep often share a voxel: the last one is kept at hand, which
+    // saves a table probe for about half the points of a scan.
+    Voxel last_voxel(0, 0, 0);
+    std::uint32_t last = VoxelTable::kNone;
     for (std::size_t i = 0; i < scan.size(); ++i) {
-        const auto [k, inserted] =
-            slot.insert(voxelOf(scan.points[i], voxel), static_cast<std::uint32_t>(keep.size()));
+        const Voxel v = voxelOf(scan.points[i], voxel);
+        bool inserted = false;
+        std::uint32_t k = last;
+        if (last == VoxelTable::kNone || v != last_voxel) {
+            std::tie(k, inserted) = slot.insert(v, static_cast<std::uint32_t>(keep.size()));
+            last_voxel = v;
+            last = k;
+        }
         if (inserted) {
             keep.push_back(i);
             sum.push_back(Eigen::Vector3d::Zero());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <vector>
 
@@ -38,13 +39,17 @@ int runOdometrySequence(const OdometrySequenceOptions& options) {
     Trajectory estimate, truth;
     double wall = 0.0;
     sim::Measurement m;
+    double cpu = 0.0;  // process CPU seconds of the pipeline: steadier than wall time on a
+                       // loaded machine, and what a second core would have to absorb
     for (std::size_t i = 0; i < sim.numFrames(); ++i) {
         sim.frame(i, m);  // the sensor's work, not timed
+        const std::clock_t cpu_start = std::clock();
         const auto start = std::chrono::steady_clock::now();
         const FrameResult r = pipeline.processFrame(m.scan);
         const double s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         wall += s;
+        cpu += double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
         frame_ms.push_back(1e3 * s);
         iterations.push_back(r.iterations);
         pairs.push_back(static_cast<double>(r.correspondences));
@@ -73,6 +78,7 @@ int runOdometrySequence(const OdometrySequenceOptions& options) {
         "  %.2f Hz over the sequence (%.1f s); background map work after the last "
         "frame: %.2f s\n",
         double(options.frames) / wall, wall, finish_s);
+    std::printf("  CPU: %.1f ms a frame (all threads)\n", 1e3 * cpu / double(options.frames));
     std::printf("  ICP iterations a frame: median %.0f, p95 %.0f; correspondences: median %.0f\n",
                 percentile(iterations, 0.5), percentile(iterations, 0.95), percentile(pairs, 0.5));
     const OdometryErrors e = evaluateOdometry(estimate, truth);
