@@ -245,7 +245,7 @@ FrameResult OdometryPipeline::processFrame(const Scan& input,
     }
     {
         ScopedTimer t(out.timings, "map");
-        map_->integrate(scan, out.pose);
+        map_->integrate(config_.preprocess.map_points == "source" ? source : scan, out.pose);
         previous_->integrate(scan, out.pose);
     }
     poses_.push_back(out.pose);

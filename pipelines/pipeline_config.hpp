@@ -2,7 +2,8 @@
 // The YAML of a pipeline, checked key by key: the stage sections are kept as nodes (each is
 // read by its registry when the pipeline is built), the plain sections as Config structs.
 //
-//   preprocess:   {min_range, max_range, voxel, deskew, sweep_period, deskew_reference}
+//   preprocess:   {min_range, max_range, voxel, deskew, sweep_period, deskew_reference,
+//                  map_points}
 //   normals:      {type: range_image | pca | none, ...}
 //   registration: {association: {type, ...}, metric: {type, ...}, kernel: {type, ...},
 //                  solver: {max_iterations, convergence}}
@@ -35,6 +36,9 @@ struct PreprocessConfig : Config<PreprocessConfig> {
     // what an undeskewed scan registers to, so the first frames (before a motion estimate
     // exists) agree with the rest; 0 = the sweep start (the simulator's ground truth).
     double deskew_reference = 0.5;
+    // What the map integrates: every point of the scan (PUMA meshes them all), or the
+    // registration source, voxel-averaged (KISS-ICP's map takes the downsampled frame).
+    std::string map_points = "scan";
     template <class V>
     void fields(V& v) {
         v("min_range", min_range, "drop points closer than this [m]");
@@ -45,6 +49,8 @@ struct PreprocessConfig : Config<PreprocessConfig> {
         v("sweep_period", sweep_period, "seconds per sweep");
         v("deskew_reference", deskew_reference,
           "fraction of the sweep the pose refers to (0 = its start)");
+        v("map_points", map_points, Choices{"scan", "source"},
+          "what the map integrates: every scan point, or the registration source");
     }
     void validate(const ConfigNode& node) const {
         require(min_range >= 0.0, node, "min_range", ">= 0", min_range);

@@ -134,12 +134,15 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, double max_distance, Neighb
     constexpr int m = (1 << kBrickBits) - 1;
     const Voxel centre = voxelOf(q, voxel_size_);
     const Eigen::Vector3d rel = q - corner(centre);  // in [0, voxel)^3
-    // Per axis, the squared gap from q to the neighbour below, its own voxel, the one above.
+    // Per axis, the squared gap from q to the neighbour below, its own voxel, the one above,
+    // and the side q is nearer to.
     double gap[3][3];
+    int near_side[3];
     for (int a = 0; a < 3; ++a) {
         gap[a][0] = rel[a] * rel[a];
         gap[a][1] = 0.0;
         gap[a][2] = (voxel_size_ - rel[a]) * (voxel_size_ - rel[a]);
+        near_side[a] = 2 * rel[a] < voxel_size_ ? -1 : 1;
     }
     // The (at most 8) bricks the 27 voxels fall in, looked up once each, on first use.
     const Brick* bricks[27];
@@ -148,10 +151,11 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, double max_distance, Neighb
     constexpr std::size_t kNotFound = ~std::size_t{0};
     std::size_t best_cell = 0, best_k = kNotFound;
     float d2[1024];  // capacity_ <= 1000 (the map's config)
-    for (const Voxel& d : kOffsets) {
+
+    auto visit = [&](const Voxel& d) {
         // Squared distance from q to the neighbour's box: a lower bound for its points.
         const double bound = gap[0][d.x() + 1] + gap[1][d.y() + 1] + gap[2][d.z() + 1];
-        if (bound >= best) continue;
+        if (bound >= best) return;
         const Voxel v = centre + d;
         int slot = 0;
         for (int a = 0; a < 3; ++a) {
@@ -163,9 +167,9 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, double max_distance, Neighb
             bricks[slot] = index == VoxelTable::kNone ? nullptr : &bricks_[index];
             looked_up[slot] = true;
         }
-        if (bricks[slot] == nullptr) continue;
+        if (bricks[slot] == nullptr) return;
         const std::uint32_t c = (*bricks[slot])[indexInBrick(v)];
-        if (c == VoxelTable::kNone) continue;
+        if (c == VoxelTable::kNone) return;
         const Eigen::Vector3d qv = rel - d.cast<double>() * voxel_size_;
         const float qx = static_cast<float>(qv.x()), qy = static_cast<float>(qv.y()),
                     qz = static_cast<float>(qv.z());
@@ -185,9 +189,26 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, double max_distance, Neighb
                 best_k = k;
             }
         }
+    };
+
+    // First the octant of q: its voxel and the 7 on its nearer sides, nearest first. Every
+    // other voxel lies at least half a voxel away on some axis, so once a point within that
+    // distance is found they are all skipped with one test (the callgrind count of a search
+    // halved against a bound test for each of the 26).
+    for (const Voxel& o : kOffsets) {
+        if (o.minCoeff() < 0) continue;  // kOffsets' 0/1 entries: the octant's shape, in order
+        visit(Voxel(o.x() * near_side[0], o.y() * near_side[1], o.z() * near_side[2]));
     }
-    const bool found = best_k != kNotFound;
-    if (!found) return false;
+    const double far =
+        std::min({gap[0][1 - near_side[0]], gap[1][1 - near_side[1]], gap[2][1 - near_side[2]]});
+    if (best > far) {
+        for (const Voxel& d : kOffsets) {
+            bool in_octant = true;
+            for (int a = 0; a < 3; ++a) in_octant &= d[a] == 0 || d[a] == near_side[a];
+            if (!in_octant) visit(d);
+        }
+    }
+    if (best_k == kNotFound) return false;
     out.point = pointOf(best_cell, best_k);
     out.normal = with_normals_ ? normalOf(best_cell, best_k) : Eigen::Vector3d::Zero();
     out.squared_distance = best;

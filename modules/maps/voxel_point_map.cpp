@@ -1,11 +1,8 @@
 #include "maps/voxel_point_map.hpp"
 
-#include "core/scan_filters.hpp"
-
 namespace lidarmesh {
 
-void VoxelPointMap::integrate(const Scan& input, const SE3& pose) {
-    const Scan scan = voxelDownsample(input, config_.input_voxel);
+void VoxelPointMap::integrate(const Scan& scan, const SE3& pose) {
     std::vector<Eigen::Vector3d> points(scan.size());
     std::vector<Eigen::Vector3d> normals(scan.hasNormals() ? scan.size() : 0);
     for (std::size_t i = 0; i < scan.size(); ++i) points[i] = pose * scan.points[i];

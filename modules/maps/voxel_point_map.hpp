@@ -20,21 +20,17 @@ public:
         double voxel_size = 0.5;  // metres
         int max_points_per_voxel = 20;
         double max_range = 100.0;  // metres around the sensor, 0 = keep all
-        double input_voxel = 0.0;  // metres; > 0 voxel-averages each scan before inserting it
         template <class V>
         void fields(V& v) {
             v("voxel_size", voxel_size, "voxel edge [m]");
             v("max_points_per_voxel", max_points_per_voxel, "points kept per voxel");
             v("max_range", max_range, "drop voxels farther from the sensor [m], 0 keeps all");
-            v("input_voxel", input_voxel,
-              "voxel-average each scan before inserting it [m], 0 = every point");
         }
         void validate(const ConfigNode& node) const {
             require(voxel_size > 0.0, node, "voxel_size", "> 0", voxel_size);
             require(max_points_per_voxel >= 1 && max_points_per_voxel <= 1000, node,
                     "max_points_per_voxel", "in [1, 1000]", max_points_per_voxel);
             require(max_range >= 0.0, node, "max_range", ">= 0", max_range);
-            require(input_voxel >= 0.0, node, "input_voxel", ">= 0", input_voxel);
         }
     };
     explicit VoxelPointMap(const Config& config)
