@@ -1,32 +1,8 @@
 #include "core/voxel_hash_map.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace lidarmesh {
-
-namespace {
-
-// The 27 neighbour offsets, the query's own voxel first, then faces, edges and corners: the
-// nearest voxels first, so the best distance shrinks early and more boxes are skipped.
-std::array<Voxel, 27> neighbourOffsets() {
-    std::array<Voxel, 27> offsets;
-    std::size_t k = 0;
-    for (int order = 0; order <= 3; ++order) {
-        for (int x = -1; x <= 1; ++x) {
-            for (int y = -1; y <= 1; ++y) {
-                for (int z = -1; z <= 1; ++z) {
-                    if (std::abs(x) + std::abs(y) + std::abs(z) == order) offsets[k++] = {x, y, z};
-                }
-            }
-        }
-    }
-    return offsets;
-}
-
-const std::array<Voxel, 27> kOffsets = neighbourOffsets();
-
-}  // namespace
 
 VoxelHashMap::VoxelHashMap(double voxel_size, int max_points_per_voxel)
     : voxel_size_(voxel_size), capacity_(static_cast<std::size_t>(max_points_per_voxel)) {}
@@ -134,15 +110,13 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, double max_distance, Neighb
     constexpr int m = (1 << kBrickBits) - 1;
     const Voxel centre = voxelOf(q, voxel_size_);
     const Eigen::Vector3d rel = q - corner(centre);  // in [0, voxel)^3
-    // Per axis, the squared gap from q to the neighbour below, its own voxel, the one above,
-    // and the side q is nearer to.
-    double gap[3][3];
-    int near_side[3];
+    // gap[a][s]: squared distance from q to the face of its voxel on side s (0: below, 1:
+    // above) of axis a. A neighbour's box lies the sum of its sides' gaps away: a lower bound
+    // for its points.
+    double gap[3][2];
     for (int a = 0; a < 3; ++a) {
         gap[a][0] = rel[a] * rel[a];
-        gap[a][1] = 0.0;
-        gap[a][2] = (voxel_size_ - rel[a]) * (voxel_size_ - rel[a]);
-        near_side[a] = 2 * rel[a] < voxel_size_ ? -1 : 1;
+        gap[a][1] = (voxel_size_ - rel[a]) * (voxel_size_ - rel[a]);
     }
     // The (at most 8) bricks the 27 voxels fall in, looked up once each, on first use.
     const Brick* bricks[27];
@@ -153,9 +127,6 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, double max_distance, Neighb
     float d2[1024];  // capacity_ <= 1000 (the map's config)
 
     auto visit = [&](const Voxel& d) {
-        // Squared distance from q to the neighbour's box: a lower bound for its points.
-        const double bound = gap[0][d.x() + 1] + gap[1][d.y() + 1] + gap[2][d.z() + 1];
-        if (bound >= best) return;
         const Voxel v = centre + d;
         int slot = 0;
         for (int a = 0; a < 3; ++a) {
@@ -191,21 +162,46 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, double max_distance, Neighb
         }
     };
 
-    // First the octant of q: its voxel and the 7 on its nearer sides, nearest first. Every
-    // other voxel lies at least half a voxel away on some axis, so once a point within that
-    // distance is found they are all skipped with one test (the callgrind count of a search
-    // halved against a bound test for each of the 26).
-    for (const Voxel& o : kOffsets) {
-        if (o.minCoeff() < 0) continue;  // kOffsets' 0/1 entries: the octant's shape, in order
-        visit(Voxel(o.x() * near_side[0], o.y() * near_side[1], o.z() * near_side[2]));
+    // Nearest first: the query's voxel, its faces, then edges and corners made only of the
+    // sides still open (nearer than the best so far). Callgrind: testing the bound of each
+    // of the 26 neighbours instead was 45 % of a search's instructions.
+    visit(Voxel::Zero());
+    for (int a = 0; a < 3; ++a) {
+        for (int s = 0; s < 2; ++s) {
+            if (gap[a][s] >= best) continue;
+            Voxel d = Voxel::Zero();
+            d[a] = 2 * s - 1;
+            visit(d);
+        }
     }
-    const double far =
-        std::min({gap[0][1 - near_side[0]], gap[1][1 - near_side[1]], gap[2][1 - near_side[2]]});
-    if (best > far) {
-        for (const Voxel& d : kOffsets) {
-            bool in_octant = true;
-            for (int a = 0; a < 3; ++a) in_octant &= d[a] == 0 || d[a] == near_side[a];
-            if (!in_octant) visit(d);
+    int open[3][2], num_open[3];
+    for (int a = 0; a < 3; ++a) {
+        num_open[a] = 0;
+        for (int s = 0; s < 2; ++s) {
+            if (gap[a][s] < best) open[a][num_open[a]++] = s;
+        }
+    }
+    for (int a = 0; a < 3; ++a) {  // edges: two axes off the centre
+        for (int b = a + 1; b < 3; ++b) {
+            for (int i = 0; i < num_open[a]; ++i) {
+                for (int j = 0; j < num_open[b]; ++j) {
+                    const int sa = open[a][i], sb = open[b][j];
+                    if (gap[a][sa] + gap[b][sb] >= best) continue;
+                    Voxel d = Voxel::Zero();
+                    d[a] = 2 * sa - 1;
+                    d[b] = 2 * sb - 1;
+                    visit(d);
+                }
+            }
+        }
+    }
+    for (int i = 0; i < num_open[0]; ++i) {  // corners
+        for (int j = 0; j < num_open[1]; ++j) {
+            for (int k = 0; k < num_open[2]; ++k) {
+                const int sx = open[0][i], sy = open[1][j], sz = open[2][k];
+                if (gap[0][sx] + gap[1][sy] + gap[2][sz] >= best) continue;
+                visit(Voxel(2 * sx - 1, 2 * sy - 1, 2 * sz - 1));
+            }
         }
     }
     if (best_k == kNotFound) return false;
