@@ -42,6 +42,7 @@ Scan voxelDownsample(const Scan& scan, double voxel) {
     // The first point of each voxel keeps its per-point data; its position (and normal)
     // becomes the mean over the voxel, which averages the range noise away.
     VoxelTable slot(scan.size() / 4);
+    const double inverse = 1.0 / voxel;
     std::vector<std::size_t> keep;
     std::vector<Eigen::Vector3d> sum, normal_sum;
     std::vector<int> count;
@@ -51,7 +52,7 @@ Scan voxelDownsample(const Scan& scan, double voxel) {
     Voxel last_voxel(0, 0, 0);
     std::uint32_t last = VoxelTable::kNone;
     for (std::size_t i = 0; i < scan.size(); ++i) {
-        const Voxel v = voxelOf(scan.points[i], voxel);
+        const Voxel v = voxelOfScaled(scan.points[i], inverse);
         bool inserted = false;
         std::uint32_t k = last;
         if (last == VoxelTable::kNone || v != last_voxel) {

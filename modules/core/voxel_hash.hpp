@@ -17,6 +17,15 @@ inline Voxel voxelOf(const Eigen::Vector3d& p, double voxel_size) {
                  static_cast<int>(std::floor(p.z() / voxel_size)));
 }
 
+// The same with the reciprocal of the voxel size given, for hot loops: a multiplication
+// instead of three divisions a point (a point within an ulp of a voxel face may fall on the
+// other side of it than voxelOf puts it).
+inline Voxel voxelOfScaled(const Eigen::Vector3d& p, double inverse_voxel_size) {
+    return Voxel(static_cast<int>(std::floor(p.x() * inverse_voxel_size)),
+                 static_cast<int>(std::floor(p.y() * inverse_voxel_size)),
+                 static_cast<int>(std::floor(p.z() * inverse_voxel_size)));
+}
+
 // The spatial hash of Teschner et al. 2003 ("Optimized Spatial Hashing for Collision Detection").
 struct VoxelHash {
     std::size_t operator()(const Voxel& v) const {

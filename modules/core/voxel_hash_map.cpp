@@ -5,7 +5,9 @@
 namespace lidarmesh {
 
 VoxelHashMap::VoxelHashMap(double voxel_size, int max_points_per_voxel)
-    : voxel_size_(voxel_size), capacity_(static_cast<std::size_t>(max_points_per_voxel)) {}
+    : voxel_size_(voxel_size),
+      inverse_voxel_size_(1.0 / voxel_size),
+      capacity_(static_cast<std::size_t>(max_points_per_voxel)) {}
 
 std::uint32_t* VoxelHashMap::cellSlot(const Voxel& v) {
     const std::uint32_t b = brick_table_.find(brickOf(v));
@@ -30,10 +32,19 @@ std::uint32_t VoxelHashMap::findOrAddCell(const Voxel& v) {
     if (entry == VoxelTable::kNone) {
         entry = static_cast<std::uint32_t>(cells_.size());
         cells_.push_back({v, 0});
-        blocks_.resize(cells_.size() * 6 * capacity_);
+        fitChunks();
         ++brick_cells_[b];
     }
     return entry;
+}
+
+void VoxelHashMap::fitChunks() {
+    const std::size_t needed = (cells_.size() + kChunkCells - 1) / kChunkCells;
+    while (chunks_.size() < needed) {
+        chunks_.push_back(std::make_unique<float[]>(kChunkCells * 6 * capacity_));
+    }
+    // One spare chunk is kept, so a map at a chunk's edge does not free and allocate in turn.
+    while (chunks_.size() > needed + 1) chunks_.pop_back();
 }
 
 void VoxelHashMap::insert(const std::vector<Eigen::Vector3d>& points,
@@ -45,7 +56,7 @@ void VoxelHashMap::insert(const std::vector<Eigen::Vector3d>& points,
     }
     const bool given = with_normals_ && normals.size() == points.size();
     for (std::size_t i = 0; i < points.size(); ++i) {
-        const Voxel v = voxelOf(points[i], voxel_size_);
+        const Voxel v = voxelOfScaled(points[i], inverse_voxel_size_);
         const std::uint32_t c = findOrAddCell(v);
         Cell& cell = cells_[c];
         if (cell.count >= capacity_) continue;
@@ -85,7 +96,7 @@ void VoxelHashMap::removeCell(std::size_t c) {
         *cellSlot(cells_[c].voxel) = static_cast<std::uint32_t>(c);
     }
     cells_.pop_back();
-    blocks_.resize(cells_.size() * 6 * capacity_);
+    fitChunks();
 }
 
 void VoxelHashMap::removeFartherThan(const Eigen::Vector3d& centre, double radius) {
@@ -108,7 +119,7 @@ Eigen::Vector3d VoxelHashMap::normalOf(std::size_t c, std::size_t k) const {
 
 bool VoxelHashMap::nearest(const Eigen::Vector3d& q, double max_distance, Neighbor& out) const {
     constexpr int m = (1 << kBrickBits) - 1;
-    const Voxel centre = voxelOf(q, voxel_size_);
+    const Voxel centre = voxelOfScaled(q, inverse_voxel_size_);
     const Eigen::Vector3d rel = q - corner(centre);  // in [0, voxel)^3
     // gap[a][s]: squared distance from q to the face of its voxel on side s (0: below, 1:
     // above) of axis a. A neighbour's box lies the sum of its sides' gaps away: a lower bound
@@ -212,7 +223,8 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, double max_distance, Neighb
 }
 
 std::size_t VoxelHashMap::memoryBytes() const {
-    return cells_.capacity() * sizeof(Cell) + blocks_.capacity() * sizeof(float) +
+    return cells_.capacity() * sizeof(Cell) +
+           chunks_.size() * kChunkCells * 6 * capacity_ * sizeof(float) +
            bricks_.capacity() * sizeof(Brick) +
            brick_keys_.capacity() * (sizeof(Voxel) + sizeof(std::uint32_t)) +
            brick_table_.memoryBytes();

@@ -18,6 +18,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -80,16 +81,25 @@ private:
     void removeCell(std::size_t c);
 
     double voxel_size_;
+    double inverse_voxel_size_;
     std::size_t capacity_;  // points per voxel
     bool with_normals_ = false;
     bool decided_ = false;
     std::size_t num_points_ = 0;
     std::vector<Cell> cells_;
-    // Cell c's block: 6 * capacity_ floats from c * 6 * capacity_: offsets from the voxel's
-    // corner x, y, z, then normal x, y, z (zero without normals), capacity_ of each.
-    std::vector<float> blocks_;
-    const float* block(std::size_t c) const { return blocks_.data() + c * 6 * capacity_; }
-    float* block(std::size_t c) { return blocks_.data() + c * 6 * capacity_; }
+    // Cell c's block: 6 * capacity_ floats, offsets from the voxel's corner x, y, z, then
+    // normal x, y, z (zero without normals), capacity_ of each.
+    // The blocks live in chunks of kChunkCells cells, so the map grows without moving (and
+    // copying) what it holds: a doubling vector of them cost a 10 ms frame every few scans.
+    static constexpr std::size_t kChunkCells = 1024;
+    std::vector<std::unique_ptr<float[]>> chunks_;
+    const float* block(std::size_t c) const {
+        return chunks_[c / kChunkCells].get() + (c % kChunkCells) * 6 * capacity_;
+    }
+    float* block(std::size_t c) {
+        return chunks_[c / kChunkCells].get() + (c % kChunkCells) * 6 * capacity_;
+    }
+    void fitChunks();  // one chunk per kChunkCells cells, rounded up
     Eigen::Vector3d pointOf(std::size_t c, std::size_t k) const;
     Eigen::Vector3d normalOf(std::size_t c, std::size_t k) const;
     std::vector<Brick> bricks_;
