@@ -3,10 +3,15 @@
 namespace lidarmesh {
 
 void RayCastAssociation::setTarget(const RegistrationTarget& target) {
+    if (target.ray_scene) {
+        mesh_ = nullptr;
+        scene_ = target.ray_scene;
+        return;
+    }
     if (mesh_ && target.mesh == mesh_ && target.version == version_) return;
     mesh_ = target.mesh;
     version_ = target.version;
-    scene_ = mesh_ ? std::make_unique<EmbreeScene>(*mesh_) : nullptr;
+    scene_ = mesh_ ? std::make_shared<const EmbreeScene>(*mesh_) : nullptr;
 }
 
 void RayCastAssociation::associate(const std::vector<Eigen::Vector3d>& points,

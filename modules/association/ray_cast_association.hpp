@@ -2,7 +2,9 @@
 // association: {type: ray_cast} - PUMA's data association (Vizzo et al. 2021, Sec. III-B): a
 // ray from the sensor origin through each scan point; its first hit on the mesh is the target
 // point q, the hit triangle's normal the target normal. Pairs with ||p - q|| > sigma_d are
-// outliers. Embree 3 ray streams on all cores.
+// outliers. Embree 3 ray streams on all cores. A map that keeps its own committed scene
+// (TargetKind::RayScene, map: tsdf_blocks) is cast against as it is; a flat mesh gets a BVH
+// built here whenever its version changes.
 
 #include <memory>
 
@@ -30,7 +32,9 @@ public:
     };
     explicit RayCastAssociation(const Config& config) : config_(config) {}
 
-    std::vector<TargetKind> accepts() const override { return {TargetKind::Mesh}; }
+    std::vector<TargetKind> accepts() const override {
+        return {TargetKind::Mesh, TargetKind::RayScene};
+    }
     bool providesNormals() const override { return true; }
     bool pairsAlongRays() const override { return true; }
     void setTarget(const RegistrationTarget& target) override;
@@ -41,7 +45,7 @@ private:
     Config config_;
     std::shared_ptr<const TriangleMesh> mesh_;
     std::uint64_t version_ = 0;
-    std::unique_ptr<EmbreeScene> scene_;
+    std::shared_ptr<const RayCaster> scene_;
 };
 
 }  // namespace lidarmesh

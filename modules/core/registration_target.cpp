@@ -2,6 +2,9 @@
 
 namespace lidarmesh {
 
-std::string toString(TargetKind kind) { return kind == TargetKind::Mesh ? "mesh" : "points"; }
+std::string toString(TargetKind kind) {
+    if (kind == TargetKind::RayScene) return "ray_scene";
+    return kind == TargetKind::Mesh ? "mesh" : "points";
+}
 
 }  // namespace lidarmesh

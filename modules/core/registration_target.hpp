@@ -14,7 +14,9 @@
 
 namespace lidarmesh {
 
-enum class TargetKind { Mesh, Points };
+class RayCaster;  // modules/raycast/ray_caster.hpp
+
+enum class TargetKind { Mesh, Points, RayScene };
 
 std::string toString(TargetKind kind);
 
@@ -23,8 +25,13 @@ struct RegistrationTarget {
     std::shared_ptr<const PointCloud> points;  // world frame
     // Changes whenever the content changes, so an association rebuilds its index only then.
     std::uint64_t version = 0;
+    // RayScene: a scene the map has committed already (map: tsdf_blocks), ray-cast as it is
+    // instead of a BVH built from `mesh`; set only when it holds triangles, and valid until
+    // the map's next integrate().
+    std::shared_ptr<const RayCaster> ray_scene = nullptr;
 
     bool has(TargetKind kind) const {
+        if (kind == TargetKind::RayScene) return ray_scene != nullptr;
         return kind == TargetKind::Mesh ? (mesh && !mesh->empty()) : (points && !points->empty());
     }
 };

@@ -14,21 +14,16 @@
 #include <Eigen/Core>
 
 #include "core/triangle_mesh.hpp"
+#include "raycast/ray_caster.hpp"
 
 namespace lidarmesh {
 
-struct RayHit {
-    double t = -1.0;    // ray parameter of the hit, in units of |direction|; -1 = no hit
-    int triangle = -1;  // index into the mesh's triangles; -1 = no hit
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit geometric normal, as wound
-    bool hit() const { return triangle >= 0; }
-};
-
-class EmbreeScene {
+// RayHit::triangle is the index into the mesh's triangles.
+class EmbreeScene : public RayCaster {
 public:
     // Builds the BVH. An empty mesh gives a scene that never hits.
     explicit EmbreeScene(const TriangleMesh& mesh);
-    ~EmbreeScene();
+    ~EmbreeScene() override;
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
     EmbreeScene(EmbreeScene&&) noexcept;
@@ -39,9 +34,9 @@ public:
     // hits is resized to directions.size(). Runs on all cores (TBB), Embree ray streams inside.
     void intersect(const std::vector<Eigen::Vector3d>& origins,
                    const std::vector<Eigen::Vector3d>& directions, double t_near, double t_far,
-                   std::vector<RayHit>& hits) const;
+                   std::vector<RayHit>& hits) const override;
 
-    std::size_t numTriangles() const;
+    std::size_t numTriangles() const override;
 
 private:
     struct Impl;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "eval/odometry_metrics.hpp"
@@ -21,6 +22,11 @@ double percentile(std::vector<double> v, double q) {
     return v[std::min(k, v.size() - 1)];
 }
 
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 }  // namespace
 
 int runOdometrySequence(const OdometrySequenceOptions& options) {
@@ -34,6 +40,9 @@ int runOdometrySequence(const OdometrySequenceOptions& options) {
     const sim::Simulator sim(sc);
 
     std::map<std::string, std::vector<double>> stage_ms;
+    // The map's own per-frame figures (Map::statistics()) that are times or latencies.
+    std::vector<std::string> map_figures;
+    std::map<std::string, std::vector<double>> map_values;
     std::vector<double> frame_ms;
     Trajectory estimate, truth;
     double wall = 0.0;
@@ -47,6 +56,11 @@ int runOdometrySequence(const OdometrySequenceOptions& options) {
         wall += s;
         frame_ms.push_back(1e3 * s);
         for (const auto& [stage, seconds] : r.timings.stages) stage_ms[stage].push_back(1e3 * seconds);
+        for (const auto& [name, value] : pipeline.map().statistics()) {
+            if (!endsWith(name, "_ms") && !endsWith(name, "_scans")) continue;
+            if (map_values.count(name) == 0) map_figures.push_back(name);
+            map_values[name].push_back(value);
+        }
         estimate.poses.push_back(r.pose);
         truth.poses.push_back(sim.sensorPose(sim.frameTime(0)).inverse() *
                               sim.sensorPose(sim.frameTime(i)));
@@ -66,6 +80,19 @@ int runOdometrySequence(const OdometrySequenceOptions& options) {
     }
     std::printf("  %-14s %10.2f %10.2f\n", "frame", percentile(frame_ms, 0.5),
                 percentile(frame_ms, 0.95));
+    if (!map_figures.empty()) {
+        std::printf("  map update, as the map reports it (median, p95; max for latencies):\n");
+        for (const auto& name : map_figures) {
+            const auto& v = map_values[name];
+            if (endsWith(name, "_scans")) {
+                std::printf("    %-22s max %g\n", name.c_str(),
+                            *std::max_element(v.begin(), v.end()));
+            } else {
+                std::printf("    %-22s %10.2f %10.2f\n", name.c_str(), percentile(v, 0.5),
+                            percentile(v, 0.95));
+            }
+        }
+    }
     std::printf("  %.2f Hz over the sequence (%.1f s); background map work after the last "
                 "frame: %.2f s\n",
                 double(options.frames) / wall, wall, finish_s);

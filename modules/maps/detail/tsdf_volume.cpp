@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <unordered_map>
 
 #include <openvdb/math/DDA.h>
 #include <openvdb/math/Ray.h>
@@ -33,6 +34,41 @@ float sampleWeight(float sdf, const TsdfParams& p) {
     return std::max(0.0F, (truncation + sdf) / (truncation - epsilon));
 }
 
+// The blocks whose cells a scan changed, gathered sample by sample: a block's entry records
+// which of its low faces (bit 0: x, 1: y, 2: z) had a sample changed. The last block is
+// cached, as the samples of a ray come a block at a time.
+class ChangedBlocks {
+public:
+    void touch(const openvdb::Coord& c) {
+        const BlockKey key =
+            blockKey(c.x() >> kBlockShift, c.y() >> kBlockShift, c.z() >> kBlockShift);
+        if (key != last_ || !faces_of_last_) {
+            faces_of_last_ = &faces_[key];
+            last_ = key;
+        }
+        constexpr int low = kBlockSize - 1;
+        *faces_of_last_ |=
+            static_cast<std::uint8_t>(((c.x() & low) == 0 ? 1 : 0) | ((c.y() & low) == 0 ? 2 : 0) |
+                                      ((c.z() & low) == 0 ? 4 : 0));
+    }
+    // Each block, and the neighbours below each combination of its touched low faces.
+    void addTo(std::unordered_set<BlockKey>& out) const {
+        for (const auto& [key, faces] : faces_) {
+            const Eigen::Vector3i b = blockCoord(key);
+            for (int s = 0; s < 8; ++s) {
+                if ((s & faces) != s) continue;
+                out.insert(
+                    blockKey(b.x() - (s & 1), b.y() - ((s >> 1) & 1), b.z() - ((s >> 2) & 1)));
+            }
+        }
+    }
+
+private:
+    std::unordered_map<BlockKey, std::uint8_t> faces_;  // references stay valid on rehash
+    BlockKey last_ = 0;
+    std::uint8_t* faces_of_last_ = nullptr;
+};
+
 }  // namespace
 
 struct TsdfVolume::Grids {
@@ -54,6 +90,23 @@ TsdfVolume::~TsdfVolume() = default;
 
 void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
                            const Eigen::Vector3d& origin) {
+    integrateRays(points, nullptr, origin, [](const openvdb::Coord&) {});
+}
+
+void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
+                           const std::vector<Eigen::Vector3d>& normals,
+                           const Eigen::Vector3d& origin, std::unordered_set<BlockKey>& changed) {
+    ChangedBlocks blocks;
+    const bool use_normals = params_.min_cosine < 1.0 && normals.size() == points.size();
+    integrateRays(points, use_normals ? &normals : nullptr, origin,
+                  [&blocks](const openvdb::Coord& c) { blocks.touch(c); });
+    blocks.addTo(changed);
+}
+
+template <class OnSample>
+void TsdfVolume::integrateRays(const std::vector<Eigen::Vector3d>& points,
+                               const std::vector<Eigen::Vector3d>* normals,
+                               const Eigen::Vector3d& origin, OnSample&& on_sample) {
     const double vs = params_.voxel_size;
     const double truncation = params_.truncation;
     auto distance = grids_->distance->getAccessor();
@@ -62,19 +115,26 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
     // the ray is shifted by half a voxel to visit the samples nearest to it.
     const openvdb::Vec3d eye(origin.x() / vs + 0.5, origin.y() / vs + 0.5, origin.z() / vs + 0.5);
     using Ray = openvdb::math::Ray<double>;
-    for (const Eigen::Vector3d& p : points) {
-        const Eigen::Vector3d ray = p - origin;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const Eigen::Vector3d ray = points[i] - origin;
         const double depth = ray.norm();
-        if (depth <= truncation) continue;
         const Eigen::Vector3d dir = ray / depth;
-        const double t0 = params_.space_carving ? 0.0 : depth - truncation;
-        const double t1 = depth + truncation;
+        double cosine = 1.0;  // of the incidence angle, when the point has a normal
+        if (normals) {
+            const Eigen::Vector3d& n = (*normals)[i];
+            const double length = n.norm();
+            if (length > 0.0) cosine = std::max(std::abs(n.dot(dir)) / length, params_.min_cosine);
+        }
+        const double extent = truncation / cosine;  // along the ray
+        if (depth <= extent) continue;
+        const double t0 = params_.space_carving ? 0.0 : depth - extent;
+        const double t1 = depth + extent;
         const Ray index_ray(eye, openvdb::Vec3d(dir.x(), dir.y(), dir.z()), t0 / vs, t1 / vs);
         openvdb::math::DDA<Ray, 0> dda(index_ray);
         do {
             const openvdb::Coord c = dda.voxel();
             const Eigen::Vector3d sample(c.x() * vs, c.y() * vs, c.z() * vs);
-            const double sdf = depth - (sample - origin).dot(dir);
+            const double sdf = cosine * (depth - (sample - origin).dot(dir));
             if (sdf <= -truncation) continue;
             const auto d = static_cast<float>(std::min(truncation, sdf));
             const float w = sampleWeight(static_cast<float>(sdf), params_);
@@ -84,7 +144,50 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
             const float new_w = last_w + w;
             distance.setValue(c, (last_d * last_w + d * w) / new_w);
             weight.setValue(c, new_w);
+            on_sample(c);
         } while (dda.step());
+    }
+}
+
+std::vector<BlockKey> TsdfVolume::blockKeys() const {
+    std::vector<BlockKey> keys;
+    for (auto leaf = grids_->distance->tree().cbeginLeaf(); leaf; ++leaf) {
+        const openvdb::Coord o = leaf->origin();
+        keys.push_back(blockKey(o.x() >> kBlockShift, o.y() >> kBlockShift, o.z() >> kBlockShift));
+    }
+    std::sort(keys.begin(), keys.end());
+    return keys;
+}
+
+void TsdfVolume::readBlock(const Eigen::Vector3i& block, float* distance, float* weight) const {
+    using Leaf = openvdb::FloatGrid::TreeType::LeafNodeType;
+    constexpr int n = kBlockSamples;
+    const auto background = static_cast<float>(params_.truncation);
+    std::fill(distance, distance + n * n * n, background);
+    std::fill(weight, weight + n * n * n, 0.0F);
+    const openvdb::Coord base(block.x() * kBlockSize, block.y() * kBlockSize,
+                              block.z() * kBlockSize);
+    // The block's own leaf and its 7 neighbours above, each read where it overlaps the cells.
+    for (int s = 0; s < 8; ++s) {
+        const int ox = s & 1, oy = (s >> 1) & 1, oz = (s >> 2) & 1;
+        const openvdb::Coord leaf_origin =
+            base.offsetBy(ox * kBlockSize, oy * kBlockSize, oz * kBlockSize);
+        const Leaf* d_leaf = grids_->distance->tree().probeConstLeaf(leaf_origin);
+        const Leaf* w_leaf = grids_->weight->tree().probeConstLeaf(leaf_origin);
+        if (!d_leaf || !w_leaf) continue;
+        const int x1 = ox ? 1 : kBlockSize, y1 = oy ? 1 : kBlockSize, z1 = oz ? 1 : kBlockSize;
+        for (int x = 0; x < x1; ++x) {
+            for (int y = 0; y < y1; ++y) {
+                for (int z = 0; z < z1; ++z) {
+                    const openvdb::Index offset =
+                        Leaf::coordToOffset(leaf_origin.offsetBy(x, y, z));
+                    const int i = ((x + ox * kBlockSize) * n + (y + oy * kBlockSize)) * n +
+                                  (z + oz * kBlockSize);
+                    distance[i] = d_leaf->getValue(offset);
+                    weight[i] = w_leaf->getValue(offset);
+                }
+            }
+        }
     }
 }
 

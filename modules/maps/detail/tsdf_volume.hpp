@@ -10,12 +10,14 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <unordered_set>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "core/triangle_mesh.hpp"
+#include "maps/detail/block_key.hpp"
 
 namespace lidarmesh::maps_detail {
 
@@ -24,6 +26,13 @@ struct TsdfParams {
     double truncation = 0.3;        // metres
     bool linear_weighting = false;  // false: every sample of a ray weighs 1
     bool space_carving = false;     // true: update the free space from the sensor on
+    // With point normals: the distance of a sample is its projective distance times the
+    // incidence cosine |n . ray| (the distance to the point's tangent plane), and the ray is
+    // followed to +-truncation of that distance, i.e. truncation / cosine along the ray, the
+    // cosine clamped at min_cosine. On surfaces seen at a grazing angle (the road beyond a
+    // few metres) the projective band of +-truncation is a few centimetres thick across the
+    // surface and misses the sample layers on one side, so those cells are never meshed.
+    double min_cosine = 1.0;  // 1: projective distance only
 };
 
 class TsdfVolume {
@@ -38,6 +47,20 @@ public:
     // truncation get the distance depth - (sample - origin) . ray, clipped at +truncation, and
     // are averaged with their previous values by weight (Curless & Levoy 1996).
     void integrate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin);
+    // As above, and adds to `changed` every block (OpenVDB leaf of kBlockSize^3 samples) with a
+    // cell one of whose 8 samples changed. Block b meshes the cells whose lowest sample is in
+    // it, so a sample on b's low face also changes the cells of b's -x / -y / -z neighbours.
+    // `normals` (world frame, one per point, zero = none) is used when min_cosine < 1.
+    void integrate(const std::vector<Eigen::Vector3d>& points,
+                   const std::vector<Eigen::Vector3d>& normals, const Eigen::Vector3d& origin,
+                   std::unordered_set<BlockKey>& changed);
+
+    // The (kBlockSize + 1)^3 samples of block `block`'s cells - its own and one layer of its
+    // +x, +y, +z neighbours - at index (x * 9 + y) * 9 + z: distance [m] and weight.
+    static constexpr int kBlockSamples = kBlockSize + 1;
+    void readBlock(const Eigen::Vector3i& block, float* distance, float* weight) const;
+    // Every block with samples (only those can have an observed cell), in key order.
+    std::vector<BlockKey> blockKeys() const;
 
     // Marching cubes of the zero level (OpenVDB's volumeToMesh), keeping only the surface in
     // cells whose 8 samples all have weight >= min_weight: the others border unobserved space,
@@ -60,6 +83,10 @@ public:
     std::size_t weightBytes() const;
 
 private:
+    template <class OnSample>
+    void integrateRays(const std::vector<Eigen::Vector3d>& points,
+                       const std::vector<Eigen::Vector3d>* normals, const Eigen::Vector3d& origin,
+                       OnSample&& on_sample);
     struct Grids;
     TsdfParams params_;
     std::unique_ptr<Grids> grids_;

@@ -1,0 +1,105 @@
+#include "maps/detail/block_mesher.hpp"
+
+#include <array>
+
+// PCL's marching-cubes tables (Bourke's): edgeTable[cube] has bit e set when edge e crosses
+// the surface, triTable[cube] lists the triangles as edge triples, -1 terminated.
+#include <pcl/surface/marching_cubes.h>
+
+#include "maps/detail/block_key.hpp"
+#include "maps/detail/tsdf_volume.hpp"
+
+namespace lidarmesh::maps_detail {
+
+namespace {
+
+constexpr int kN = TsdfVolume::kBlockSamples;
+
+// PCL's corner order: corner i of the cell at (x, y, z) is at (x, y, z) + kCorner[i].
+constexpr std::array<std::array<int, 3>, 8> kCorner{
+    {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}, {0, 1, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1, 1}}};
+// Edge e joins corners kEdge[e][0] and kEdge[e][1]; as (lower corner, axis) for the vertex.
+constexpr std::array<std::array<int, 2>, 12> kEdge{{{0, 1},
+                                                    {1, 2},
+                                                    {3, 2},
+                                                    {0, 3},
+                                                    {4, 5},
+                                                    {5, 6},
+                                                    {7, 6},
+                                                    {4, 7},
+                                                    {0, 4},
+                                                    {1, 5},
+                                                    {2, 6},
+                                                    {3, 7}}};
+constexpr std::array<int, 12> kEdgeAxis{0, 2, 0, 2, 0, 2, 0, 2, 1, 1, 1, 1};
+
+int sampleIndex(int x, int y, int z) { return (x * kN + y) * kN + z; }
+
+std::uint64_t edgeKey(const Eigen::Vector3i& sample, int axis) {
+    return (blockKey(sample.x(), sample.y(), sample.z()) << 2) | static_cast<std::uint64_t>(axis);
+}
+
+}  // namespace
+
+BlockMesh meshBlock(const Eigen::Vector3i& block, const float* distance, const float* weight,
+                    double voxel_size, double min_weight) {
+    BlockMesh out;
+    // Vertex of each edge (lower sample, axis) of the block's cells, -1 = none yet.
+    std::array<int, kN * kN * kN * 3> vertex_of_edge;
+    vertex_of_edge.fill(-1);
+    const Eigen::Vector3i base = block * kBlockSize;
+    const auto min_w = static_cast<float>(min_weight);
+
+    auto vertexOn = [&](int x, int y, int z, int e) {
+        const auto& c0 = kCorner[kEdge[e][0]];
+        const int lx = x + c0[0], ly = y + c0[1], lz = z + c0[2];
+        const int axis = kEdgeAxis[e];
+        int& v = vertex_of_edge[sampleIndex(lx, ly, lz) * 3 + axis];
+        if (v >= 0) return v;
+        const int a = sampleIndex(lx, ly, lz);
+        const int b = sampleIndex(lx + (axis == 0), ly + (axis == 1), lz + (axis == 2));
+        const double da = distance[a], db = distance[b];
+        const double t = da / (da - db);
+        const Eigen::Vector3i sample = base + Eigen::Vector3i(lx, ly, lz);
+        Eigen::Vector3d p = sample.cast<double>();
+        p[axis] += t;
+        v = static_cast<int>(out.mesh.vertices.size());
+        out.mesh.vertices.push_back(p * voxel_size);
+        out.edge_keys.push_back(edgeKey(sample, axis));
+        return v;
+    };
+
+    for (int x = 0; x < kBlockSize; ++x) {
+        for (int y = 0; y < kBlockSize; ++y) {
+            for (int z = 0; z < kBlockSize; ++z) {
+                int cube = 0;
+                bool observed = true;
+                for (int i = 0; i < 8 && observed; ++i) {
+                    const int s =
+                        sampleIndex(x + kCorner[i][0], y + kCorner[i][1], z + kCorner[i][2]);
+                    observed = weight[s] >= min_w;
+                    if (distance[s] < 0.0F) cube |= 1 << i;
+                }
+                if (!observed || pcl::edgeTable[cube] == 0) continue;
+                const int* tri = pcl::triTable[cube];
+                for (int k = 0; tri[k] != -1; k += 3) {
+                    // The tables wind towards the negative side; reversed, the normals point
+                    // to free space, as the TSDF map's marching cubes.
+                    const int v0 = vertexOn(x, y, z, tri[k]);
+                    const int v1 = vertexOn(x, y, z, tri[k + 2]);
+                    const int v2 = vertexOn(x, y, z, tri[k + 1]);
+                    const Eigen::Vector3d& p0 = out.mesh.vertices[v0];
+                    const Eigen::Vector3d n =
+                        (out.mesh.vertices[v1] - p0).cross(out.mesh.vertices[v2] - p0);
+                    // A sample exactly on the surface collapses a triangle: it adds nothing.
+                    if (n.squaredNorm() == 0.0) continue;
+                    out.mesh.triangles.emplace_back(v0, v1, v2);
+                }
+            }
+        }
+    }
+    out.mesh.computeTriangleNormals();
+    return out;
+}
+
+}  // namespace lidarmesh::maps_detail

@@ -1,0 +1,36 @@
+#pragma once
+// Marching cubes (Lorensen & Cline, SIGGRAPH 1987) of one TSDF block: the zero level in the
+// cells whose lowest sample is in the block, read with one layer of the neighbours above
+// (TsdfVolume::readBlock). Every cell belongs to exactly one block and a vertex on an edge is
+// interpolated from that edge's samples alone, lower sample first, so two blocks compute
+// bit-identical vertices on the faces they share: their union has no gap and no doubled wall.
+// Each vertex carries the key of its edge (global sample index and axis), under which the
+// global mesh welds the blocks' copies.
+//
+// A cell is meshed only if all 8 samples weigh >= min_weight: elsewhere the background
+// (+truncation) of unobserved samples would meet observed negative distances behind a surface
+// and add a false sheet there.
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/triangle_mesh.hpp"
+
+namespace lidarmesh::maps_detail {
+
+struct BlockMesh {
+    TriangleMesh mesh;                     // world frame, triangle normals towards free space
+    std::vector<std::uint64_t> edge_keys;  // per vertex
+
+    std::size_t memoryBytes() const {
+        return mesh.memoryBytes() + edge_keys.size() * sizeof(std::uint64_t);
+    }
+};
+
+// `distance` and `weight` as TsdfVolume::readBlock fills them for block `block`.
+BlockMesh meshBlock(const Eigen::Vector3i& block, const float* distance, const float* weight,
+                    double voxel_size, double min_weight);
+
+}  // namespace lidarmesh::maps_detail

@@ -1,0 +1,97 @@
+#pragma once
+// The ray casting shared by EmbreeScene and EmbreeBlockScene: rays in streams of
+// rtcIntersect1M on all cores (TBB), each hit's distance then recomputed in double precision
+// from the plane of the hit triangle, so Embree (float) only decides *which* triangle is hit.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <Eigen/Core>
+
+#include "core/error.hpp"
+#include "core/triangle_mesh.hpp"
+#include "raycast/ray_caster.hpp"
+
+namespace lidarmesh::raycast_detail {
+
+// Per triangle, in double: the unit normal n (as wound) and n . v0, the triangle's plane.
+struct TrianglePlanes {
+    std::vector<Eigen::Vector3d> normals;
+    std::vector<double> offsets;
+    void assign(const TriangleMesh& mesh);
+    std::size_t size() const { return normals.size(); }
+};
+
+// Rays per rtcIntersect1M call: large enough for Embree to sort the stream into packets,
+// small enough to live on the stack.
+constexpr std::size_t kStreamSize = 256;
+// Rays per TBB task.
+constexpr std::size_t kTaskSize = 4 * kStreamSize;
+
+struct StreamHit {
+    unsigned geometry = RTC_INVALID_GEOMETRY_ID;
+    unsigned triangle = RTC_INVALID_GEOMETRY_ID;
+    float t = 0.0F;
+};
+
+// One rtcIntersect1M call of `count` <= kStreamSize rays; origins are shifted by -offset.
+void castStream(RTCScene scene, const Eigen::Vector3d& offset, const Eigen::Vector3d* origins,
+                bool shared_origin, const Eigen::Vector3d* directions, std::size_t count,
+                float t_near, float t_far, StreamHit* hits);
+
+// The hit's t from the ray-plane intersection in double, unless it disagrees with Embree by
+// more than float error can explain (a grazing ray, where the plane is ill-conditioned).
+double refineDistance(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                      const Eigen::Vector3d& normal, double plane_offset, float embree_t,
+                      double t_near, double t_far);
+
+// RayCaster::intersect on a committed scene; planes_of(geometry id) -> const TrianglePlanes&.
+template <class PlanesOf>
+void castRays(RTCScene scene, const Eigen::Vector3d& offset,
+              const std::vector<Eigen::Vector3d>& origins,
+              const std::vector<Eigen::Vector3d>& directions, double t_near, double t_far,
+              std::vector<RayHit>& hits, const PlanesOf& planes_of) {
+    const std::size_t n = directions.size();
+    if (origins.size() != 1 && origins.size() != n) {
+        throw DataError("RayCaster::intersect: " + std::to_string(origins.size()) +
+                        " origins for " + std::to_string(n) + " directions; expected 1 or " +
+                        std::to_string(n));
+    }
+    hits.assign(n, RayHit{});
+    if (!scene || n == 0 || !(t_near <= t_far)) return;
+    const bool shared = origins.size() == 1;
+    const double near_d = std::max(t_near, 0.0);
+    const auto near_f = static_cast<float>(near_d);
+    const float far_f =
+        std::isfinite(t_far) ? static_cast<float>(t_far) : std::numeric_limits<float>::infinity();
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n, kTaskSize),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+            StreamHit stream[kStreamSize];
+            for (std::size_t i = range.begin(); i < range.end(); i += kStreamSize) {
+                const std::size_t m = std::min(kStreamSize, range.end() - i);
+                castStream(scene, offset, shared ? origins.data() : origins.data() + i, shared,
+                           directions.data() + i, m, near_f, far_f, stream);
+                for (std::size_t k = 0; k < m; ++k) {
+                    if (stream[k].geometry == RTC_INVALID_GEOMETRY_ID) continue;
+                    const TrianglePlanes& planes = planes_of(stream[k].geometry);
+                    const unsigned tri = stream[k].triangle;
+                    RayHit& h = hits[i + k];
+                    h.triangle = static_cast<int>(tri);
+                    h.normal = planes.normals[tri];
+                    h.t = refineDistance(origins[shared ? 0 : i + k], directions[i + k],
+                                         planes.normals[tri], planes.offsets[tri], stream[k].t,
+                                         near_d, t_far);
+                }
+            }
+        });
+}
+
+}  // namespace lidarmesh::raycast_detail

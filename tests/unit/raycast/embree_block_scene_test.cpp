@@ -1,0 +1,103 @@
+// EmbreeBlockScene: a scene updated block by block (blocks set, replaced, removed, committed
+// in several rounds) returns the same hits as an EmbreeScene built from scratch from the union
+// of the blocks it holds at that moment.
+
+#include <map>
+#include <random>
+
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+
+#include "raycast/embree_block_scene.hpp"
+#include "raycast/embree_scene.hpp"
+
+using namespace lidarmesh;
+
+namespace {
+
+// A bumpy height field z = h(x, y) over the 1 m square cell (i, j), 4 x 4 quads, lifted by
+// `lift` (a replaced block differs in it).
+TriangleMesh tile(int i, int j, double lift) {
+    TriangleMesh m;
+    constexpr int n = 4;
+    for (int a = 0; a <= n; ++a) {
+        for (int b = 0; b <= n; ++b) {
+            const double x = i + double(a) / n, y = j + double(b) / n;
+            m.vertices.emplace_back(x, y, lift + 0.3 * std::sin(1.7 * x) * std::cos(1.3 * y));
+        }
+    }
+    for (int a = 0; a < n; ++a) {
+        for (int b = 0; b < n; ++b) {
+            const int v = a * (n + 1) + b;
+            m.triangles.emplace_back(v, v + n + 1, v + n + 2);
+            m.triangles.emplace_back(v, v + n + 2, v + 1);
+        }
+    }
+    return m;
+}
+
+void checkSameHits(const EmbreeBlockScene& blocks, const std::map<unsigned, TriangleMesh>& held) {
+    TriangleMesh all;
+    for (const auto& [id, mesh] : held) all.append(mesh);
+    const EmbreeScene reference(all);
+    REQUIRE(blocks.numTriangles() == reference.numTriangles());
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-0.5, 8.5);
+    const std::vector<Eigen::Vector3d> origins{{4.0, 4.0, 6.0}};
+    std::vector<Eigen::Vector3d> directions;
+    for (int k = 0; k < 4000; ++k) directions.emplace_back(u(rng) - 4.0, u(rng) - 4.0, -7.0);
+    std::vector<RayHit> a, b;
+    blocks.intersect(origins, directions, 0.0, 2.0, a);
+    reference.intersect(origins, directions, 0.0, 2.0, b);
+    std::size_t hits = 0;
+    for (std::size_t k = 0; k < directions.size(); ++k) {
+        INFO("ray " << k);
+        REQUIRE(a[k].hit() == b[k].hit());
+        if (!a[k].hit()) continue;
+        ++hits;
+        CHECK(std::abs(a[k].t - b[k].t) * directions[k].norm() < 1e-6);
+        CHECK(a[k].normal.dot(b[k].normal) > 1.0 - 1e-9);
+    }
+    if (!held.empty()) CHECK(hits > directions.size() / 2);
+}
+
+}  // namespace
+
+TEST_CASE("block scene: updated block by block, it hits as a scene built from scratch",
+          "[raycast][blocks]") {
+    EmbreeBlockScene scene(Eigen::Vector3d(4.0, 4.0, 0.0));
+    std::map<unsigned, TriangleMesh> held;
+    auto set = [&](unsigned id, double lift) {
+        const TriangleMesh m = tile(static_cast<int>(id % 8), static_cast<int>(id / 8), lift);
+        scene.setBlock(id, m);
+        held[id] = m;
+    };
+    // Round 1: an 8 x 8 floor of blocks.
+    for (unsigned id = 0; id < 64; ++id) set(id, 0.0);
+    scene.commit();
+    CHECK(scene.numBlocks() == 64u);
+    checkSameHits(scene, held);
+    // Round 2: some blocks replaced (raised), some removed.
+    for (unsigned id = 0; id < 64; id += 5) set(id, 0.4);
+    for (unsigned id = 3; id < 64; id += 7) {
+        scene.removeBlock(id);
+        held.erase(id);
+    }
+    CHECK(scene.pendingBlocks() > 0u);
+    scene.commit();
+    CHECK(scene.pendingBlocks() == 0u);
+    checkSameHits(scene, held);
+    // Round 3: removed ids come back, an empty mesh removes a block.
+    for (unsigned id = 3; id < 64; id += 14) set(id, -0.2);
+    scene.setBlock(1, TriangleMesh{});
+    held.erase(1);
+    scene.commit();
+    CHECK(!scene.contains(1));
+    checkSameHits(scene, held);
+    // Everything removed: nothing is hit.
+    for (const auto& [id, mesh] : held) scene.removeBlock(id);
+    held.clear();
+    scene.commit();
+    CHECK(scene.numTriangles() == 0u);
+    checkSameHits(scene, held);
+}
