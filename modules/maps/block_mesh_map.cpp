@@ -6,6 +6,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/scan_filters.hpp"
 #include "maps/detail/block_mesher.hpp"
 #include "maps/detail/tsdf_volume.hpp"
 #include "raycast/embree_block_scene.hpp"
@@ -18,13 +19,16 @@ double msSince(std::chrono::steady_clock::time_point start) {
     return 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+using maps_detail::blockCoord;
+using maps_detail::BlockKey;
+using maps_detail::blockKey;
+
 }  // namespace
 
-struct BlockMeshMap::Block {
-    unsigned id = 0;              // geometry id in the scene
-    Eigen::Vector3d centre;       // world frame
-    maps_detail::BlockMesh mesh;  // never empty: a block without surface is dropped
-    bool attached = false;        // in the scene
+struct BlockMeshMap::Chunk {
+    unsigned id = 0;         // geometry id in the scene
+    Eigen::Vector3d centre;  // world frame
+    bool attached = false;   // in the scene
 };
 
 void BlockMeshMap::Config::validate(const ConfigNode& node) const {
@@ -32,7 +36,12 @@ void BlockMeshMap::Config::validate(const ConfigNode& node) const {
     require(truncation >= 1.0, node, "truncation", ">= 1 voxel", truncation);
     require(min_cosine > 0.0 && min_cosine <= 1.0, node, "min_cosine", "in (0, 1]", min_cosine);
     require(min_weight > 0.0, node, "min_weight", "> 0 (unobserved samples weigh 0)", min_weight);
+    require(integration_voxel >= 0.0, node, "integration_voxel", ">= 0", integration_voxel);
     require(max_range >= 0.0, node, "max_range", ">= 0", max_range);
+    require(remesh_tolerance >= 0.0, node, "remesh_tolerance", ">= 0", remesh_tolerance);
+    const bool power_of_two = scene_chunk >= 1 && (scene_chunk & (scene_chunk - 1)) == 0;
+    require(power_of_two && scene_chunk <= 16, node, "scene_chunk", "1, 2, 4, 8 or 16",
+            scene_chunk);
     require(target_range >= 0.0, node, "target_range", ">= 0", target_range);
     require(threads >= 0, node, "threads", ">= 0", threads);
 }
@@ -46,6 +55,8 @@ BlockMeshMap::BlockMeshMap(const Config& config) : config_(config) {
     volume_ = std::make_unique<maps_detail::TsdfVolume>(p);
     arena_ = config.threads > 0 ? std::make_unique<tbb::task_arena>(config.threads)
                                 : std::make_unique<tbb::task_arena>();
+    chunk_shift_ = 0;
+    while ((1 << chunk_shift_) < config.scene_chunk) ++chunk_shift_;
 }
 
 BlockMeshMap::~BlockMeshMap() = default;
@@ -55,92 +66,148 @@ void BlockMeshMap::integrate(const Scan& scan, const SE3& pose) {
     // Embree's float coordinates are relative to the first sensor position.
     if (!scene_) scene_ = std::make_shared<EmbreeBlockScene>(origin_);
 
-    auto start = std::chrono::steady_clock::now();
-    std::vector<Eigen::Vector3d> points, normals;
-    points.reserve(scan.size());
-    const bool with_normals = scan.hasNormals() && config_.min_cosine < 1.0;
-    const double max2 = config_.max_range * config_.max_range;
-    for (std::size_t i = 0; i < scan.size(); ++i) {
-        const Eigen::Vector3d& p = scan.points[i];
-        if (config_.max_range > 0.0 && (p - scan.origin).squaredNorm() > max2) continue;
-        points.push_back(pose * p);
-        if (with_normals) normals.push_back(pose.rotation() * scan.normals[i]);
+    const auto start = std::chrono::steady_clock::now();
+    Scan input = config_.max_range > 0.0 ? cropRange(scan, 0.0, config_.max_range) : scan;
+    if (config_.integration_voxel > 0.0) input = voxelDownsample(input, config_.integration_voxel);
+    const bool with_normals = input.hasNormals() && config_.min_cosine < 1.0;
+    std::vector<Eigen::Vector3d> points(input.size()), normals;
+    for (std::size_t i = 0; i < input.size(); ++i) points[i] = pose * input.points[i];
+    if (with_normals) {
+        normals.resize(input.size());
+        for (std::size_t i = 0; i < input.size(); ++i)
+            normals[i] = pose.rotation() * input.normals[i];
     }
-    std::unordered_set<maps_detail::BlockKey> changed;
-    volume_->integrate(points, normals, origin_, changed);
+    maps_detail::TsdfVolume::BlockChanges changed;
+    arena_->execute([&] { volume_->integrate(points, normals, origin_, changed); });
+    // Due now: blocks whose summed change reached the tolerance (all, at 0), and blocks without
+    // a mesh yet where surface may have appeared.
+    std::vector<BlockKey> due;
+    for (const auto& [key, c] : changed) {
+        float& sum = pending_[key];
+        sum += c.change;
+        if (sum >= config_.remesh_tolerance || (c.fresh && blocks_.count(key) == 0)) {
+            due.push_back(key);
+        }
+    }
+    for (const BlockKey key : due) pending_.erase(key);
     integration_ms_ = msSince(start);
+    update(due);
+    ++version_;
+}
 
-    // Re-mesh the changed blocks, in parallel: each reads the field and writes its own mesh.
-    start = std::chrono::steady_clock::now();
-    std::vector<maps_detail::BlockKey> keys(changed.begin(), changed.end());
+void BlockMeshMap::update(const std::vector<BlockKey>& keys_in) {
+    // Re-mesh, in parallel: each block reads the field and writes its own mesh.
+    auto start = std::chrono::steady_clock::now();
+    std::vector<BlockKey> keys = keys_in;
     std::sort(keys.begin(), keys.end());
     std::vector<maps_detail::BlockMesh> meshes(keys.size());
     arena_->execute([&] {
         tbb::parallel_for(std::size_t{0}, keys.size(), [&](std::size_t i) {
             constexpr int n = maps_detail::TsdfVolume::kBlockSamples;
             float distance[n * n * n], weight[n * n * n];
-            const Eigen::Vector3i b = maps_detail::blockCoord(keys[i]);
+            const Eigen::Vector3i b = blockCoord(keys[i]);
             volume_->readBlock(b, distance, weight);
             meshes[i] =
                 maps_detail::meshBlock(b, distance, weight, config_.voxel_size, config_.min_weight);
         });
     });
+    std::unordered_set<BlockKey> dirty_chunks;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        const bool had = blocks_.erase(keys[i]) > 0;
+        const bool has = !meshes[i].mesh.empty();
+        if (has) blocks_.emplace(keys[i], std::move(meshes[i]));
+        if (had || has) dirty_chunks.insert(chunkOf(keys[i]));
+    }
     remeshed_ = keys.size();
     extraction_ms_ = msSince(start);
 
-    // Hand the changed blocks to the scene, move the window, commit.
+    // Rebuild the changed chunks, move the window, commit.
     start = std::chrono::steady_clock::now();
-    for (std::size_t i = 0; i < keys.size(); ++i) updateBlock(keys[i], std::move(meshes[i]));
-    for (auto& [key, block] : blocks_) {
-        const bool in = inWindow(block);
-        if (in != block.attached) setAttached(block, in);
+    for (const BlockKey key : dirty_chunks) {
+        auto it = chunks_.find(key);
+        if (it == chunks_.end()) {
+            Chunk c;
+            if (free_ids_.empty()) {
+                c.id = next_id_++;
+            } else {
+                c.id = free_ids_.back();
+                free_ids_.pop_back();
+            }
+            const double size = maps_detail::kBlockSize << chunk_shift_;
+            c.centre =
+                (blockCoord(key).cast<double>() * size + Eigen::Vector3d::Constant(0.5 * size)) *
+                config_.voxel_size;
+            it = chunks_.emplace(key, c).first;
+        }
+        if (!inWindow(it->second) && !it->second.attached) continue;  // built on entering
+        if (!rebuildChunk(key, it->second)) {
+            free_ids_.push_back(it->second.id);
+            chunks_.erase(it);
+        }
+    }
+    for (auto it = chunks_.begin(); it != chunks_.end();) {
+        Chunk& c = it->second;
+        const bool in = inWindow(c);
+        if (in && !c.attached && !rebuildChunk(it->first, c)) {
+            free_ids_.push_back(c.id);
+            it = chunks_.erase(it);
+            continue;
+        }
+        if (!in && c.attached) {
+            scene_->removeBlock(c.id);
+            c.attached = false;
+        }
+        ++it;
     }
     scene_->commit();
     commit_ms_ = msSince(start);
-    ++version_;
 }
 
-void BlockMeshMap::updateBlock(maps_detail::BlockKey key, maps_detail::BlockMesh&& mesh) {
-    auto it = blocks_.find(key);
-    if (mesh.mesh.empty()) {
-        if (it == blocks_.end()) return;
-        if (it->second.attached) scene_->removeBlock(it->second.id);
-        free_ids_.push_back(it->second.id);
-        blocks_.erase(it);
-        return;
-    }
-    if (it == blocks_.end()) {
-        Block b;
-        if (free_ids_.empty()) {
-            b.id = next_id_++;
-        } else {
-            b.id = free_ids_.back();
-            free_ids_.pop_back();
+BlockKey BlockMeshMap::chunkOf(BlockKey block) const {
+    const Eigen::Vector3i b = blockCoord(block);
+    return blockKey(b.x() >> chunk_shift_, b.y() >> chunk_shift_, b.z() >> chunk_shift_);
+}
+
+bool BlockMeshMap::rebuildChunk(BlockKey chunk_key, Chunk& chunk) {
+    const Eigen::Vector3i first = blockCoord(chunk_key) * (1 << chunk_shift_);
+    const int n = 1 << chunk_shift_;
+    TriangleMesh mesh;
+    for (int x = 0; x < n; ++x) {
+        for (int y = 0; y < n; ++y) {
+            for (int z = 0; z < n; ++z) {
+                const auto it = blocks_.find(blockKey(first.x() + x, first.y() + y, first.z() + z));
+                if (it == blocks_.end()) continue;
+                const TriangleMesh& m = it->second.mesh;
+                const auto offset = static_cast<int>(mesh.vertices.size());
+                mesh.vertices.insert(mesh.vertices.end(), m.vertices.begin(), m.vertices.end());
+                for (const auto& t : m.triangles) {
+                    mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
+                }
+            }
         }
-        const double half = 0.5 * maps_detail::kBlockSize;
-        b.centre = (maps_detail::blockCoord(key).cast<double>() * maps_detail::kBlockSize +
-                    Eigen::Vector3d::Constant(half)) *
-                   config_.voxel_size;
-        it = blocks_.emplace(key, std::move(b)).first;
     }
-    Block& block = it->second;
-    block.mesh = std::move(mesh);
-    // A block in the scene is replaced now; one outside joins it if the window reaches it.
-    if (block.attached) scene_->setBlock(block.id, block.mesh.mesh);
+    if (mesh.empty()) {
+        if (chunk.attached) scene_->removeBlock(chunk.id);
+        chunk.attached = false;
+        return false;
+    }
+    scene_->setBlock(chunk.id, mesh);
+    chunk.attached = true;
+    return true;
 }
 
-bool BlockMeshMap::inWindow(const Block& block) const {
+bool BlockMeshMap::inWindow(const Chunk& chunk) const {
     if (config_.target_range <= 0.0) return true;
-    return (block.centre - origin_).squaredNorm() <= config_.target_range * config_.target_range;
+    return (chunk.centre - origin_).squaredNorm() <= config_.target_range * config_.target_range;
 }
 
-void BlockMeshMap::setAttached(Block& block, bool attached) {
-    if (attached) {
-        scene_->setBlock(block.id, block.mesh.mesh);
-    } else {
-        scene_->removeBlock(block.id);
-    }
-    block.attached = attached;
+void BlockMeshMap::finish() {
+    if (pending_.empty()) return;
+    std::vector<BlockKey> keys;
+    for (const auto& [key, change] : pending_) keys.push_back(key);
+    pending_.clear();
+    update(keys);
+    ++version_;
 }
 
 RegistrationTarget BlockMeshMap::target() const {
@@ -158,7 +225,7 @@ std::size_t BlockMeshMap::memoryBytes() const {
 
 std::vector<std::pair<std::string, std::size_t>> BlockMeshMap::memoryParts() const {
     std::size_t meshes = 0;
-    for (const auto& [key, block] : blocks_) meshes += block.mesh.memoryBytes();
+    for (const auto& [key, block] : blocks_) meshes += block.memoryBytes();
     return {{"tsdf_grid", volume_->distanceBytes()},
             {"weight_grid", volume_->weightBytes()},
             {"block_meshes", meshes}};
@@ -169,8 +236,9 @@ std::vector<std::pair<std::string, double>> BlockMeshMap::statistics() const {
             {"extraction_ms", extraction_ms_},
             {"commit_ms", commit_ms_},
             {"blocks_remeshed", static_cast<double>(remeshed_)},
+            {"blocks_pending", static_cast<double>(pending_.size())},
             {"blocks", static_cast<double>(blocks_.size())},
-            {"scene_blocks", scene_ ? static_cast<double>(scene_->numBlocks()) : 0.0},
+            {"scene_chunks", scene_ ? static_cast<double>(scene_->numBlocks()) : 0.0},
             {"scene_triangles", scene_ ? static_cast<double>(scene_->numTriangles()) : 0.0},
             {"mesh_latency_scans", 0.0}};
 }
@@ -178,8 +246,7 @@ std::vector<std::pair<std::string, double>> BlockMeshMap::statistics() const {
 namespace {
 
 // The blocks' meshes as one, their shared vertices (same edge key) welded; in key order.
-TriangleMesh weld(
-    std::vector<std::pair<maps_detail::BlockKey, const maps_detail::BlockMesh*>> blocks) {
+TriangleMesh weld(std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> blocks) {
     std::sort(blocks.begin(), blocks.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
     TriangleMesh out;
@@ -205,20 +272,20 @@ TriangleMesh weld(
 }  // namespace
 
 std::optional<TriangleMesh> BlockMeshMap::mesh() const {
-    std::vector<std::pair<maps_detail::BlockKey, const maps_detail::BlockMesh*>> all;
+    std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> all;
     all.reserve(blocks_.size());
-    for (const auto& [key, block] : blocks_) all.emplace_back(key, &block.mesh);
+    for (const auto& [key, block] : blocks_) all.emplace_back(key, &block);
     return weld(std::move(all));
 }
 
 TriangleMesh BlockMeshMap::extractAll() const {
-    std::vector<maps_detail::BlockKey> keys = volume_->blockKeys();
+    const std::vector<BlockKey> keys = volume_->blockKeys();
     std::vector<maps_detail::BlockMesh> meshes(keys.size());
     constexpr int n = maps_detail::TsdfVolume::kBlockSamples;
     float distance[n * n * n], weight[n * n * n];
-    std::vector<std::pair<maps_detail::BlockKey, const maps_detail::BlockMesh*>> all;
+    std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> all;
     for (std::size_t i = 0; i < keys.size(); ++i) {
-        const Eigen::Vector3i b = maps_detail::blockCoord(keys[i]);
+        const Eigen::Vector3i b = blockCoord(keys[i]);
         volume_->readBlock(b, distance, weight);
         meshes[i] =
             maps_detail::meshBlock(b, distance, weight, config_.voxel_size, config_.min_weight);

@@ -2,29 +2,43 @@
 // map: {type: tsdf_blocks} - an incrementally meshed TSDF: each scan is fused into the OpenVDB
 // TSDF of map: tsdf (VDBFusion, Vizzo et al. 2022), then only the blocks (8^3-sample leaves)
 // whose samples it changed are re-meshed by marching cubes (as voxblox, Oleynikova et al.,
-// IROS 2017, re-meshes its updated blocks), and each block is one geometry of an Embree scene
-// that a commit rebuilds only where blocks changed. The scene is the ray-cast target of the
-// next scan: the mesh is never more than the current scan behind, at the cost of the blocks a
-// scan touches rather than of the whole map.
+// IROS 2017, re-meshes its updated blocks), and the scene chunks holding them are rebuilt in
+// an Embree scene whose commit rebuilds only those. The scene is the ray-cast target of the
+// next scan: the mesh is never more than the current scan behind, at the cost of the blocks
+// a scan changes rather than of the whole map.
 //
 //   map:
 //     type: tsdf_blocks
-//     voxel_size: 0.1       # metres
-//     truncation: 3.0       # voxels
-//     weighting: constant   # constant | linear (drop-off behind the surface)
-//     min_cosine: 1.0       # < 1: distances along the point normals, rays followed to
-//                           # truncation / max(incidence cosine, this) (TsdfParams)
-//     min_weight: 0.5       # a cell is meshed when its 8 samples all weigh at least this
-//     max_range: 0.0        # integrate the points up to this range [m], 0 = all
-//     target_range: 60.0    # blocks within this distance of the sensor are ray-cast [m], 0 = all
-//     threads: 0            # re-meshing threads (TBB), 0 = all cores
+//     voxel_size: 0.1          # metres
+//     truncation: 3.0          # voxels
+//     weighting: constant      # constant | linear (drop-off behind the surface)
+//     min_cosine: 1.0          # < 1: distances along the point normals (TsdfParams)
+//     min_weight: 0.5          # a cell is meshed when its 8 samples all weigh at least this
+//     integration_voxel: 0.0   # integrate one point (the mean) a voxel of this size [m], 0 = all
+//     max_range: 0.0           # integrate the points up to this range [m], 0 = all
+//     remesh_tolerance: 0.0    # re-mesh a block once its samples moved this much [m]
+//     scene_chunk: 4           # blocks along a scene geometry's edge (4: 3.2 m at 0.1 m)
+//     target_range: 60.0       # chunks within this distance of the sensor are ray-cast [m]
+//     threads: 0               # integration and re-meshing threads (TBB), 0 = all cores
+//
+// Why the 8^3 blocks are grouped into chunks for Embree: a scan changes thousands of blocks,
+// and one Embree geometry per block costs more in per-geometry build overhead and in
+// top-level traversal than the triangles themselves.
+//
+// remesh_tolerance > 0 trades exactness of the target for time: a block's changes near the
+// surface (TsdfVolume::integrate) are summed, a bound on how far its surface moved since it
+// was meshed, and it is re-meshed once they reach the tolerance (a block without a mesh yet:
+// as soon as a sample near the surface is seen). A LiDAR scan updates nearly every block in view,
+// most of them far from their surface or by a millimetre; re-meshing all of them after every scan
+// was most of the update's time. finish() re-meshes what is left, so the final mesh() is exact.
+// With 0 every updated block is re-meshed after every scan.
 //
 // The global mesh, mesh(), is the union of all blocks, welded on the edges they share: no
-// wall appears twice by construction. Blocks beyond target_range leave the scene but keep
-// their mesh (re-meshed only if a later scan changes them). The target is a RayScene only
-// (association ray_cast). Integration is serial (one result whatever the thread count);
-// re-meshing runs in parallel, each block on its own, so its result does not depend on the
-// thread count either.
+// wall appears twice by construction. Chunks beyond target_range leave the scene but their
+// blocks keep their meshes. The target is a RayScene only (association ray_cast).
+// Integration and re-meshing run in parallel, and their result does not depend on the thread
+// count (TsdfVolume::integrate applies each sample's updates in ray order; each block is
+// meshed on its own).
 
 #include <memory>
 #include <unordered_map>
@@ -51,7 +65,10 @@ public:
         std::string weighting = "constant";
         double min_cosine = 1.0;
         double min_weight = 0.5;
+        double integration_voxel = 0.0;
         double max_range = 0.0;
+        double remesh_tolerance = 0.0;
+        int scene_chunk = 4;
         double target_range = 60.0;
         int threads = 0;
         template <class V>
@@ -64,10 +81,15 @@ public:
               "< 1: distances along the point normals, rays followed to truncation / "
               "max(incidence cosine, this); 1: projective distances");
             v("min_weight", min_weight, "cells with a lighter sample are not meshed");
+            v("integration_voxel", integration_voxel,
+              "integrate the mean point of each voxel of this size [m], 0 = every point");
             v("max_range", max_range, "integrate points up to this range [m], 0 = all");
+            v("remesh_tolerance", remesh_tolerance,
+              "re-mesh a block once its distances moved this much [m], 0 = at every change");
+            v("scene_chunk", scene_chunk, "blocks along the edge of one ray-cast geometry");
             v("target_range", target_range,
-              "ray-cast the blocks within this distance of the sensor [m], 0 = all");
-            v("threads", threads, "re-meshing threads, 0 = all cores");
+              "ray-cast the chunks within this distance of the sensor [m], 0 = all");
+            v("threads", threads, "integration and re-meshing threads, 0 = all cores");
         }
         void validate(const ConfigNode& node) const;
     };
@@ -81,9 +103,12 @@ public:
     // tsdf_grid, weight_grid, block_meshes.
     std::vector<std::pair<std::string, std::size_t>> memoryParts() const override;
     // integration_ms, extraction_ms, commit_ms (the last scan's update, split), blocks_remeshed,
-    // blocks, scene_blocks, scene_triangles, mesh_latency_scans (scans integrated but not yet
-    // in the target: 0, the update is synchronous).
+    // blocks_pending (changed, under the tolerance), blocks, scene_chunks, scene_triangles,
+    // mesh_latency_scans (scans integrated but not yet in the target: 0, the update is
+    // synchronous).
     std::vector<std::pair<std::string, double>> statistics() const override;
+    // Re-meshes the blocks still pending under remesh_tolerance.
+    void finish() override;
     // The union of every block's mesh, welded.
     std::optional<TriangleMesh> mesh() const override;
 
@@ -92,16 +117,23 @@ public:
     TriangleMesh extractAll() const;
 
 private:
-    struct Block;
-    void updateBlock(maps_detail::BlockKey key, maps_detail::BlockMesh&& mesh);
-    bool inWindow(const Block& block) const;
-    void setAttached(Block& block, bool attached);
+    struct Chunk;
+    // Re-meshes the blocks, rebuilds the chunks they are in and moves the window: the scene
+    // is committed with everything integrated.
+    void update(const std::vector<maps_detail::BlockKey>& keys);
+    // False when the chunk has no surface left.
+    bool rebuildChunk(maps_detail::BlockKey chunk_key, Chunk& chunk);
+    maps_detail::BlockKey chunkOf(maps_detail::BlockKey block) const;
+    bool inWindow(const Chunk& chunk) const;
 
     Config config_;
+    int chunk_shift_ = 2;  // log2(scene_chunk)
     std::unique_ptr<maps_detail::TsdfVolume> volume_;
     std::unique_ptr<tbb::task_arena> arena_;
     std::shared_ptr<EmbreeBlockScene> scene_;
-    std::unordered_map<maps_detail::BlockKey, Block> blocks_;
+    std::unordered_map<maps_detail::BlockKey, maps_detail::BlockMesh> blocks_;  // non-empty
+    std::unordered_map<maps_detail::BlockKey, float> pending_;  // summed change since meshed
+    std::unordered_map<maps_detail::BlockKey, Chunk> chunks_;
     std::vector<unsigned> free_ids_;
     unsigned next_id_ = 0;
     Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();

@@ -44,6 +44,14 @@ std::uint64_t edgeKey(const Eigen::Vector3i& sample, int axis) {
 BlockMesh meshBlock(const Eigen::Vector3i& block, const float* distance, const float* weight,
                     double voxel_size, double min_weight) {
     BlockMesh out;
+    // No observed sample on each side of the zero level: no surface (a quarter of the blocks
+    // a scan updates are free space or behind a surface).
+    bool negative = false, positive = false;
+    for (int i = 0; i < kN * kN * kN; ++i) {
+        if (weight[i] < static_cast<float>(min_weight)) continue;
+        (distance[i] < 0.0F ? negative : positive) = true;
+    }
+    if (!negative || !positive) return out;
     // Vertex of each edge (lower sample, axis) of the block's cells, -1 = none yet.
     std::array<int, kN * kN * kN * 3> vertex_of_edge;
     vertex_of_edge.fill(-1);
@@ -83,11 +91,11 @@ BlockMesh meshBlock(const Eigen::Vector3i& block, const float* distance, const f
                 if (!observed || pcl::edgeTable[cube] == 0) continue;
                 const int* tri = pcl::triTable[cube];
                 for (int k = 0; tri[k] != -1; k += 3) {
-                    // The tables wind towards the negative side; reversed, the normals point
-                    // to free space, as the TSDF map's marching cubes.
+                    // With PCL's corner order the tables wind the triangles so that their
+                    // normals point to the positive side, free space.
                     const int v0 = vertexOn(x, y, z, tri[k]);
-                    const int v1 = vertexOn(x, y, z, tri[k + 2]);
-                    const int v2 = vertexOn(x, y, z, tri[k + 1]);
+                    const int v1 = vertexOn(x, y, z, tri[k + 1]);
+                    const int v2 = vertexOn(x, y, z, tri[k + 2]);
                     const Eigen::Vector3d& p0 = out.mesh.vertices[v0];
                     const Eigen::Vector3d n =
                         (out.mesh.vertices[v1] - p0).cross(out.mesh.vertices[v2] - p0);

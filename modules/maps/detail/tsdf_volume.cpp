@@ -12,6 +12,7 @@
 #include <openvdb/tools/Clip.h>
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tools/VolumeToMesh.h>
+#include <tbb/parallel_for.h>
 
 namespace lidarmesh::maps_detail {
 
@@ -34,46 +35,91 @@ float sampleWeight(float sdf, const TsdfParams& p) {
     return std::max(0.0F, (truncation + sdf) / (truncation - epsilon));
 }
 
-// The blocks whose cells a scan changed, gathered sample by sample: a block's entry records
-// which of its low faces (bit 0: x, 1: y, 2: z) had a sample changed. The last block is
-// cached, as the samples of a ray come a block at a time.
-class ChangedBlocks {
+// The samples along one ray that projective integration updates, each with its truncated
+// distance d and weight w: from depth - extent to depth + extent along the ray, extent being
+// the truncation (over the incidence cosine, with a normal and min_cosine < 1).
+class RayTracer {
 public:
-    void touch(const openvdb::Coord& c) {
-        const BlockKey key =
-            blockKey(c.x() >> kBlockShift, c.y() >> kBlockShift, c.z() >> kBlockShift);
-        if (key != last_ || !faces_of_last_) {
-            faces_of_last_ = &faces_[key];
-            last_ = key;
+    RayTracer(const TsdfParams& params, const Eigen::Vector3d& origin)
+        : p_(params),
+          origin_(origin),
+          // In index space a sample (i, j, k) is at (i, j, k); the DDA visits the cells
+          // [i, i+1), so the ray is shifted by half a voxel to visit the samples nearest to it.
+          eye_(origin.x() / params.voxel_size + 0.5, origin.y() / params.voxel_size + 0.5,
+               origin.z() / params.voxel_size + 0.5) {}
+
+    template <class Emit>
+    void trace(const Eigen::Vector3d& point, const Eigen::Vector3d* normal, Emit&& emit) const {
+        const double vs = p_.voxel_size;
+        const double truncation = p_.truncation;
+        const Eigen::Vector3d ray = point - origin_;
+        const double depth = ray.norm();
+        const Eigen::Vector3d dir = ray / depth;
+        double cosine = 1.0;  // of the incidence angle, when the point has a normal
+        if (normal) {
+            const double length = normal->norm();
+            if (length > 0.0) cosine = std::max(std::abs(normal->dot(dir)) / length, p_.min_cosine);
         }
-        constexpr int low = kBlockSize - 1;
-        *faces_of_last_ |=
-            static_cast<std::uint8_t>(((c.x() & low) == 0 ? 1 : 0) | ((c.y() & low) == 0 ? 2 : 0) |
-                                      ((c.z() & low) == 0 ? 4 : 0));
-    }
-    // Each block, and the neighbours below each combination of its touched low faces.
-    void addTo(std::unordered_set<BlockKey>& out) const {
-        for (const auto& [key, faces] : faces_) {
-            const Eigen::Vector3i b = blockCoord(key);
-            for (int s = 0; s < 8; ++s) {
-                if ((s & faces) != s) continue;
-                out.insert(
-                    blockKey(b.x() - (s & 1), b.y() - ((s >> 1) & 1), b.z() - ((s >> 2) & 1)));
-            }
-        }
+        const double extent = truncation / cosine;  // along the ray
+        if (depth <= extent) return;
+        const double t0 = p_.space_carving ? 0.0 : depth - extent;
+        const double t1 = depth + extent;
+        using Ray = openvdb::math::Ray<double>;
+        const Ray index_ray(eye_, openvdb::Vec3d(dir.x(), dir.y(), dir.z()), t0 / vs, t1 / vs);
+        openvdb::math::DDA<Ray, 0> dda(index_ray);
+        do {
+            const openvdb::Coord c = dda.voxel();
+            const Eigen::Vector3d sample(c.x() * vs, c.y() * vs, c.z() * vs);
+            const double sdf = cosine * (depth - (sample - origin_).dot(dir));
+            if (sdf <= -truncation) continue;
+            const auto d = static_cast<float>(std::min(truncation, sdf));
+            const float w = sampleWeight(static_cast<float>(sdf), p_);
+            if (w <= 0.0F) continue;
+            emit(c, d, w);
+        } while (dda.step());
     }
 
 private:
-    std::unordered_map<BlockKey, std::uint8_t> faces_;  // references stay valid on rehash
-    BlockKey last_ = 0;
-    std::uint8_t* faces_of_last_ = nullptr;
+    const TsdfParams& p_;
+    Eigen::Vector3d origin_;
+    openvdb::Vec3d eye_;
 };
 
+// One sample update of a scan, as the ray tracer emits it.
+struct SampleUpdate {
+    openvdb::Coord c;
+    float d;
+    float w;
+};
+
+// Rays per parallel tracing task.
+constexpr std::size_t kRaysPerTask = 2048;
+
 }  // namespace
+
+// The per-scan buffers of the parallel integration, kept from scan to scan: allocating and
+// zeroing them afresh was a third of its time.
+struct IntegrationScratch {
+    using Leaf = openvdb::FloatGrid::TreeType::LeafNodeType;
+    struct LeafUpdates {
+        Leaf* distance = nullptr;
+        Leaf* weight = nullptr;
+        std::size_t begin = 0, count = 0;
+        float change = 0.0F;     // largest change of a distance near the surface
+        bool fresh = false;      // a sample near the surface seen for the first time
+        std::uint8_t faces = 0;  // low faces with a changed sample (bit 0: x, 1: y, 2: z)
+    };
+    std::vector<std::vector<SampleUpdate>> traced;  // per tracing task
+    std::vector<std::uint32_t> leaf_of;             // per update, in ray order
+    std::vector<SampleUpdate> grouped;              // by leaf, in ray order within a leaf
+    std::vector<LeafUpdates> leaves;
+    std::unordered_map<BlockKey, std::uint32_t> leaf_index;
+};
 
 struct TsdfVolume::Grids {
     openvdb::FloatGrid::Ptr distance;
     openvdb::FloatGrid::Ptr weight;
+    IntegrationScratch scratch;
 };
 
 TsdfVolume::TsdfVolume(const TsdfParams& params) : params_(params), grids_(new Grids) {
@@ -90,62 +136,135 @@ TsdfVolume::~TsdfVolume() = default;
 
 void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
                            const Eigen::Vector3d& origin) {
-    integrateRays(points, nullptr, origin, [](const openvdb::Coord&) {});
-}
-
-void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
-                           const std::vector<Eigen::Vector3d>& normals,
-                           const Eigen::Vector3d& origin, std::unordered_set<BlockKey>& changed) {
-    ChangedBlocks blocks;
-    const bool use_normals = params_.min_cosine < 1.0 && normals.size() == points.size();
-    integrateRays(points, use_normals ? &normals : nullptr, origin,
-                  [&blocks](const openvdb::Coord& c) { blocks.touch(c); });
-    blocks.addTo(changed);
-}
-
-template <class OnSample>
-void TsdfVolume::integrateRays(const std::vector<Eigen::Vector3d>& points,
-                               const std::vector<Eigen::Vector3d>* normals,
-                               const Eigen::Vector3d& origin, OnSample&& on_sample) {
-    const double vs = params_.voxel_size;
-    const double truncation = params_.truncation;
     auto distance = grids_->distance->getAccessor();
     auto weight = grids_->weight->getAccessor();
-    // In index space a sample (i, j, k) is at (i, j, k); the DDA visits the cells [i, i+1), so
-    // the ray is shifted by half a voxel to visit the samples nearest to it.
-    const openvdb::Vec3d eye(origin.x() / vs + 0.5, origin.y() / vs + 0.5, origin.z() / vs + 0.5);
-    using Ray = openvdb::math::Ray<double>;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const Eigen::Vector3d ray = points[i] - origin;
-        const double depth = ray.norm();
-        const Eigen::Vector3d dir = ray / depth;
-        double cosine = 1.0;  // of the incidence angle, when the point has a normal
-        if (normals) {
-            const Eigen::Vector3d& n = (*normals)[i];
-            const double length = n.norm();
-            if (length > 0.0) cosine = std::max(std::abs(n.dot(dir)) / length, params_.min_cosine);
-        }
-        const double extent = truncation / cosine;  // along the ray
-        if (depth <= extent) continue;
-        const double t0 = params_.space_carving ? 0.0 : depth - extent;
-        const double t1 = depth + extent;
-        const Ray index_ray(eye, openvdb::Vec3d(dir.x(), dir.y(), dir.z()), t0 / vs, t1 / vs);
-        openvdb::math::DDA<Ray, 0> dda(index_ray);
-        do {
-            const openvdb::Coord c = dda.voxel();
-            const Eigen::Vector3d sample(c.x() * vs, c.y() * vs, c.z() * vs);
-            const double sdf = cosine * (depth - (sample - origin).dot(dir));
-            if (sdf <= -truncation) continue;
-            const auto d = static_cast<float>(std::min(truncation, sdf));
-            const float w = sampleWeight(static_cast<float>(sdf), params_);
-            if (w <= 0.0F) continue;
+    const RayTracer tracer(params_, origin);
+    for (const Eigen::Vector3d& p : points) {
+        tracer.trace(p, nullptr, [&](const openvdb::Coord& c, float d, float w) {
             const float last_w = weight.getValue(c);
             const float last_d = distance.getValue(c);
             const float new_w = last_w + w;
             distance.setValue(c, (last_d * last_w + d * w) / new_w);
             weight.setValue(c, new_w);
-            on_sample(c);
-        } while (dda.step());
+        });
+    }
+}
+
+// The same weighted averages as above, in three steps: (1) rays traced in parallel, each task
+// keeping its updates in ray order; (2) serially, every update filed under its leaf (leaves
+// created as needed), in ray order - a counting sort; (3) leaves updated in parallel, each
+// from its own list straight in its buffers, which keeps the accesses local. Each sample sees
+// its updates in the serial order, so the result is bit-identical for any thread count.
+void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
+                           const std::vector<Eigen::Vector3d>& normals,
+                           const Eigen::Vector3d& origin, BlockChanges& changed) {
+    using Leaf = IntegrationScratch::Leaf;
+    using LeafUpdates = IntegrationScratch::LeafUpdates;
+    IntegrationScratch& scratch = grids_->scratch;
+    const bool use_normals = params_.min_cosine < 1.0 && normals.size() == points.size();
+    const RayTracer tracer(params_, origin);
+    const std::size_t tasks = (points.size() + kRaysPerTask - 1) / kRaysPerTask;
+    if (scratch.traced.size() < tasks) scratch.traced.resize(tasks);
+    tbb::parallel_for(std::size_t{0}, tasks, [&](std::size_t k) {
+        std::vector<SampleUpdate>& out = scratch.traced[k];
+        out.clear();
+        const std::size_t end = std::min(points.size(), (k + 1) * kRaysPerTask);
+        for (std::size_t i = k * kRaysPerTask; i < end; ++i) {
+            tracer.trace(points[i], use_normals ? &normals[i] : nullptr,
+                         [&out](const openvdb::Coord& c, float d, float w) {
+                             out.push_back({c, d, w});
+                         });
+        }
+    });
+
+    std::vector<LeafUpdates>& leaves = scratch.leaves;
+    std::unordered_map<BlockKey, std::uint32_t>& leaf_index = scratch.leaf_index;
+    std::vector<std::uint32_t>& leaf_of = scratch.leaf_of;
+    leaves.clear();
+    leaf_index.clear();
+    leaf_of.clear();
+    std::size_t total = 0;
+    for (std::size_t k = 0; k < tasks; ++k) total += scratch.traced[k].size();
+    leaf_of.reserve(total);
+    BlockKey last_key = 0;
+    std::uint32_t last_index = 0;
+    bool have_last = false;
+    for (std::size_t k = 0; k < tasks; ++k) {
+        for (const SampleUpdate& u : scratch.traced[k]) {
+            const BlockKey key =
+                blockKey(u.c.x() >> kBlockShift, u.c.y() >> kBlockShift, u.c.z() >> kBlockShift);
+            if (!have_last || key != last_key) {
+                const auto [it, inserted] =
+                    leaf_index.emplace(key, static_cast<std::uint32_t>(leaves.size()));
+                if (inserted) {
+                    LeafUpdates l;
+                    l.distance = grids_->distance->tree().touchLeaf(u.c);
+                    l.weight = grids_->weight->tree().touchLeaf(u.c);
+                    leaves.push_back(l);
+                }
+                last_key = key;
+                last_index = it->second;
+                have_last = true;
+            }
+            leaf_of.push_back(last_index);
+            ++leaves[last_index].count;
+        }
+    }
+    std::size_t offset = 0;
+    for (LeafUpdates& l : leaves) {
+        l.begin = offset;
+        offset += l.count;
+        l.count = 0;
+    }
+    std::vector<SampleUpdate>& grouped = scratch.grouped;
+    if (grouped.size() < total) grouped.resize(total);
+    std::size_t j = 0;
+    for (std::size_t k = 0; k < tasks; ++k) {
+        for (const SampleUpdate& u : scratch.traced[k]) {
+            LeafUpdates& l = leaves[leaf_of[j++]];
+            grouped[l.begin + l.count++] = u;
+        }
+    }
+
+    // A sample farther than a cell diagonal from the zero level, before and after, on the same
+    // side, moves no vertex: its change does not count (see BlockChanges).
+    const auto near = static_cast<float>(std::sqrt(3.0) * params_.voxel_size);
+    tbb::parallel_for(std::size_t{0}, leaves.size(), [&](std::size_t k) {
+        LeafUpdates& l = leaves[k];
+        constexpr int low = kBlockSize - 1;
+        for (std::size_t i = l.begin; i < l.begin + l.count; ++i) {
+            const SampleUpdate& u = grouped[i];
+            const openvdb::Index at = Leaf::coordToOffset(u.c);
+            const float last_w = l.weight->getValue(at);
+            const float last_d = l.distance->getValue(at);
+            const float new_w = last_w + u.w;
+            const float new_d = (last_d * last_w + u.d * u.w) / new_w;
+            l.distance->setValueOn(at, new_d);
+            l.weight->setValueOn(at, new_w);
+            if (last_w <= 0.0F) {
+                l.fresh = l.fresh || std::abs(new_d) < near;
+            } else if ((new_d < 0.0F) != (last_d < 0.0F) ||
+                       std::min(std::abs(new_d), std::abs(last_d)) < near) {
+                l.change = std::max(l.change, std::abs(new_d - last_d));
+            }
+            l.faces |= static_cast<std::uint8_t>(((u.c.x() & low) == 0 ? 1 : 0) |
+                                                 ((u.c.y() & low) == 0 ? 2 : 0) |
+                                                 ((u.c.z() & low) == 0 ? 4 : 0));
+        }
+    });
+
+    // Each leaf, and the neighbours below each combination of its touched low faces (with the
+    // leaf's largest change: a bound on the change of the samples they share).
+    for (const auto& [key, index] : leaf_index) {
+        const LeafUpdates& l = leaves[index];
+        const Eigen::Vector3i b = blockCoord(key);
+        for (int s = 0; s < 8; ++s) {
+            if ((s & l.faces) != s) continue;
+            BlockChange& c =
+                changed[blockKey(b.x() - (s & 1), b.y() - ((s >> 1) & 1), b.z() - ((s >> 2) & 1))];
+            c.change = std::max(c.change, l.change);
+            c.fresh = c.fresh || l.fresh;
+        }
     }
 }
 
@@ -167,13 +286,16 @@ void TsdfVolume::readBlock(const Eigen::Vector3i& block, float* distance, float*
     std::fill(weight, weight + n * n * n, 0.0F);
     const openvdb::Coord base(block.x() * kBlockSize, block.y() * kBlockSize,
                               block.z() * kBlockSize);
-    // The block's own leaf and its 7 neighbours above, each read where it overlaps the cells.
+    // The block's own leaf and its 7 neighbours above, each read where it overlaps the cells;
+    // the accessors keep the internal nodes of one probe for the next.
+    auto distance_access = grids_->distance->getConstAccessor();
+    auto weight_access = grids_->weight->getConstAccessor();
     for (int s = 0; s < 8; ++s) {
         const int ox = s & 1, oy = (s >> 1) & 1, oz = (s >> 2) & 1;
         const openvdb::Coord leaf_origin =
             base.offsetBy(ox * kBlockSize, oy * kBlockSize, oz * kBlockSize);
-        const Leaf* d_leaf = grids_->distance->tree().probeConstLeaf(leaf_origin);
-        const Leaf* w_leaf = grids_->weight->tree().probeConstLeaf(leaf_origin);
+        const Leaf* d_leaf = distance_access.probeConstLeaf(leaf_origin);
+        const Leaf* w_leaf = weight_access.probeConstLeaf(leaf_origin);
         if (!d_leaf || !w_leaf) continue;
         const int x1 = ox ? 1 : kBlockSize, y1 = oy ? 1 : kBlockSize, z1 = oz ? 1 : kBlockSize;
         for (int x = 0; x < x1; ++x) {

@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
-#include <unordered_set>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -47,13 +47,22 @@ public:
     // truncation get the distance depth - (sample - origin) . ray, clipped at +truncation, and
     // are averaged with their previous values by weight (Curless & Levoy 1996).
     void integrate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin);
-    // As above, and adds to `changed` every block (OpenVDB leaf of kBlockSize^3 samples) with a
-    // cell one of whose 8 samples changed. Block b meshes the cells whose lowest sample is in
-    // it, so a sample on b's low face also changes the cells of b's -x / -y / -z neighbours.
-    // `normals` (world frame, one per point, zero = none) is used when min_cosine < 1.
+    // As above (the same result, on all cores), and records in `changed` every block (OpenVDB
+    // leaf of kBlockSize^3 samples) with a cell one of whose 8 samples was updated: the largest
+    // change of a distance that can move the surface - of a sample within a cell diagonal of
+    // the zero level (before or after) or changing sign, 0 if none - and whether a sample
+    // within that band was seen for the first time. Block b meshes the cells whose lowest
+    // sample is in it, so a sample on b's low face also changes the cells of b's -x / -y / -z
+    // neighbours. `normals` (world frame, one per point, zero = none) is used when
+    // min_cosine < 1.
+    struct BlockChange {
+        float change = 0.0F;  // metres
+        bool fresh = false;
+    };
+    using BlockChanges = std::unordered_map<BlockKey, BlockChange>;
     void integrate(const std::vector<Eigen::Vector3d>& points,
                    const std::vector<Eigen::Vector3d>& normals, const Eigen::Vector3d& origin,
-                   std::unordered_set<BlockKey>& changed);
+                   BlockChanges& changed);
 
     // The (kBlockSize + 1)^3 samples of block `block`'s cells - its own and one layer of its
     // +x, +y, +z neighbours - at index (x * 9 + y) * 9 + z: distance [m] and weight.
@@ -83,10 +92,6 @@ public:
     std::size_t weightBytes() const;
 
 private:
-    template <class OnSample>
-    void integrateRays(const std::vector<Eigen::Vector3d>& points,
-                       const std::vector<Eigen::Vector3d>* normals, const Eigen::Vector3d& origin,
-                       OnSample&& on_sample);
     struct Grids;
     TsdfParams params_;
     std::unique_ptr<Grids> grids_;

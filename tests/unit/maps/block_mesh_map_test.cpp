@@ -88,7 +88,7 @@ TEST_CASE("tsdf_blocks: the mesh of a box room is within a voxel of its walls, a
     std::size_t inward = 0;
     std::map<std::pair<int, int>, int> edge_use;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        Eigen::Vector3d n;
+        Eigen::Vector3d n = Eigen::Vector3d::Zero();
         wallDistance(mesh.vertices[mesh.triangles[t][0]], &n);
         if (mesh.triangle_normals[t].dot(n) > 0.0) ++inward;
         for (int k = 0; k < 3; ++k) {
@@ -108,7 +108,7 @@ TEST_CASE("tsdf_blocks: the mesh of a box room is within a voxel of its walls, a
     CHECK(double(boundary) / double(edge_use.size()) < 0.05);
 }
 
-TEST_CASE("tsdf_blocks: one and two re-meshing threads give the same mesh", "[maps][tsdf_blocks]") {
+TEST_CASE("tsdf_blocks: one and two threads give the same field and mesh", "[maps][tsdf_blocks]") {
     const RoomScans data = roomScans(2);
     const TriangleMesh one = *buildMap("type: tsdf_blocks\nthreads: 1\n", data)->mesh();
     const TriangleMesh two = *buildMap("type: tsdf_blocks\nthreads: 2\n", data)->mesh();
@@ -121,7 +121,7 @@ TEST_CASE("tsdf_blocks: one and two re-meshing threads give the same mesh", "[ma
 TEST_CASE("tsdf_blocks: the target is the committed scene, with the last scan in it",
           "[maps][tsdf_blocks]") {
     const RoomScans data = roomScans(1);
-    auto map = makeMap("type: tsdf_blocks\ntarget_range: 3.5\n");
+    auto map = makeMap("type: tsdf_blocks\ntarget_range: 5.0\nscene_chunk: 1\n");
     CHECK(map->provides() == std::vector<TargetKind>{TargetKind::RayScene});
     CHECK_FALSE(map->target().has(TargetKind::RayScene));
     std::uint64_t version = 0;
@@ -150,11 +150,11 @@ TEST_CASE("tsdf_blocks: the target is the committed scene, with the last scan in
         CHECK(wallDistance(q) < 0.05);
         CHECK(hits[k].normal.dot(directions[k]) < 0.0);  // facing the sensor
     }
-    CHECK(hit > 190u);
-    // Blocks beyond target_range leave the scene but stay in the map.
+    CHECK(hit > 100u);  // the far corners are out of the window
+    // Blocks (here one a chunk) beyond target_range leave the scene but stay in the map.
     const auto stats = map->statistics();
     std::map<std::string, double> s(stats.begin(), stats.end());
-    CHECK(s.at("scene_blocks") < s.at("blocks"));
+    CHECK(s.at("scene_chunks") < s.at("blocks"));
     CHECK(s.at("mesh_latency_scans") == 0.0);
     CHECK(s.at("blocks_remeshed") > 0.0);
     for (const char* name : {"integration_ms", "extraction_ms", "commit_ms"}) {

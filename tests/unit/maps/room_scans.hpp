@@ -24,6 +24,7 @@ inline const Eigen::Vector3d kRoomMin(-4.0, -3.0, 0.0), kRoomMax(4.0, 3.0, 3.0);
 inline double wallDistance(const Eigen::Vector3d& p, Eigen::Vector3d* inward = nullptr,
                            double* second = nullptr) {
     double best = std::numeric_limits<double>::max(), next = best;
+    if (inward) inward->setZero();
     for (int axis = 0; axis < 3; ++axis) {
         for (int side = 0; side < 2; ++side) {
             const double plane = side ? kRoomMax[axis] : kRoomMin[axis];
