@@ -80,14 +80,18 @@ void BlockMeshMap::integrate(const Scan& scan, const SE3& pose) {
     maps_detail::TsdfVolume::BlockChanges changed;
     arena_->execute([&] { volume_->integrate(points, normals, origin_, changed); });
     // Due now: blocks whose summed change reached the tolerance (all, at 0), and blocks without
-    // a mesh yet where surface may have appeared.
+    // a surface that now have samples of both signs.
     std::vector<BlockKey> due;
     for (const auto& [key, c] : changed) {
         float& sum = pending_[key];
         sum += c.change;
-        if (sum >= config_.remesh_tolerance || (c.fresh && blocks_.count(key) == 0)) {
-            due.push_back(key);
+        bool surface_may_appear = false;
+        if (c.fresh != 0 && blocks_.count(key) == 0) {
+            const auto it = empty_signs_.find(key);
+            const std::uint8_t had = it == empty_signs_.end() ? 0 : it->second;
+            surface_may_appear = (had | c.fresh) == 3 || it == empty_signs_.end();
         }
+        if (sum >= config_.remesh_tolerance || surface_may_appear) due.push_back(key);
     }
     for (const BlockKey key : due) pending_.erase(key);
     integration_ms_ = msSince(start);
@@ -115,7 +119,12 @@ void BlockMeshMap::update(const std::vector<BlockKey>& keys_in) {
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const bool had = blocks_.erase(keys[i]) > 0;
         const bool has = !meshes[i].mesh.empty();
-        if (has) blocks_.emplace(keys[i], std::move(meshes[i]));
+        if (has) {
+            empty_signs_.erase(keys[i]);
+            blocks_.emplace(keys[i], std::move(meshes[i]));
+        } else {
+            empty_signs_[keys[i]] = meshes[i].signs;
+        }
         if (had || has) dirty_chunks.insert(chunkOf(keys[i]));
     }
     remeshed_ = keys.size();

@@ -27,8 +27,9 @@
 //
 // remesh_tolerance > 0 trades exactness of the target for time: a block's changes near the
 // surface (TsdfVolume::integrate) are summed, a bound on how far its surface moved since it
-// was meshed, and it is re-meshed once they reach the tolerance (a block without a mesh yet:
-// as soon as a sample near the surface is seen). A LiDAR scan updates nearly every block in view,
+// was meshed, and it is re-meshed once they reach the tolerance; a block without a surface is
+// re-meshed as soon as a first-seen sample brings a sign its samples lacked (only then can
+// surface appear in it). A LiDAR scan updates nearly every block in view,
 // most of them far from their surface or by a millimetre; re-meshing all of them after every scan
 // was most of the update's time. finish() re-meshes what is left, so the final mesh() is exact.
 // With 0 every updated block is re-meshed after every scan.
@@ -133,6 +134,8 @@ private:
     std::shared_ptr<EmbreeBlockScene> scene_;
     std::unordered_map<maps_detail::BlockKey, maps_detail::BlockMesh> blocks_;  // non-empty
     std::unordered_map<maps_detail::BlockKey, float> pending_;  // summed change since meshed
+    // Blocks meshed empty: the signs their observed samples had (bit 0 -, bit 1 +).
+    std::unordered_map<maps_detail::BlockKey, std::uint8_t> empty_signs_;
     std::unordered_map<maps_detail::BlockKey, Chunk> chunks_;
     std::vector<unsigned> free_ids_;
     unsigned next_id_ = 0;

@@ -51,6 +51,7 @@ BlockMesh meshBlock(const Eigen::Vector3i& block, const float* distance, const f
         if (weight[i] < static_cast<float>(min_weight)) continue;
         (distance[i] < 0.0F ? negative : positive) = true;
     }
+    out.signs = static_cast<std::uint8_t>((negative ? 1 : 0) | (positive ? 2 : 0));
     if (!negative || !positive) return out;
     // Vertex of each edge (lower sample, axis) of the block's cells, -1 = none yet.
     std::array<int, kN * kN * kN * 3> vertex_of_edge;

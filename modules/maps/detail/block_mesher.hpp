@@ -23,6 +23,7 @@ namespace lidarmesh::maps_detail {
 struct BlockMesh {
     TriangleMesh mesh;                     // world frame, triangle normals towards free space
     std::vector<std::uint64_t> edge_keys;  // per vertex
+    std::uint8_t signs = 0;  // of the observed samples: bit 0 negative, bit 1 positive
 
     std::size_t memoryBytes() const {
         return mesh.memoryBytes() + edge_keys.size() * sizeof(std::uint64_t);

@@ -106,7 +106,7 @@ struct IntegrationScratch {
         Leaf* weight = nullptr;
         std::size_t begin = 0, count = 0;
         float change = 0.0F;     // largest change of a distance near the surface
-        bool fresh = false;      // a sample near the surface seen for the first time
+        std::uint8_t fresh = 0;  // signs of first-seen samples near the surface (1: -, 2: +)
         std::uint8_t faces = 0;  // low faces with a changed sample (bit 0: x, 1: y, 2: z)
     };
     std::vector<std::vector<SampleUpdate>> traced;  // per tracing task
@@ -242,7 +242,7 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
             l.distance->setValueOn(at, new_d);
             l.weight->setValueOn(at, new_w);
             if (last_w <= 0.0F) {
-                l.fresh = l.fresh || std::abs(new_d) < near;
+                if (std::abs(new_d) < near) l.fresh |= new_d < 0.0F ? 1 : 2;
             } else if ((new_d < 0.0F) != (last_d < 0.0F) ||
                        std::min(std::abs(new_d), std::abs(last_d)) < near) {
                 l.change = std::max(l.change, std::abs(new_d - last_d));
@@ -263,7 +263,7 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
             BlockChange& c =
                 changed[blockKey(b.x() - (s & 1), b.y() - ((s >> 1) & 1), b.z() - ((s >> 2) & 1))];
             c.change = std::max(c.change, l.change);
-            c.fresh = c.fresh || l.fresh;
+            c.fresh |= l.fresh;
         }
     }
 }

@@ -50,14 +50,14 @@ public:
     // As above (the same result, on all cores), and records in `changed` every block (OpenVDB
     // leaf of kBlockSize^3 samples) with a cell one of whose 8 samples was updated: the largest
     // change of a distance that can move the surface - of a sample within a cell diagonal of
-    // the zero level (before or after) or changing sign, 0 if none - and whether a sample
-    // within that band was seen for the first time. Block b meshes the cells whose lowest
-    // sample is in it, so a sample on b's low face also changes the cells of b's -x / -y / -z
-    // neighbours. `normals` (world frame, one per point, zero = none) is used when
-    // min_cosine < 1.
+    // the zero level (before or after) or changing sign, 0 if none - and the signs of the
+    // samples within that band seen for the first time (bit 0: negative, 1: positive). Block b
+    // meshes the cells whose lowest sample is in it, so a sample on b's low face also changes the
+    // cells of b's -x / -y / -z neighbours. `normals` (world frame, one per point, zero = none) is
+    // used when min_cosine < 1.
     struct BlockChange {
-        float change = 0.0F;  // metres
-        bool fresh = false;
+        float change = 0.0F;     // metres
+        std::uint8_t fresh = 0;  // signs of first-seen samples near the surface
     };
     using BlockChanges = std::unordered_map<BlockKey, BlockChange>;
     void integrate(const std::vector<Eigen::Vector3d>& points,
