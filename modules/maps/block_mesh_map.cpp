@@ -38,6 +38,8 @@ void BlockMeshMap::Config::validate(const ConfigNode& node) const {
     require(min_weight > 0.0, node, "min_weight", "> 0 (unobserved samples weigh 0)", min_weight);
     require(integration_voxel >= 0.0, node, "integration_voxel", ">= 0", integration_voxel);
     require(max_range >= 0.0, node, "max_range", ">= 0", max_range);
+    require(fill_holes >= 0 && fill_holes <= 6, node, "fill_holes", "0 (off) to 6 neighbours",
+            fill_holes);
     require(remesh_tolerance >= 0.0, node, "remesh_tolerance", ">= 0", remesh_tolerance);
     const bool power_of_two = scene_chunk >= 1 && (scene_chunk & (scene_chunk - 1)) == 0;
     require(power_of_two && scene_chunk <= 16, node, "scene_chunk", "1, 2, 4, 8 or 16",
@@ -78,7 +80,7 @@ void BlockMeshMap::integrate(const Scan& scan, const SE3& pose) {
             normals[i] = pose.rotation() * input.normals[i];
     }
     maps_detail::TsdfVolume::BlockChanges changed;
-    arena_->execute([&] { volume_->integrate(points, normals, origin_, changed); });
+    arena_->execute([&] { volume_->integrate(points, normals, origin_, margin(), changed); });
     // Due now: blocks whose summed change reached the tolerance (all, at 0), and blocks without
     // a surface that now have samples of both signs.
     std::vector<BlockKey> due;
@@ -107,12 +109,12 @@ void BlockMeshMap::update(const std::vector<BlockKey>& keys_in) {
     std::vector<maps_detail::BlockMesh> meshes(keys.size());
     arena_->execute([&] {
         tbb::parallel_for(std::size_t{0}, keys.size(), [&](std::size_t i) {
-            constexpr int n = maps_detail::TsdfVolume::kBlockSamples;
+            constexpr int n = maps_detail::TsdfVolume::kBlockSamples + 2;
             float distance[n * n * n], weight[n * n * n];
             const Eigen::Vector3i b = blockCoord(keys[i]);
-            volume_->readBlock(b, distance, weight);
-            meshes[i] =
-                maps_detail::meshBlock(b, distance, weight, config_.voxel_size, config_.min_weight);
+            volume_->readBlock(b, margin(), distance, weight);
+            meshes[i] = maps_detail::meshBlock(b, distance, weight, margin(), config_.voxel_size,
+                                               config_.min_weight, config_.fill_holes);
         });
     });
     std::unordered_set<BlockKey> dirty_chunks;
@@ -290,14 +292,14 @@ std::optional<TriangleMesh> BlockMeshMap::mesh() const {
 TriangleMesh BlockMeshMap::extractAll() const {
     const std::vector<BlockKey> keys = volume_->blockKeys();
     std::vector<maps_detail::BlockMesh> meshes(keys.size());
-    constexpr int n = maps_detail::TsdfVolume::kBlockSamples;
+    constexpr int n = maps_detail::TsdfVolume::kBlockSamples + 2;
     float distance[n * n * n], weight[n * n * n];
     std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> all;
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const Eigen::Vector3i b = blockCoord(keys[i]);
-        volume_->readBlock(b, distance, weight);
-        meshes[i] =
-            maps_detail::meshBlock(b, distance, weight, config_.voxel_size, config_.min_weight);
+        volume_->readBlock(b, margin(), distance, weight);
+        meshes[i] = maps_detail::meshBlock(b, distance, weight, margin(), config_.voxel_size,
+                                           config_.min_weight, config_.fill_holes);
         if (!meshes[i].mesh.empty()) all.emplace_back(keys[i], &meshes[i]);
     }
     return weld(std::move(all));

@@ -39,11 +39,47 @@ std::uint64_t edgeKey(const Eigen::Vector3i& sample, int axis) {
     return (blockKey(sample.x(), sample.y(), sample.z()) << 2) | static_cast<std::uint64_t>(axis);
 }
 
+// The block's (kN)^3 samples out of the read with `margin`, unobserved ones filled as the
+// header says.
+void coreSamples(const float* distance_in, const float* weight_in, int margin, float min_w,
+                 int fill, float* distance, float* weight) {
+    const int m = kN + 2 * margin;
+    auto in = [&](int x, int y, int z) {
+        return ((x + margin) * m + (y + margin)) * m + z + margin;
+    };
+    constexpr int kStep[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                 {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    for (int x = 0; x < kN; ++x) {
+        for (int y = 0; y < kN; ++y) {
+            for (int z = 0; z < kN; ++z) {
+                const int i = sampleIndex(x, y, z), j = in(x, y, z);
+                distance[i] = distance_in[j];
+                weight[i] = weight_in[j];
+                if (fill <= 0 || weight[i] >= min_w) continue;
+                int observed = 0;
+                float sum = 0.0F;
+                for (const auto& s : kStep) {
+                    const int k = in(x + s[0], y + s[1], z + s[2]);
+                    if (weight_in[k] < min_w) continue;
+                    ++observed;
+                    sum += distance_in[k];
+                }
+                if (observed < fill) continue;
+                distance[i] = sum / static_cast<float>(observed);
+                weight[i] = min_w;
+            }
+        }
+    }
+}
+
 }  // namespace
 
-BlockMesh meshBlock(const Eigen::Vector3i& block, const float* distance, const float* weight,
-                    double voxel_size, double min_weight) {
+BlockMesh meshBlock(const Eigen::Vector3i& block, const float* distance_in, const float* weight_in,
+                    int margin, double voxel_size, double min_weight, int fill) {
     BlockMesh out;
+    float distance[kN * kN * kN], weight[kN * kN * kN];
+    coreSamples(distance_in, weight_in, margin, static_cast<float>(min_weight), fill, distance,
+                weight);
     // No observed sample on each side of the zero level: no surface (a quarter of the blocks
     // a scan updates are free space or behind a surface).
     bool negative = false, positive = false;

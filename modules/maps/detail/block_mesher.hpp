@@ -9,7 +9,10 @@
 //
 // A cell is meshed only if all 8 samples weigh >= min_weight: elsewhere the background
 // (+truncation) of unobserved samples would meet observed negative distances behind a surface
-// and add a false sheet there.
+// and add a false sheet there. With fill > 0 an unobserved sample with at least `fill`
+// observed 6-neighbours first takes their mean distance (one dilation step, from the observed
+// samples only, so two blocks fill a shared sample alike): it closes the gaps one or two
+// samples wide that far-range rings, metres apart, leave between their rays.
 
 #include <cstdint>
 #include <vector>
@@ -30,8 +33,9 @@ struct BlockMesh {
     }
 };
 
-// `distance` and `weight` as TsdfVolume::readBlock fills them for block `block`.
+// `distance` and `weight` as TsdfVolume::readBlock fills them for block `block` with
+// `margin` (>= 1 when fill > 0).
 BlockMesh meshBlock(const Eigen::Vector3i& block, const float* distance, const float* weight,
-                    double voxel_size, double min_weight);
+                    int margin, double voxel_size, double min_weight, int fill = 0);
 
 }  // namespace lidarmesh::maps_detail

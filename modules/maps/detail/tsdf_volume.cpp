@@ -107,7 +107,9 @@ struct IntegrationScratch {
         std::size_t begin = 0, count = 0;
         float change = 0.0F;     // largest change of a distance near the surface
         std::uint8_t fresh = 0;  // signs of first-seen samples near the surface (1: -, 2: +)
-        std::uint8_t faces = 0;  // low faces with a changed sample (bit 0: x, 1: y, 2: z)
+        // Sides with a changed sample within the reach of a neighbour's cells (bits 0-2: low
+        // x, y, z; 3-5: high x, y, z).
+        std::uint8_t faces = 0;
     };
     std::vector<std::vector<SampleUpdate>> traced;  // per tracing task
     std::vector<std::uint32_t> leaf_of;             // per update, in ray order
@@ -157,7 +159,7 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
 // its updates in the serial order, so the result is bit-identical for any thread count.
 void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
                            const std::vector<Eigen::Vector3d>& normals,
-                           const Eigen::Vector3d& origin, BlockChanges& changed) {
+                           const Eigen::Vector3d& origin, int margin, BlockChanges& changed) {
     using Leaf = IntegrationScratch::Leaf;
     using LeafUpdates = IntegrationScratch::LeafUpdates;
     IntegrationScratch& scratch = grids_->scratch;
@@ -247,21 +249,28 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
                        std::min(std::abs(new_d), std::abs(last_d)) < near) {
                 l.change = std::max(l.change, std::abs(new_d - last_d));
             }
-            l.faces |= static_cast<std::uint8_t>(((u.c.x() & low) == 0 ? 1 : 0) |
-                                                 ((u.c.y() & low) == 0 ? 2 : 0) |
-                                                 ((u.c.z() & low) == 0 ? 4 : 0));
+            for (int axis = 0; axis < 3; ++axis) {
+                const int local = u.c[axis] & low;
+                if (local <= margin) l.faces |= static_cast<std::uint8_t>(1 << axis);
+                if (local >= kBlockSize - margin) l.faces |= static_cast<std::uint8_t>(8 << axis);
+            }
         }
     });
 
-    // Each leaf, and the neighbours below each combination of its touched low faces (with the
+    // Each leaf, and its neighbours on the sides it touched within their reach (with the
     // leaf's largest change: a bound on the change of the samples they share).
     for (const auto& [key, index] : leaf_index) {
         const LeafUpdates& l = leaves[index];
         const Eigen::Vector3i b = blockCoord(key);
-        for (int s = 0; s < 8; ++s) {
-            if ((s & l.faces) != s) continue;
-            BlockChange& c =
-                changed[blockKey(b.x() - (s & 1), b.y() - ((s >> 1) & 1), b.z() - ((s >> 2) & 1))];
+        for (int s = 0; s < 27; ++s) {
+            const Eigen::Vector3i o(s % 3 - 1, (s / 3) % 3 - 1, s / 9 - 1);
+            bool reached = true;
+            for (int axis = 0; axis < 3; ++axis) {
+                if (o[axis] < 0 && !(l.faces & (1 << axis))) reached = false;
+                if (o[axis] > 0 && !(l.faces & (8 << axis))) reached = false;
+            }
+            if (!reached) continue;
+            BlockChange& c = changed[blockKey(b.x() + o.x(), b.y() + o.y(), b.z() + o.z())];
             c.change = std::max(c.change, l.change);
             c.fresh |= l.fresh;
         }
@@ -278,35 +287,41 @@ std::vector<BlockKey> TsdfVolume::blockKeys() const {
     return keys;
 }
 
-void TsdfVolume::readBlock(const Eigen::Vector3i& block, float* distance, float* weight) const {
+void TsdfVolume::readBlock(const Eigen::Vector3i& block, int margin, float* distance,
+                           float* weight) const {
     using Leaf = openvdb::FloatGrid::TreeType::LeafNodeType;
-    constexpr int n = kBlockSamples;
+    const int n = kBlockSamples + 2 * margin;
     const auto background = static_cast<float>(params_.truncation);
     std::fill(distance, distance + n * n * n, background);
     std::fill(weight, weight + n * n * n, 0.0F);
-    const openvdb::Coord base(block.x() * kBlockSize, block.y() * kBlockSize,
-                              block.z() * kBlockSize);
-    // The block's own leaf and its 7 neighbours above, each read where it overlaps the cells;
-    // the accessors keep the internal nodes of one probe for the next.
+    // The samples [lo, hi] (inclusive), leaf by leaf where each overlaps them; the accessors
+    // keep the internal nodes of one probe for the next.
+    const openvdb::Coord lo(block.x() * kBlockSize - margin, block.y() * kBlockSize - margin,
+                            block.z() * kBlockSize - margin);
+    const openvdb::Coord hi = lo.offsetBy(n - 1);
     auto distance_access = grids_->distance->getConstAccessor();
     auto weight_access = grids_->weight->getConstAccessor();
-    for (int s = 0; s < 8; ++s) {
-        const int ox = s & 1, oy = (s >> 1) & 1, oz = (s >> 2) & 1;
-        const openvdb::Coord leaf_origin =
-            base.offsetBy(ox * kBlockSize, oy * kBlockSize, oz * kBlockSize);
-        const Leaf* d_leaf = distance_access.probeConstLeaf(leaf_origin);
-        const Leaf* w_leaf = weight_access.probeConstLeaf(leaf_origin);
-        if (!d_leaf || !w_leaf) continue;
-        const int x1 = ox ? 1 : kBlockSize, y1 = oy ? 1 : kBlockSize, z1 = oz ? 1 : kBlockSize;
-        for (int x = 0; x < x1; ++x) {
-            for (int y = 0; y < y1; ++y) {
-                for (int z = 0; z < z1; ++z) {
-                    const openvdb::Index offset =
-                        Leaf::coordToOffset(leaf_origin.offsetBy(x, y, z));
-                    const int i = ((x + ox * kBlockSize) * n + (y + oy * kBlockSize)) * n +
-                                  (z + oz * kBlockSize);
-                    distance[i] = d_leaf->getValue(offset);
-                    weight[i] = w_leaf->getValue(offset);
+    constexpr int mask = ~(kBlockSize - 1);
+    for (int lx = lo.x() & mask; lx <= hi.x(); lx += kBlockSize) {
+        for (int ly = lo.y() & mask; ly <= hi.y(); ly += kBlockSize) {
+            for (int lz = lo.z() & mask; lz <= hi.z(); lz += kBlockSize) {
+                const openvdb::Coord leaf_origin(lx, ly, lz);
+                const Leaf* d_leaf = distance_access.probeConstLeaf(leaf_origin);
+                const Leaf* w_leaf = weight_access.probeConstLeaf(leaf_origin);
+                if (!d_leaf || !w_leaf) continue;
+                for (int x = std::max(lx, lo.x()); x <= std::min(lx + kBlockSize - 1, hi.x());
+                     ++x) {
+                    for (int y = std::max(ly, lo.y()); y <= std::min(ly + kBlockSize - 1, hi.y());
+                         ++y) {
+                        for (int z = std::max(lz, lo.z());
+                             z <= std::min(lz + kBlockSize - 1, hi.z()); ++z) {
+                            const openvdb::Index offset =
+                                Leaf::coordToOffset(openvdb::Coord(x, y, z));
+                            const int i = ((x - lo.x()) * n + (y - lo.y())) * n + (z - lo.z());
+                            distance[i] = d_leaf->getValue(offset);
+                            weight[i] = w_leaf->getValue(offset);
+                        }
+                    }
                 }
             }
         }

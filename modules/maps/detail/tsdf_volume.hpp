@@ -48,13 +48,13 @@ public:
     // are averaged with their previous values by weight (Curless & Levoy 1996).
     void integrate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin);
     // As above (the same result, on all cores), and records in `changed` every block (OpenVDB
-    // leaf of kBlockSize^3 samples) with a cell one of whose 8 samples was updated: the largest
-    // change of a distance that can move the surface - of a sample within a cell diagonal of
-    // the zero level (before or after) or changing sign, 0 if none - and the signs of the
-    // samples within that band seen for the first time (bit 0: negative, 1: positive). Block b
-    // meshes the cells whose lowest sample is in it, so a sample on b's low face also changes the
-    // cells of b's -x / -y / -z neighbours. `normals` (world frame, one per point, zero = none) is
-    // used when min_cosine < 1.
+    // leaf of kBlockSize^3 samples) whose meshing reads an updated sample: the largest change
+    // of a distance that can move the surface - of a sample within a cell diagonal of the zero
+    // level (before or after) or changing sign, 0 if none - and the signs of the samples within
+    // that band seen for the first time (bit 0: negative, 1: positive). Block b meshes the
+    // cells whose lowest sample is in it, reading its samples and `margin` more on each side
+    // (readBlock), so a sample near b's faces also changes its neighbours there. `normals`
+    // (world frame, one per point, zero = none) is used when min_cosine < 1.
     struct BlockChange {
         float change = 0.0F;     // metres
         std::uint8_t fresh = 0;  // signs of first-seen samples near the surface
@@ -62,12 +62,13 @@ public:
     using BlockChanges = std::unordered_map<BlockKey, BlockChange>;
     void integrate(const std::vector<Eigen::Vector3d>& points,
                    const std::vector<Eigen::Vector3d>& normals, const Eigen::Vector3d& origin,
-                   BlockChanges& changed);
+                   int margin, BlockChanges& changed);
 
-    // The (kBlockSize + 1)^3 samples of block `block`'s cells - its own and one layer of its
-    // +x, +y, +z neighbours - at index (x * 9 + y) * 9 + z: distance [m] and weight.
+    // The (kBlockSamples + 2 margin)^3 samples around block `block`'s cells - its own, one
+    // layer of its +x, +y, +z neighbours and `margin` more each way - from the lowest, x
+    // slowest: distance [m] and weight.
     static constexpr int kBlockSamples = kBlockSize + 1;
-    void readBlock(const Eigen::Vector3i& block, float* distance, float* weight) const;
+    void readBlock(const Eigen::Vector3i& block, int margin, float* distance, float* weight) const;
     // Every block with samples (only those can have an observed cell), in key order.
     std::vector<BlockKey> blockKeys() const;
 

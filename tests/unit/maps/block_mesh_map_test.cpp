@@ -54,14 +54,19 @@ double farthestVertex(const TriangleMesh& a, const TriangleMesh& b) {
 TEST_CASE("tsdf_blocks: the blocks re-meshed scan by scan equal a full extraction",
           "[maps][tsdf_blocks]") {
     const RoomScans data = roomScans(1);
-    const auto map = buildMap("type: tsdf_blocks\n", data);
-    const TriangleMesh incremental = *map->mesh();
-    const TriangleMesh full = map->extractAll();
-    REQUIRE(incremental.triangles.size() > 10000);
-    CHECK(incremental.triangles.size() == full.triangles.size());
-    CHECK(incremental.vertices.size() == full.vertices.size());
-    CHECK(farthestVertex(incremental, full) < 1e-3);
-    CHECK(farthestVertex(full, incremental) < 1e-3);
+    // Holes filled from the neighbours, a block reads one sample more each way: its changes
+    // reach one block farther.
+    for (const std::string yaml : {"type: tsdf_blocks\n", "type: tsdf_blocks\nfill_holes: 1\n"}) {
+        INFO(yaml);
+        const auto map = buildMap(yaml, data);
+        const TriangleMesh incremental = *map->mesh();
+        const TriangleMesh full = map->extractAll();
+        REQUIRE(incremental.triangles.size() > 10000);
+        CHECK(incremental.triangles.size() == full.triangles.size());
+        CHECK(incremental.vertices.size() == full.vertices.size());
+        CHECK(farthestVertex(incremental, full) < 1e-3);
+        CHECK(farthestVertex(full, incremental) < 1e-3);
+    }
 }
 
 TEST_CASE("tsdf_blocks: with a re-mesh tolerance the mesh after finish() is exact",
@@ -190,6 +195,9 @@ TEST_CASE("tsdf_blocks: its configuration is checked, naming the key", "[maps][t
         {"target_range: -1\n", "target_range", ">= 0"},
         {"threads: -2\n", "threads", ">= 0"},
         {"min_cosine: 0\n", "min_cosine", "in (0, 1]"},
+        {"fill_holes: 7\n", "fill_holes", "0 (off) to 6"},
+        {"scene_chunk: 3\n", "scene_chunk", "1, 2, 4, 8 or 16"},
+        {"remesh_tolerance: -0.01\n", "remesh_tolerance", ">= 0"},
         {"weighting: cubic\n", "weighting", "linear"},
         {"truncaton: 3\n", "truncaton", "valid keys here"},
     };
