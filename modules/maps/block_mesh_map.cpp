@@ -38,7 +38,7 @@ void BlockMeshMap::Config::validate(const ConfigNode& node) const {
     require(min_weight > 0.0, node, "min_weight", "> 0 (unobserved samples weigh 0)", min_weight);
     require(integration_voxel >= 0.0, node, "integration_voxel", ">= 0", integration_voxel);
     require(max_range >= 0.0, node, "max_range", ">= 0", max_range);
-    require(fill_holes >= 0 && fill_holes <= 6, node, "fill_holes", "0 (off) to 6 neighbours",
+    require(fill_holes >= 0 && fill_holes <= 3, node, "fill_holes", "0 (off) to 3 samples",
             fill_holes);
     require(remesh_tolerance >= 0.0, node, "remesh_tolerance", ">= 0", remesh_tolerance);
     const bool power_of_two = scene_chunk >= 1 && (scene_chunk & (scene_chunk - 1)) == 0;
@@ -109,7 +109,7 @@ void BlockMeshMap::update(const std::vector<BlockKey>& keys_in) {
     std::vector<maps_detail::BlockMesh> meshes(keys.size());
     arena_->execute([&] {
         tbb::parallel_for(std::size_t{0}, keys.size(), [&](std::size_t i) {
-            constexpr int n = maps_detail::TsdfVolume::kBlockSamples + 2;
+            constexpr int n = maps_detail::TsdfVolume::kBlockSamples + 6;
             float distance[n * n * n], weight[n * n * n];
             const Eigen::Vector3i b = blockCoord(keys[i]);
             volume_->readBlock(b, margin(), distance, weight);
@@ -292,7 +292,7 @@ std::optional<TriangleMesh> BlockMeshMap::mesh() const {
 TriangleMesh BlockMeshMap::extractAll() const {
     const std::vector<BlockKey> keys = volume_->blockKeys();
     std::vector<maps_detail::BlockMesh> meshes(keys.size());
-    constexpr int n = maps_detail::TsdfVolume::kBlockSamples + 2;
+    constexpr int n = maps_detail::TsdfVolume::kBlockSamples + 6;
     float distance[n * n * n], weight[n * n * n];
     std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> all;
     for (std::size_t i = 0; i < keys.size(); ++i) {

@@ -14,8 +14,8 @@
 //     weighting: constant      # constant | linear (drop-off behind the surface)
 //     min_cosine: 1.0          # < 1: distances along the point normals (TsdfParams)
 //     min_weight: 0.5          # a cell is meshed when its 8 samples all weigh at least this
-//     fill_holes: 0            # > 0: fill an unobserved sample from >= this many observed
-//                              # 6-neighbours before meshing (maps_detail::meshBlock)
+//     fill_holes: 0            # interpolate unobserved gaps up to this many samples wide
+//                              # before meshing (maps_detail::meshBlock), 0 = off
 //     integration_voxel: 0.0   # integrate one point (the mean) a voxel of this size [m], 0 = all
 //     max_range: 0.0           # integrate the points up to this range [m], 0 = all
 //     remesh_tolerance: 0.0    # re-mesh a block once its samples moved this much [m]
@@ -86,7 +86,7 @@ public:
               "max(incidence cosine, this); 1: projective distances");
             v("min_weight", min_weight, "cells with a lighter sample are not meshed");
             v("fill_holes", fill_holes,
-              "> 0: an unobserved sample with this many observed 6-neighbours takes their mean");
+              "interpolate gaps of unobserved samples up to this wide along an axis, 0 = off");
             v("integration_voxel", integration_voxel,
               "integrate the mean point of each voxel of this size [m], 0 = every point");
             v("max_range", max_range, "integrate points up to this range [m], 0 = all");
@@ -131,8 +131,8 @@ private:
     bool rebuildChunk(maps_detail::BlockKey chunk_key, Chunk& chunk);
     maps_detail::BlockKey chunkOf(maps_detail::BlockKey block) const;
     bool inWindow(const Chunk& chunk) const;
-    // Samples read around a block: one more each way to fill holes.
-    int margin() const { return config_.fill_holes > 0 ? 1 : 0; }
+    // Samples read around a block beyond its cells: as many as the widest gap filled.
+    int margin() const { return config_.fill_holes; }
 
     Config config_;
     int chunk_shift_ = 2;  // log2(scene_chunk)

@@ -47,8 +47,6 @@ void coreSamples(const float* distance_in, const float* weight_in, int margin, f
     auto in = [&](int x, int y, int z) {
         return ((x + margin) * m + (y + margin)) * m + z + margin;
     };
-    constexpr int kStep[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
-                                 {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
     for (int x = 0; x < kN; ++x) {
         for (int y = 0; y < kN; ++y) {
             for (int z = 0; z < kN; ++z) {
@@ -56,16 +54,24 @@ void coreSamples(const float* distance_in, const float* weight_in, int margin, f
                 distance[i] = distance_in[j];
                 weight[i] = weight_in[j];
                 if (fill <= 0 || weight[i] >= min_w) continue;
-                int observed = 0;
+                int axes = 0;
                 float sum = 0.0F;
-                for (const auto& s : kStep) {
-                    const int k = in(x + s[0], y + s[1], z + s[2]);
-                    if (weight_in[k] < min_w) continue;
-                    ++observed;
-                    sum += distance_in[k];
+                for (int axis = 0; axis < 3; ++axis) {
+                    const int dx = axis == 0, dy = axis == 1, dz = axis == 2;
+                    // The nearest observed sample on each side, the gap at most `fill` wide.
+                    int a = 1, b = 1;
+                    while (a <= fill && weight_in[in(x - a * dx, y - a * dy, z - a * dz)] < min_w)
+                        ++a;
+                    while (b <= fill && weight_in[in(x + b * dx, y + b * dy, z + b * dz)] < min_w)
+                        ++b;
+                    if (a + b - 1 > fill) continue;
+                    const float da = distance_in[in(x - a * dx, y - a * dy, z - a * dz)];
+                    const float db = distance_in[in(x + b * dx, y + b * dy, z + b * dz)];
+                    ++axes;
+                    sum += da + (db - da) * static_cast<float>(a) / static_cast<float>(a + b);
                 }
-                if (observed < fill) continue;
-                distance[i] = sum / static_cast<float>(observed);
+                if (axes == 0) continue;
+                distance[i] = sum / static_cast<float>(axes);
                 weight[i] = min_w;
             }
         }

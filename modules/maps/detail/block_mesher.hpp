@@ -9,10 +9,14 @@
 //
 // A cell is meshed only if all 8 samples weigh >= min_weight: elsewhere the background
 // (+truncation) of unobserved samples would meet observed negative distances behind a surface
-// and add a false sheet there. With fill > 0 an unobserved sample with at least `fill`
-// observed 6-neighbours first takes their mean distance (one dilation step, from the observed
-// samples only, so two blocks fill a shared sample alike): it closes the gaps one or two
-// samples wide that far-range rings, metres apart, leave between their rays.
+// and add a false sheet there. With fill = k > 0, an unobserved sample in a gap of at most k
+// samples between two observed ones along an axis first takes their linear interpolation
+// (averaged over the axes where it is in such a gap; from the observed samples only, so two
+// blocks fill a shared sample alike): it closes the gaps that far-range rings, 0.3-0.6 m
+// apart at 40 m, leave between their rays. Only interpolation: taking the
+// mean of any observed neighbour copied a grazing ray's along-ray distances sideways, a false
+// sheet facing the sensor at every hit, and on the mesh of the first scan the odometry lost
+// track (0.9 m off at frame 1).
 
 #include <cstdint>
 #include <vector>
@@ -34,7 +38,7 @@ struct BlockMesh {
 };
 
 // `distance` and `weight` as TsdfVolume::readBlock fills them for block `block` with
-// `margin` (>= 1 when fill > 0).
+// `margin` (>= fill).
 BlockMesh meshBlock(const Eigen::Vector3i& block, const float* distance, const float* weight,
                     int margin, double voxel_size, double min_weight, int fill = 0);
 

@@ -56,7 +56,7 @@ TEST_CASE("tsdf_blocks: the blocks re-meshed scan by scan equal a full extractio
     const RoomScans data = roomScans(1);
     // Holes filled from the neighbours, a block reads one sample more each way: its changes
     // reach one block farther.
-    for (const std::string yaml : {"type: tsdf_blocks\n", "type: tsdf_blocks\nfill_holes: 1\n"}) {
+    for (const std::string yaml : {"type: tsdf_blocks\n", "type: tsdf_blocks\nfill_holes: 2\n"}) {
         INFO(yaml);
         const auto map = buildMap(yaml, data);
         const TriangleMesh incremental = *map->mesh();
@@ -195,7 +195,7 @@ TEST_CASE("tsdf_blocks: its configuration is checked, naming the key", "[maps][t
         {"target_range: -1\n", "target_range", ">= 0"},
         {"threads: -2\n", "threads", ">= 0"},
         {"min_cosine: 0\n", "min_cosine", "in (0, 1]"},
-        {"fill_holes: 7\n", "fill_holes", "0 (off) to 6"},
+        {"fill_holes: 4\n", "fill_holes", "0 (off) to 3 samples"},
         {"scene_chunk: 3\n", "scene_chunk", "1, 2, 4, 8 or 16"},
         {"remesh_tolerance: -0.01\n", "remesh_tolerance", ">= 0"},
         {"weighting: cubic\n", "weighting", "linear"},
