@@ -49,7 +49,7 @@ TEST_CASE("Stages that do not fit together are refused at build time", "[pipelin
         Catch::Contains("needs"));
     REQUIRE_THROWS_WITH(
         build("registration:\n  association: {type: ray_cast}\nmap: {type: points}\n"),
-        Catch::Contains("association 'ray_cast' searches mesh targets") &&
+        Catch::Contains("association 'ray_cast' searches mesh, ray_scene targets") &&
             Catch::Contains("map 'points' provides points"));
     REQUIRE_THROWS_WITH(build("bootstrap: {association: {type: nearest_neighbor}}\n"),
                         Catch::Contains("previous scan") && Catch::Contains("point_map"));
