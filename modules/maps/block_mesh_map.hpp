@@ -31,11 +31,13 @@
 // surface (TsdfVolume::integrate) are summed, a bound on how far its surface moved since it
 // was meshed, and it is re-meshed once they reach the tolerance; a block without a surface is
 // re-meshed as soon as a first-seen sample brings a sign its samples lacked (only then can
-// surface appear in it). A LiDAR scan updates nearly every block in view,
-// most of them far from their surface or by a millimetre; re-meshing all of them after every scan
-// was most of the update's time. finish() re-meshes what is left, so the final mesh() is exact.
-// With 0 every updated block is re-meshed after every scan.
-//
+// surface appear in it). finish() re-meshes what is left, so the final mesh() is exact; with
+// 0 every updated block is re-meshed after every scan. A LiDAR scan updates nearly every
+// block in view, and with 2 cm noise and few rays a sample the largest change of a block's
+// samples is often centimetres, so the bound withholds little: measured on the city at
+// ground-truth poses, 4.8k blocks a scan at 1 cm, 3.6k at 3 cm, 2.2k at 10 cm, of 4.7k with
+// surface.
+
 // The global mesh, mesh(), is the union of all blocks, welded on the edges they share: no
 // wall appears twice by construction. Chunks beyond target_range leave the scene but their
 // blocks keep their meshes. The target is a RayScene only (association ray_cast).

@@ -17,7 +17,8 @@ Registry<Map>& mapRegistry() {
         r.add<MeshMap>("mesh", "sliding-window Poisson mesh and global mesh (PUMA)");
         r.add<PpmMap>("ppm", "probabilistic polygonal mesh, refined online (Cahier et al. 2011)");
         r.add<TsdfMap>("tsdf", "OpenVDB TSDF, marching-cubes mesh (VDBFusion)");
-        r.add<BlockMeshMap>("tsdf_blocks", "OpenVDB TSDF re-meshed block by block, ray-cast in place");
+        r.add<BlockMeshMap>("tsdf_blocks",
+                            "OpenVDB TSDF re-meshed block by block, ray-cast in place");
         r.add<SurfelMap>("surfel", "surfels with stability log-odds (SuMa)");
         return r;
     }();
