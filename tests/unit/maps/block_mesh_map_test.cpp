@@ -129,7 +129,8 @@ TEST_CASE("tsdf_blocks: the mesh of a box room is within a voxel of its walls, a
     CHECK(double(boundary) / double(edge_use.size()) < 0.05);
 }
 
-TEST_CASE("tsdf_blocks: one and two threads give the same field and mesh", "[maps][tsdf_blocks]") {
+TEST_CASE("tsdf_blocks: one and two threads (integration, re-meshing) give the same mesh",
+          "[maps][tsdf_blocks]") {
     const RoomScans data = roomScans(2);
     const TriangleMesh one = *buildMap("type: tsdf_blocks\nthreads: 1\n", data)->mesh();
     const TriangleMesh two = *buildMap("type: tsdf_blocks\nthreads: 2\n", data)->mesh();
