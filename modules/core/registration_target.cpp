@@ -10,6 +10,8 @@ std::string toString(TargetKind kind) {
             return "points";
         case TargetKind::Voxels:
             return "voxel points";
+        case TargetKind::RayScene:
+            return "ray_scene";
     }
     return "?";
 }

@@ -18,7 +18,9 @@
 
 namespace lidarmesh {
 
-enum class TargetKind { Mesh, Points, Voxels };
+class RayCaster;  // modules/raycast/ray_caster.hpp
+
+enum class TargetKind { Mesh, Points, Voxels, RayScene };
 
 std::string toString(TargetKind kind);
 
@@ -30,6 +32,10 @@ struct RegistrationTarget {
     // World frame. The map updates it in place after registration, so an association may use
     // it only until the next integrate().
     std::shared_ptr<const VoxelHashMap> voxels;
+    // RayScene: a scene the map has committed already (map: tsdf_blocks), ray-cast as it is
+    // instead of a BVH built from `mesh`; set only when it holds triangles, and valid until
+    // the map's next integrate().
+    std::shared_ptr<const RayCaster> ray_scene;
 
     // One kind each (a brace list would have to name every field).
     static RegistrationTarget ofMesh(std::shared_ptr<const TriangleMesh> mesh,
@@ -62,6 +68,8 @@ struct RegistrationTarget {
                 return points && !points->empty();
             case TargetKind::Voxels:
                 return voxels && !voxels->empty();
+            case TargetKind::RayScene:
+                return ray_scene != nullptr;
         }
         return false;
     }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <unordered_map>
 
 #include <openvdb/math/DDA.h>
 #include <openvdb/math/Ray.h>
@@ -11,6 +12,7 @@
 #include <openvdb/tools/Clip.h>
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tools/VolumeToMesh.h>
+#include <tbb/parallel_for.h>
 
 namespace lidarmesh::maps_detail {
 
@@ -33,11 +35,93 @@ float sampleWeight(float sdf, const TsdfParams& p) {
     return std::max(0.0F, (truncation + sdf) / (truncation - epsilon));
 }
 
+// The samples along one ray that projective integration updates, each with its truncated
+// distance d and weight w: from depth - extent to depth + extent along the ray, extent being
+// the truncation (over the incidence cosine, with a normal and min_cosine < 1).
+class RayTracer {
+public:
+    RayTracer(const TsdfParams& params, const Eigen::Vector3d& origin)
+        : p_(params),
+          origin_(origin),
+          // In index space a sample (i, j, k) is at (i, j, k); the DDA visits the cells
+          // [i, i+1), so the ray is shifted by half a voxel to visit the samples nearest to it.
+          eye_(origin.x() / params.voxel_size + 0.5, origin.y() / params.voxel_size + 0.5,
+               origin.z() / params.voxel_size + 0.5) {}
+
+    template <class Emit>
+    void trace(const Eigen::Vector3d& point, const Eigen::Vector3d* normal, Emit&& emit) const {
+        const double vs = p_.voxel_size;
+        const double truncation = p_.truncation;
+        const Eigen::Vector3d ray = point - origin_;
+        const double depth = ray.norm();
+        const Eigen::Vector3d dir = ray / depth;
+        double cosine = 1.0;  // of the incidence angle, when the point has a normal
+        if (normal) {
+            const double length = normal->norm();
+            if (length > 0.0) cosine = std::max(std::abs(normal->dot(dir)) / length, p_.min_cosine);
+        }
+        const double extent = truncation / cosine;  // along the ray
+        if (depth <= extent) return;
+        const double t0 = p_.space_carving ? 0.0 : depth - extent;
+        const double t1 = depth + extent;
+        using Ray = openvdb::math::Ray<double>;
+        const Ray index_ray(eye_, openvdb::Vec3d(dir.x(), dir.y(), dir.z()), t0 / vs, t1 / vs);
+        openvdb::math::DDA<Ray, 0> dda(index_ray);
+        do {
+            const openvdb::Coord c = dda.voxel();
+            const Eigen::Vector3d sample(c.x() * vs, c.y() * vs, c.z() * vs);
+            const double sdf = cosine * (depth - (sample - origin_).dot(dir));
+            if (sdf <= -truncation) continue;
+            const auto d = static_cast<float>(std::min(truncation, sdf));
+            const float w = sampleWeight(static_cast<float>(sdf), p_);
+            if (w <= 0.0F) continue;
+            emit(c, d, w);
+        } while (dda.step());
+    }
+
+private:
+    const TsdfParams& p_;
+    Eigen::Vector3d origin_;
+    openvdb::Vec3d eye_;
+};
+
+// One sample update of a scan, as the ray tracer emits it.
+struct SampleUpdate {
+    openvdb::Coord c;
+    float d;
+    float w;
+};
+
+// Rays per parallel tracing task.
+constexpr std::size_t kRaysPerTask = 2048;
+
 }  // namespace
+
+// The per-scan buffers of the parallel integration, kept from scan to scan: allocating and
+// zeroing them afresh was a third of its time.
+struct IntegrationScratch {
+    using Leaf = openvdb::FloatGrid::TreeType::LeafNodeType;
+    struct LeafUpdates {
+        Leaf* distance = nullptr;
+        Leaf* weight = nullptr;
+        std::size_t begin = 0, count = 0;
+        float change = 0.0F;     // largest change of a distance near the surface
+        std::uint8_t fresh = 0;  // signs of first-seen samples near the surface (1: -, 2: +)
+        // Sides with a changed sample within the reach of a neighbour's cells (bits 0-2: low
+        // x, y, z; 3-5: high x, y, z).
+        std::uint8_t faces = 0;
+    };
+    std::vector<std::vector<SampleUpdate>> traced;  // per tracing task
+    std::vector<std::uint32_t> leaf_of;             // per update, in ray order
+    std::vector<SampleUpdate> grouped;              // by leaf, in ray order within a leaf
+    std::vector<LeafUpdates> leaves;
+    std::unordered_map<BlockKey, std::uint32_t> leaf_index;
+};
 
 struct TsdfVolume::Grids {
     openvdb::FloatGrid::Ptr distance;
     openvdb::FloatGrid::Ptr weight;
+    IntegrationScratch scratch;
 };
 
 TsdfVolume::TsdfVolume(const TsdfParams& params) : params_(params), grids_(new Grids) {
@@ -54,37 +138,193 @@ TsdfVolume::~TsdfVolume() = default;
 
 void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
                            const Eigen::Vector3d& origin) {
-    const double vs = params_.voxel_size;
-    const double truncation = params_.truncation;
     auto distance = grids_->distance->getAccessor();
     auto weight = grids_->weight->getAccessor();
-    // In index space a sample (i, j, k) is at (i, j, k); the DDA visits the cells [i, i+1), so
-    // the ray is shifted by half a voxel to visit the samples nearest to it.
-    const openvdb::Vec3d eye(origin.x() / vs + 0.5, origin.y() / vs + 0.5, origin.z() / vs + 0.5);
-    using Ray = openvdb::math::Ray<double>;
+    const RayTracer tracer(params_, origin);
     for (const Eigen::Vector3d& p : points) {
-        const Eigen::Vector3d ray = p - origin;
-        const double depth = ray.norm();
-        if (depth <= truncation) continue;
-        const Eigen::Vector3d dir = ray / depth;
-        const double t0 = params_.space_carving ? 0.0 : depth - truncation;
-        const double t1 = depth + truncation;
-        const Ray index_ray(eye, openvdb::Vec3d(dir.x(), dir.y(), dir.z()), t0 / vs, t1 / vs);
-        openvdb::math::DDA<Ray, 0> dda(index_ray);
-        do {
-            const openvdb::Coord c = dda.voxel();
-            const Eigen::Vector3d sample(c.x() * vs, c.y() * vs, c.z() * vs);
-            const double sdf = depth - (sample - origin).dot(dir);
-            if (sdf <= -truncation) continue;
-            const auto d = static_cast<float>(std::min(truncation, sdf));
-            const float w = sampleWeight(static_cast<float>(sdf), params_);
-            if (w <= 0.0F) continue;
+        tracer.trace(p, nullptr, [&](const openvdb::Coord& c, float d, float w) {
             const float last_w = weight.getValue(c);
             const float last_d = distance.getValue(c);
             const float new_w = last_w + w;
             distance.setValue(c, (last_d * last_w + d * w) / new_w);
             weight.setValue(c, new_w);
-        } while (dda.step());
+        });
+    }
+}
+
+// The same weighted averages as above, in three steps: (1) rays traced in parallel, each task
+// keeping its updates in ray order; (2) serially, every update filed under its leaf (leaves
+// created as needed), in ray order - a counting sort; (3) leaves updated in parallel, each
+// from its own list straight in its buffers, which keeps the accesses local. Each sample sees
+// its updates in the serial order, so the result is bit-identical for any thread count.
+void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
+                           const std::vector<Eigen::Vector3d>& normals,
+                           const Eigen::Vector3d& origin, int margin, BlockChanges& changed) {
+    using Leaf = IntegrationScratch::Leaf;
+    using LeafUpdates = IntegrationScratch::LeafUpdates;
+    IntegrationScratch& scratch = grids_->scratch;
+    const bool use_normals = params_.min_cosine < 1.0 && normals.size() == points.size();
+    const RayTracer tracer(params_, origin);
+    const std::size_t tasks = (points.size() + kRaysPerTask - 1) / kRaysPerTask;
+    if (scratch.traced.size() < tasks) scratch.traced.resize(tasks);
+    tbb::parallel_for(std::size_t{0}, tasks, [&](std::size_t k) {
+        std::vector<SampleUpdate>& out = scratch.traced[k];
+        out.clear();
+        const std::size_t end = std::min(points.size(), (k + 1) * kRaysPerTask);
+        for (std::size_t i = k * kRaysPerTask; i < end; ++i) {
+            tracer.trace(points[i], use_normals ? &normals[i] : nullptr,
+                         [&out](const openvdb::Coord& c, float d, float w) {
+                             out.push_back({c, d, w});
+                         });
+        }
+    });
+
+    std::vector<LeafUpdates>& leaves = scratch.leaves;
+    std::unordered_map<BlockKey, std::uint32_t>& leaf_index = scratch.leaf_index;
+    std::vector<std::uint32_t>& leaf_of = scratch.leaf_of;
+    leaves.clear();
+    leaf_index.clear();
+    leaf_of.clear();
+    std::size_t total = 0;
+    for (std::size_t k = 0; k < tasks; ++k) total += scratch.traced[k].size();
+    leaf_of.reserve(total);
+    BlockKey last_key = 0;
+    std::uint32_t last_index = 0;
+    bool have_last = false;
+    for (std::size_t k = 0; k < tasks; ++k) {
+        for (const SampleUpdate& u : scratch.traced[k]) {
+            const BlockKey key =
+                blockKey(u.c.x() >> kBlockShift, u.c.y() >> kBlockShift, u.c.z() >> kBlockShift);
+            if (!have_last || key != last_key) {
+                const auto [it, inserted] =
+                    leaf_index.emplace(key, static_cast<std::uint32_t>(leaves.size()));
+                if (inserted) {
+                    LeafUpdates l;
+                    l.distance = grids_->distance->tree().touchLeaf(u.c);
+                    l.weight = grids_->weight->tree().touchLeaf(u.c);
+                    leaves.push_back(l);
+                }
+                last_key = key;
+                last_index = it->second;
+                have_last = true;
+            }
+            leaf_of.push_back(last_index);
+            ++leaves[last_index].count;
+        }
+    }
+    std::size_t offset = 0;
+    for (LeafUpdates& l : leaves) {
+        l.begin = offset;
+        offset += l.count;
+        l.count = 0;
+    }
+    std::vector<SampleUpdate>& grouped = scratch.grouped;
+    if (grouped.size() < total) grouped.resize(total);
+    std::size_t j = 0;
+    for (std::size_t k = 0; k < tasks; ++k) {
+        for (const SampleUpdate& u : scratch.traced[k]) {
+            LeafUpdates& l = leaves[leaf_of[j++]];
+            grouped[l.begin + l.count++] = u;
+        }
+    }
+
+    // A sample farther than a cell diagonal from the zero level, before and after, on the same
+    // side, moves no vertex: its change does not count (see BlockChanges).
+    const auto near = static_cast<float>(std::sqrt(3.0) * params_.voxel_size);
+    tbb::parallel_for(std::size_t{0}, leaves.size(), [&](std::size_t k) {
+        LeafUpdates& l = leaves[k];
+        constexpr int low = kBlockSize - 1;
+        for (std::size_t i = l.begin; i < l.begin + l.count; ++i) {
+            const SampleUpdate& u = grouped[i];
+            const openvdb::Index at = Leaf::coordToOffset(u.c);
+            const float last_w = l.weight->getValue(at);
+            const float last_d = l.distance->getValue(at);
+            const float new_w = last_w + u.w;
+            const float new_d = (last_d * last_w + u.d * u.w) / new_w;
+            l.distance->setValueOn(at, new_d);
+            l.weight->setValueOn(at, new_w);
+            if (last_w <= 0.0F) {
+                if (std::abs(new_d) < near) l.fresh |= new_d < 0.0F ? 1 : 2;
+            } else if ((new_d < 0.0F) != (last_d < 0.0F) ||
+                       std::min(std::abs(new_d), std::abs(last_d)) < near) {
+                l.change = std::max(l.change, std::abs(new_d - last_d));
+            }
+            for (int axis = 0; axis < 3; ++axis) {
+                const int local = u.c[axis] & low;
+                if (local <= margin) l.faces |= static_cast<std::uint8_t>(1 << axis);
+                if (local >= kBlockSize - margin) l.faces |= static_cast<std::uint8_t>(8 << axis);
+            }
+        }
+    });
+
+    // Each leaf, and its neighbours on the sides it touched within their reach (with the
+    // leaf's largest change: a bound on the change of the samples they share).
+    for (const auto& [key, index] : leaf_index) {
+        const LeafUpdates& l = leaves[index];
+        const Eigen::Vector3i b = blockCoord(key);
+        for (int s = 0; s < 27; ++s) {
+            const Eigen::Vector3i o(s % 3 - 1, (s / 3) % 3 - 1, s / 9 - 1);
+            bool reached = true;
+            for (int axis = 0; axis < 3; ++axis) {
+                if (o[axis] < 0 && !(l.faces & (1 << axis))) reached = false;
+                if (o[axis] > 0 && !(l.faces & (8 << axis))) reached = false;
+            }
+            if (!reached) continue;
+            BlockChange& c = changed[blockKey(b.x() + o.x(), b.y() + o.y(), b.z() + o.z())];
+            c.change = std::max(c.change, l.change);
+            c.fresh |= l.fresh;
+        }
+    }
+}
+
+std::vector<BlockKey> TsdfVolume::blockKeys() const {
+    std::vector<BlockKey> keys;
+    for (auto leaf = grids_->distance->tree().cbeginLeaf(); leaf; ++leaf) {
+        const openvdb::Coord o = leaf->origin();
+        keys.push_back(blockKey(o.x() >> kBlockShift, o.y() >> kBlockShift, o.z() >> kBlockShift));
+    }
+    std::sort(keys.begin(), keys.end());
+    return keys;
+}
+
+void TsdfVolume::readBlock(const Eigen::Vector3i& block, int margin, float* distance,
+                           float* weight) const {
+    using Leaf = openvdb::FloatGrid::TreeType::LeafNodeType;
+    const int n = kBlockSamples + 2 * margin;
+    const auto background = static_cast<float>(params_.truncation);
+    std::fill(distance, distance + n * n * n, background);
+    std::fill(weight, weight + n * n * n, 0.0F);
+    // The samples [lo, hi] (inclusive), leaf by leaf where each overlaps them; the accessors
+    // keep the internal nodes of one probe for the next.
+    const openvdb::Coord lo(block.x() * kBlockSize - margin, block.y() * kBlockSize - margin,
+                            block.z() * kBlockSize - margin);
+    const openvdb::Coord hi = lo.offsetBy(n - 1);
+    auto distance_access = grids_->distance->getConstAccessor();
+    auto weight_access = grids_->weight->getConstAccessor();
+    constexpr int mask = ~(kBlockSize - 1);
+    for (int lx = lo.x() & mask; lx <= hi.x(); lx += kBlockSize) {
+        for (int ly = lo.y() & mask; ly <= hi.y(); ly += kBlockSize) {
+            for (int lz = lo.z() & mask; lz <= hi.z(); lz += kBlockSize) {
+                const openvdb::Coord leaf_origin(lx, ly, lz);
+                const Leaf* d_leaf = distance_access.probeConstLeaf(leaf_origin);
+                const Leaf* w_leaf = weight_access.probeConstLeaf(leaf_origin);
+                if (!d_leaf || !w_leaf) continue;
+                for (int x = std::max(lx, lo.x()); x <= std::min(lx + kBlockSize - 1, hi.x());
+                     ++x) {
+                    for (int y = std::max(ly, lo.y()); y <= std::min(ly + kBlockSize - 1, hi.y());
+                         ++y) {
+                        for (int z = std::max(lz, lo.z());
+                             z <= std::min(lz + kBlockSize - 1, hi.z()); ++z) {
+                            const openvdb::Index offset =
+                                Leaf::coordToOffset(openvdb::Coord(x, y, z));
+                            const int i = ((x - lo.x()) * n + (y - lo.y())) * n + (z - lo.z());
+                            distance[i] = d_leaf->getValue(offset);
+                            weight[i] = w_leaf->getValue(offset);
+                        }
+                    }
+                }
+            }
+        }
     }
 }
 

@@ -49,16 +49,16 @@ TEST_CASE("Stages that do not fit together are refused at build time", "[pipelin
         Catch::Contains("needs"));
     REQUIRE_THROWS_WITH(
         build("registration:\n  association: {type: ray_cast}\nmap: {type: points}\n"),
-        Catch::Contains("association 'ray_cast' searches mesh targets") &&
+        Catch::Contains("association 'ray_cast' searches mesh, ray_scene targets") &&
             Catch::Contains("map 'points' provides voxel points"));
     REQUIRE_THROWS_WITH(
         build("registration:\n  association: {type: voxel_hash}\nmap: {type: last_scan}\n"),
         Catch::Contains("association 'voxel_hash' searches voxel points targets") &&
             Catch::Contains("map 'last_scan' provides points"));
     CHECK_NOTHROW(build("registration:\n  association: {type: voxel_hash}\nmap: {type: points}\n"));
-    REQUIRE_THROWS_WITH(build("bootstrap: {association: {type: nearest_neighbor}}\n"),
-                        Catch::Contains("bootstrap map 'last_scan'") &&
-                            Catch::Contains("point_map"));
+    REQUIRE_THROWS_WITH(
+        build("bootstrap: {association: {type: nearest_neighbor}}\n"),
+        Catch::Contains("bootstrap map 'last_scan'") && Catch::Contains("point_map"));
     CHECK_NOTHROW(
         build("normals: {type: none}\nregistration:\n  metric: {type: point_to_point}\n"));
 }
@@ -70,6 +70,7 @@ TEST_CASE("bootstrap.map: the previous scan by default, any map of points, nothi
     OdometryPipeline q(PipelineConfig::fromYaml(
         ConfigNode::parse("bootstrap: {map: {type: points, voxel_size: 0.5, max_range: 60.0}}")));
     CHECK(q.resolvedConfig()["bootstrap"]["map"]["max_range"].as<double>() == 60.0);
-    REQUIRE_THROWS_WITH(build("bootstrap:\n  map: {type: tsdf}\n"),
-                        Catch::Contains("pipe.yaml:2") && Catch::Contains("use last_scan or points"));
+    REQUIRE_THROWS_WITH(
+        build("bootstrap:\n  map: {type: tsdf}\n"),
+        Catch::Contains("pipe.yaml:2") && Catch::Contains("use last_scan or points"));
 }

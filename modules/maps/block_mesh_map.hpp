@@ -1,0 +1,157 @@
+#pragma once
+// map: {type: tsdf_blocks} - an incrementally meshed TSDF: each scan is fused into the OpenVDB
+// TSDF of map: tsdf (VDBFusion, Vizzo et al. 2022), then only the blocks (8^3-sample leaves)
+// whose samples it changed are re-meshed by marching cubes (as voxblox, Oleynikova et al.,
+// IROS 2017, re-meshes its updated blocks), and the scene chunks holding them are rebuilt in
+// an Embree scene whose commit rebuilds only those. The scene is the ray-cast target of the
+// next scan: the mesh is never more than the current scan behind, at the cost of the blocks
+// a scan changes rather than of the whole map.
+//
+//   map:
+//     type: tsdf_blocks
+//     voxel_size: 0.1          # metres
+//     truncation: 3.0          # voxels
+//     weighting: constant      # constant | linear (drop-off behind the surface)
+//     min_cosine: 1.0          # < 1: distances along the point normals (TsdfParams)
+//     min_weight: 0.5          # a cell is meshed when its 8 samples all weigh at least this
+//     fill_holes: 0            # interpolate unobserved gaps up to this many samples wide
+//                              # before meshing (maps_detail::meshBlock), 0 = off
+//     integration_voxel: 0.0   # integrate one point (the mean) a voxel of this size [m], 0 = all
+//     max_range: 0.0           # integrate the points up to this range [m], 0 = all
+//     remesh_tolerance: 0.0    # re-mesh a block once its samples moved this much [m]
+//     scene_chunk: 4           # blocks along a scene geometry's edge (4: 3.2 m at 0.1 m)
+//     target_range: 60.0       # chunks within this distance of the sensor are ray-cast [m]
+//     threads: 0               # integration and re-meshing threads (TBB), 0 = all cores
+//
+// Why the 8^3 blocks are grouped into chunks for Embree: a scan changes thousands of blocks,
+// and one Embree geometry per block costs more in per-geometry build overhead and in
+// top-level traversal than the triangles themselves.
+//
+// remesh_tolerance > 0 trades exactness of the target for time: a block's changes near the
+// surface (TsdfVolume::integrate) are summed, a bound on how far its surface moved since it
+// was meshed, and it is re-meshed once they reach the tolerance; a block without a surface is
+// re-meshed as soon as a first-seen sample brings a sign its samples lacked (only then can
+// surface appear in it). finish() re-meshes what is left, so the final mesh() is exact; with
+// 0 every updated block is re-meshed after every scan. A LiDAR scan updates nearly every
+// block in view, and with 2 cm noise and few rays a sample the largest change of a block's
+// samples is often centimetres, so the bound withholds little: measured on the city at
+// ground-truth poses, 4.8k blocks a scan at 1 cm, 3.6k at 3 cm, 2.2k at 10 cm, of 4.7k with
+// surface.
+
+// The global mesh, mesh(), is the union of all blocks, welded on the edges they share: no
+// wall appears twice by construction. Chunks beyond target_range leave the scene but their
+// blocks keep their meshes. The target is a RayScene only (association ray_cast).
+// Integration and re-meshing run in parallel, and their result does not depend on the thread
+// count (TsdfVolume::integrate applies each sample's updates in ray order; each block is
+// meshed on its own).
+
+#include <memory>
+#include <unordered_map>
+
+#include <tbb/task_arena.h>
+
+#include "maps/detail/block_key.hpp"
+#include "maps/map.hpp"
+
+namespace lidarmesh {
+
+class EmbreeBlockScene;
+
+namespace maps_detail {
+class TsdfVolume;
+struct BlockMesh;
+}  // namespace maps_detail
+
+class BlockMeshMap : public Map {
+public:
+    struct Config : lidarmesh::Config<Config> {
+        double voxel_size = 0.1;
+        double truncation = 3.0;  // voxels
+        std::string weighting = "constant";
+        double min_cosine = 1.0;
+        double min_weight = 0.5;
+        int fill_holes = 0;
+        double integration_voxel = 0.0;
+        double max_range = 0.0;
+        double remesh_tolerance = 0.0;
+        int scene_chunk = 4;
+        double target_range = 60.0;
+        int threads = 0;
+        template <class V>
+        void fields(V& v) {
+            v("voxel_size", voxel_size, "voxel edge [m]");
+            v("truncation", truncation, "truncation distance [voxels]");
+            v("weighting", weighting, Choices{"constant", "linear"},
+              "sample weight: constant, or linear drop-off behind the surface");
+            v("min_cosine", min_cosine,
+              "< 1: distances along the point normals, rays followed to truncation / "
+              "max(incidence cosine, this); 1: projective distances");
+            v("min_weight", min_weight, "cells with a lighter sample are not meshed");
+            v("fill_holes", fill_holes,
+              "interpolate gaps of unobserved samples up to this wide along an axis, 0 = off");
+            v("integration_voxel", integration_voxel,
+              "integrate the mean point of each voxel of this size [m], 0 = every point");
+            v("max_range", max_range, "integrate points up to this range [m], 0 = all");
+            v("remesh_tolerance", remesh_tolerance,
+              "re-mesh a block once its distances moved this much [m], 0 = at every change");
+            v("scene_chunk", scene_chunk, "blocks along the edge of one ray-cast geometry");
+            v("target_range", target_range,
+              "ray-cast the chunks within this distance of the sensor [m], 0 = all");
+            v("threads", threads, "integration and re-meshing threads, 0 = all cores");
+        }
+        void validate(const ConfigNode& node) const;
+    };
+    explicit BlockMeshMap(const Config& config);
+    ~BlockMeshMap() override;
+
+    std::vector<TargetKind> provides() const override { return {TargetKind::RayScene}; }
+    void integrate(const Scan& scan, const SE3& pose) override;
+    RegistrationTarget target() const override;
+    std::size_t memoryBytes() const override;
+    // tsdf_grid, weight_grid, block_meshes.
+    std::vector<std::pair<std::string, std::size_t>> memoryParts() const override;
+    // integration_ms, extraction_ms, commit_ms (the last scan's update, split), blocks_remeshed,
+    // blocks_pending (changed, under the tolerance), blocks, scene_chunks, scene_triangles,
+    // mesh_latency_scans (scans integrated but not yet in the target: 0, the update is
+    // synchronous).
+    std::vector<std::pair<std::string, double>> statistics() const override;
+    // Re-meshes the blocks still pending under remesh_tolerance.
+    void finish() override;
+    // The union of every block's mesh, welded.
+    std::optional<TriangleMesh> mesh() const override;
+
+    // The TSDF's marching cubes from scratch: every block re-meshed (what the blocks kept
+    // incrementally must equal).
+    TriangleMesh extractAll() const;
+
+private:
+    struct Chunk;
+    // Re-meshes the blocks, rebuilds the chunks they are in and moves the window: the scene
+    // is committed with everything integrated.
+    void update(const std::vector<maps_detail::BlockKey>& keys);
+    // False when the chunk has no surface left.
+    bool rebuildChunk(maps_detail::BlockKey chunk_key, Chunk& chunk);
+    maps_detail::BlockKey chunkOf(maps_detail::BlockKey block) const;
+    bool inWindow(const Chunk& chunk) const;
+    // Samples read around a block beyond its cells: as many as the widest gap filled.
+    int margin() const { return config_.fill_holes; }
+
+    Config config_;
+    int chunk_shift_ = 2;  // log2(scene_chunk)
+    std::unique_ptr<maps_detail::TsdfVolume> volume_;
+    std::unique_ptr<tbb::task_arena> arena_;
+    std::shared_ptr<EmbreeBlockScene> scene_;
+    std::unordered_map<maps_detail::BlockKey, maps_detail::BlockMesh> blocks_;  // non-empty
+    std::unordered_map<maps_detail::BlockKey, float> pending_;  // summed change since meshed
+    // Blocks meshed empty: the signs their observed samples had (bit 0 -, bit 1 +).
+    std::unordered_map<maps_detail::BlockKey, std::uint8_t> empty_signs_;
+    std::unordered_map<maps_detail::BlockKey, Chunk> chunks_;
+    std::vector<unsigned> free_ids_;
+    unsigned next_id_ = 0;
+    Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+    std::uint64_t version_ = 0;
+    double integration_ms_ = 0.0, extraction_ms_ = 0.0, commit_ms_ = 0.0;
+    std::size_t remeshed_ = 0;
+};
+
+}  // namespace lidarmesh
