@@ -8,21 +8,13 @@
 #include <memory>
 
 #include "association/association.hpp"
+#include "association/gate_config.hpp"
 
 namespace lidarmesh {
 
 class VoxelHashAssociation : public Association {
 public:
-    struct Config : lidarmesh::Config<Config> {
-        double max_distance = 1.0;  // sigma_d, metres
-        template <class V>
-        void fields(V& v) {
-            v("max_distance", max_distance, "outlier gate: pairs farther apart are dropped [m]");
-        }
-        void validate(const ConfigNode& node) const {
-            require(max_distance > 0.0, node, "max_distance", "> 0", max_distance);
-        }
-    };
+    using Config = GateConfig;
     explicit VoxelHashAssociation(const Config& config) : config_(config) {}
 
     std::vector<TargetKind> accepts() const override { return {TargetKind::Voxels}; }
