@@ -33,7 +33,7 @@ RunWriter::RunWriter(const std::string& out_dir, const std::vector<std::string>&
     poses_ = openPartial(path("poses.txt"));
     timings_ = openPartial(path("timings.csv"));
     memory_ = openPartial(path("memory.csv"));
-    timings_ << "frame,status";
+    timings_ << "frame,status,iterations,correspondences";
     for (const auto& s : stages_) timings_ << "," << s;
     timings_ << ",total\n";
 }
@@ -71,7 +71,7 @@ void writeColumns(std::ofstream& out, const std::vector<std::string>& columns,
 }  // namespace
 
 void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings& timings,
-                         const std::string& status, const MapFrame& map) {
+                         const FrameTrack& track, const MapFrame& map) {
     if (first_frame_) {
         first_frame_ = false;
         memory_ << "frame,map_bytes";
@@ -101,7 +101,8 @@ void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings&
         }
     }
     poses_ << line << "\n";
-    timings_ << index << "," << status;
+    timings_ << index << "," << track.status << "," << track.iterations << ","
+             << track.correspondences;
     for (const auto& s : stages_) timings_ << "," << timings.get(s);
     timings_ << "," << timings.total() << "\n";
     memory_ << index << "," << map.bytes;

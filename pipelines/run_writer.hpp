@@ -2,7 +2,8 @@
 // Writes one run's folder so that any number in it can be traced to the run that made it:
 //   config.yaml   the fully resolved configuration (written before the first frame)
 //   poses.txt     KITTI 3x4, LiDAR frame, one line per input frame
-//   timings.csv   per frame, per stage seconds, with the tracking status
+//   timings.csv   per frame, per stage seconds, with the tracking status, ICP iterations and
+//                 correspondences
 //   memory.csv    map bytes after every frame, and the map's parts (Map::memoryParts)
 //   map_stats.csv the map's per-frame figures (Map::statistics), when it has any
 //   run.json      git revision, command, data, frames, wall time, metrics
@@ -36,6 +37,13 @@ struct MapFrame {
     std::vector<std::pair<std::string, double>> statistics;
 };
 
+// How a frame was registered: its tracking status and the ICP's work (timings.csv).
+struct FrameTrack {
+    std::string status;
+    int iterations = 0;
+    std::size_t correspondences = 0;
+};
+
 class RunWriter {
 public:
     RunWriter(const std::string& out_dir, const std::vector<std::string>& stage_names);
@@ -45,7 +53,7 @@ public:
     // The columns of memory.csv and map_stats.csv are the names of the first frame's parts
     // and statistics; a name missing in a later frame is written as 0.
     void addFrame(std::size_t index, const SE3& pose, const FrameTimings& timings,
-                  const std::string& status, const MapFrame& map);
+                  const FrameTrack& track, const MapFrame& map);
     // Renames the per-frame files into place and writes run.json.
     void finish(nlohmann::json run_info);
     const std::string& dir() const { return dir_; }
