@@ -1,8 +1,10 @@
-// Frame-to-map ICP stage benchmarks (configs/frame_to_map.yaml's map and source) on simulated
-// city scans (HDL-64E, ~125k points), the map built from the ten scans before at their true
-// poses:
-//   BM_OdometryPointMapSearch/<association> - one association of the 0.25 m voxel source:
-//       point_map (kd-tree, built once here, excluded) or voxel_hash (the map's own hash)
+// Frame-to-map ICP stage benchmarks on simulated city scans (HDL-64E, ~125k points): a
+// map: points of frame_to_map.yaml's size (0.5 m voxels, 20 points) built from every point of
+// the ten scans before, at their true poses, and the next scan's 0.25 m voxel source:
+//   BM_OdometryPointMapSearch/<association> - one association of the source: point_map
+//       (kd-tree, built once here, excluded), voxel_hash (the map's own hash), and
+//       voxel_hash_sorted (the queries sorted by 4 m cells first: does the search wait on
+//       cache misses? measured: no)
 //   BM_OdometryPointMapIndex               - what point_map pays each scan before searching:
 //       flatten the map and build its kd-tree (voxel_hash pays nothing)
 //   BM_OdometryPointMapRegistration/<association> - all ICP iterations from the
