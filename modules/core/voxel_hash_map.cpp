@@ -1,13 +1,23 @@
 #include "core/voxel_hash_map.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace lidarmesh {
 
 VoxelHashMap::VoxelHashMap(double voxel_size, int max_points_per_voxel)
     : voxel_size_(voxel_size),
       inverse_voxel_size_(1.0 / voxel_size),
-      capacity_(static_cast<std::size_t>(max_points_per_voxel)) {}
+      capacity_(static_cast<std::size_t>(max_points_per_voxel)) {
+    if (!(voxel_size > 0.0) || max_points_per_voxel < 1 ||
+        max_points_per_voxel > kMaxPointsPerVoxel) {
+        throw std::invalid_argument(
+            "VoxelHashMap: voxel_size must be > 0 and max_points_per_voxel "
+            "in [1, " +
+            std::to_string(kMaxPointsPerVoxel) + "]");
+    }
+}
 
 std::uint32_t* VoxelHashMap::cellSlot(const Voxel& v) {
     const std::uint32_t b = brick_table_.find(brickOf(v));
@@ -135,7 +145,7 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, double max_distance, Neighb
     float best = static_cast<float>(max_distance * max_distance);
     constexpr std::size_t kNotFound = ~std::size_t{0};
     std::size_t best_cell = 0, best_k = kNotFound;
-    float d2[1024];  // capacity_ <= 1000 (the map's config)
+    float d2[kMaxPointsPerVoxel];
 
     auto visit = [&](const Voxel& d) {
         const Voxel v = centre + d;

@@ -30,6 +30,9 @@ namespace lidarmesh {
 
 class VoxelHashMap {
 public:
+    static constexpr int kMaxPointsPerVoxel = 1000;
+    // Throws std::invalid_argument unless voxel_size > 0 and 1 <= max_points_per_voxel <=
+    // kMaxPointsPerVoxel (the search keeps a voxel's distances on the stack).
     VoxelHashMap(double voxel_size, int max_points_per_voxel);
 
     // Adds world points (and their normals, when `normals` is not empty) to voxels with room.

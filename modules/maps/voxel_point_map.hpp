@@ -28,8 +28,9 @@ public:
         }
         void validate(const ConfigNode& node) const {
             require(voxel_size > 0.0, node, "voxel_size", "> 0", voxel_size);
-            require(max_points_per_voxel >= 1 && max_points_per_voxel <= 1000, node,
-                    "max_points_per_voxel", "in [1, 1000]", max_points_per_voxel);
+            require(max_points_per_voxel >= 1 &&
+                        max_points_per_voxel <= VoxelHashMap::kMaxPointsPerVoxel,
+                    node, "max_points_per_voxel", "in [1, 1000]", max_points_per_voxel);
             require(max_range >= 0.0, node, "max_range", ">= 0", max_range);
         }
     };

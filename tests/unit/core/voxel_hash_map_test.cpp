@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 
 #include "core/voxel_hash_map.hpp"
@@ -116,4 +117,11 @@ TEST_CASE("VoxelHashMap caps points per voxel, keeps normals, removes by range",
     const PointCloud cloud = map.toCloud();
     CHECK(cloud.size() == 3);
     CHECK(cloud.hasNormals());
+}
+
+TEST_CASE("VoxelHashMap refuses sizes its search cannot hold", "[core][voxel]") {
+    CHECK_THROWS_AS(VoxelHashMap(0.0, 20), std::invalid_argument);
+    CHECK_THROWS_AS(VoxelHashMap(0.5, 0), std::invalid_argument);
+    CHECK_THROWS_AS(VoxelHashMap(0.5, VoxelHashMap::kMaxPointsPerVoxel + 1), std::invalid_argument);
+    CHECK_NOTHROW(VoxelHashMap(0.5, VoxelHashMap::kMaxPointsPerVoxel));
 }
