@@ -13,10 +13,10 @@ using namespace lidarmesh;
 using Catch::Contains;
 
 TEST_CASE("io: a truncated KITTI scan names its size and the record layout", "[io][errors]") {
-    const auto root = test::sharedData("kitti00_frames0-7");
+    const auto root = test::sharedData("hdl64_clip0-7");
     if (!root) return;
     const fs::path bin = test::scratchDir("io_truncated") / "000000.bin";
-    fs::copy_file(*root / "sequences/00/velodyne/000000.bin", bin);
+    fs::copy_file(*root / "velodyne/000000.bin", bin);
     fs::permissions(bin, fs::perms::owner_write, fs::perm_options::add);
     fs::resize_file(bin, 1994688 - 7);
     REQUIRE_DATA_ERROR(
