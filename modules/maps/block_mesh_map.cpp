@@ -81,9 +81,9 @@ void BlockMeshMap::integrate(const Scan& scan, const SE3& pose) {
     }
     maps_detail::TsdfVolume::BlockChanges changed;
     arena_->execute([&] { volume_->integrate(points, normals, origin_, margin(), changed); });
-    // Due now: blocks whose summed change reached the tolerance (all, at 0), and blocks without
-    // a surface that now have samples of both signs.
-    std::vector<BlockKey> due;
+    // Due: blocks whose summed change reached the tolerance (all, at 0), and blocks without a
+    // surface that now have samples of both signs. Due blocks outside the ray-cast window wait
+    // (as kDue) until their chunk enters it or finish(): nothing casts rays on them before.
     for (const auto& [key, c] : changed) {
         float& sum = pending_[key];
         sum += c.change;
@@ -93,7 +93,13 @@ void BlockMeshMap::integrate(const Scan& scan, const SE3& pose) {
             const std::uint8_t had = it == empty_signs_.end() ? 0 : it->second;
             surface_may_appear = (had | c.fresh) == 3 || it == empty_signs_.end();
         }
-        if (sum >= config_.remesh_tolerance || surface_may_appear) due.push_back(key);
+        if (surface_may_appear) sum = kDue;
+    }
+    std::vector<BlockKey> due;
+    for (const auto& [key, sum] : pending_) {
+        if (sum >= config_.remesh_tolerance && inWindow(chunkCentre(chunkOf(key)))) {
+            due.push_back(key);
+        }
     }
     for (const BlockKey key : due) pending_.erase(key);
     integration_ms_ = msSince(start);
@@ -144,13 +150,10 @@ void BlockMeshMap::update(const std::vector<BlockKey>& keys_in) {
                 c.id = free_ids_.back();
                 free_ids_.pop_back();
             }
-            const double size = maps_detail::kBlockSize << chunk_shift_;
-            c.centre =
-                (blockCoord(key).cast<double>() * size + Eigen::Vector3d::Constant(0.5 * size)) *
-                config_.voxel_size;
+            c.centre = chunkCentre(key);
             it = chunks_.emplace(key, c).first;
         }
-        if (!inWindow(it->second) && !it->second.attached) continue;  // built on entering
+        if (!inWindow(it->second.centre) && !it->second.attached) continue;  // built on entering
         if (!rebuildChunk(key, it->second)) {
             free_ids_.push_back(it->second.id);
             chunks_.erase(it);
@@ -158,7 +161,7 @@ void BlockMeshMap::update(const std::vector<BlockKey>& keys_in) {
     }
     for (auto it = chunks_.begin(); it != chunks_.end();) {
         Chunk& c = it->second;
-        const bool in = inWindow(c);
+        const bool in = inWindow(c.centre);
         if (in && !c.attached && !rebuildChunk(it->first, c)) {
             free_ids_.push_back(c.id);
             it = chunks_.erase(it);
@@ -207,9 +210,15 @@ bool BlockMeshMap::rebuildChunk(BlockKey chunk_key, Chunk& chunk) {
     return true;
 }
 
-bool BlockMeshMap::inWindow(const Chunk& chunk) const {
+Eigen::Vector3d BlockMeshMap::chunkCentre(BlockKey chunk_key) const {
+    const double size = maps_detail::kBlockSize << chunk_shift_;
+    return (blockCoord(chunk_key).cast<double>() * size + Eigen::Vector3d::Constant(0.5 * size)) *
+           config_.voxel_size;
+}
+
+bool BlockMeshMap::inWindow(const Eigen::Vector3d& chunk_centre) const {
     if (config_.target_range <= 0.0) return true;
-    return (chunk.centre - origin_).squaredNorm() <= config_.target_range * config_.target_range;
+    return (chunk_centre - origin_).squaredNorm() <= config_.target_range * config_.target_range;
 }
 
 void BlockMeshMap::finish() {

@@ -38,6 +38,10 @@
 // ground-truth poses, 4.8k blocks a scan at 1 cm, 3.6k at 3 cm, 2.2k at 10 cm, of 4.7k with
 // surface.
 
+// Blocks whose chunk lies beyond target_range are not re-meshed until it comes within range
+// (or finish()): no ray is cast on them before, and with max_range beyond target_range they
+// are a third of the blocks a scan changes.
+
 // The global mesh, mesh(), is the union of all blocks, welded on the edges they share: no
 // wall appears twice by construction. Chunks beyond target_range leave the scene but their
 // blocks keep their meshes. The target is a RayScene only (association ray_cast).
@@ -45,6 +49,7 @@
 // count (TsdfVolume::integrate applies each sample's updates in ray order; each block is
 // meshed on its own).
 
+#include <limits>
 #include <memory>
 #include <unordered_map>
 
@@ -111,9 +116,9 @@ public:
     // tsdf_grid, weight_grid, block_meshes.
     std::vector<std::pair<std::string, std::size_t>> memoryParts() const override;
     // integration_ms, extraction_ms, commit_ms (the last scan's update, split), blocks_remeshed,
-    // blocks_pending (changed, under the tolerance), blocks, scene_chunks, scene_triangles,
-    // mesh_latency_scans (scans integrated but not yet in the target: 0, the update is
-    // synchronous).
+    // blocks_pending (changed, under the tolerance or beyond target_range), blocks, scene_chunks,
+    // scene_triangles, mesh_latency_scans (scans integrated but not yet in the target: 0, the
+    // update is synchronous).
     std::vector<std::pair<std::string, double>> statistics() const override;
     // Re-meshes the blocks still pending under remesh_tolerance.
     void finish() override;
@@ -132,7 +137,10 @@ private:
     // False when the chunk has no surface left.
     bool rebuildChunk(maps_detail::BlockKey chunk_key, Chunk& chunk);
     maps_detail::BlockKey chunkOf(maps_detail::BlockKey block) const;
-    bool inWindow(const Chunk& chunk) const;
+    Eigen::Vector3d chunkCentre(maps_detail::BlockKey chunk_key) const;  // world frame
+    bool inWindow(const Eigen::Vector3d& chunk_centre) const;
+    // In pending_: a block that is due but outside the window.
+    static constexpr float kDue = std::numeric_limits<float>::infinity();
     // Samples read around a block beyond its cells: as many as the widest gap filled.
     int margin() const { return config_.fill_holes; }
 
@@ -142,7 +150,8 @@ private:
     std::unique_ptr<tbb::task_arena> arena_;
     std::shared_ptr<EmbreeBlockScene> scene_;
     std::unordered_map<maps_detail::BlockKey, maps_detail::BlockMesh> blocks_;  // non-empty
-    std::unordered_map<maps_detail::BlockKey, float> pending_;  // summed change since meshed
+    // Summed change since meshed, or kDue.
+    std::unordered_map<maps_detail::BlockKey, float> pending_;
     // Blocks meshed empty: the signs their observed samples had (bit 0 -, bit 1 +).
     std::unordered_map<maps_detail::BlockKey, std::uint8_t> empty_signs_;
     std::unordered_map<maps_detail::BlockKey, Chunk> chunks_;

@@ -31,6 +31,9 @@ constexpr std::array<std::array<int, 2>, 12> kEdge{{{0, 1},
                                                     {1, 5},
                                                     {2, 6},
                                                     {3, 7}}};
+// The same corners as offsets in the (kN)^3 sample array.
+constexpr std::array<int, 8> kCornerOffset{0,  kN* kN,      kN* kN + 1,      1,
+                                           kN, kN* kN + kN, kN* kN + kN + 1, kN + 1};
 constexpr std::array<int, 12> kEdgeAxis{0, 2, 0, 2, 0, 2, 0, 2, 1, 1, 1, 1};
 
 int sampleIndex(int x, int y, int z) { return (x * kN + y) * kN + z; }
@@ -39,10 +42,44 @@ std::uint64_t edgeKey(const Eigen::Vector3i& sample, int axis) {
     return (blockKey(sample.x(), sample.y(), sample.z()) << 2) | static_cast<std::uint64_t>(axis);
 }
 
+// One-sample gaps (fill = 1, the common case) without searching: a sample is in such a gap
+// along an axis exactly when both its neighbours on that axis are observed. Branch-free in z,
+// so it vectorises; the arithmetic is that of the general case below (a = b = 1), so both
+// give the same bits.
+void fillSingleGaps(const float* distance_in, const float* weight_in, int margin, float min_w,
+                    float* distance, float* weight) {
+    const int m = kN + 2 * margin;
+    const int step[3] = {m * m, m, 1};
+    for (int x = 0; x < kN; ++x) {
+        for (int y = 0; y < kN; ++y) {
+            const int row_in = ((x + margin) * m + (y + margin)) * m + margin;
+            const int row = sampleIndex(x, y, 0);
+            for (int z = 0; z < kN; ++z) {
+                const int j = row_in + z;
+                float sum = 0.0F, axes = 0.0F;
+                for (const int s : step) {
+                    const bool gap = weight_in[j - s] >= min_w && weight_in[j + s] >= min_w;
+                    const float da = distance_in[j - s], db = distance_in[j + s];
+                    sum += gap ? da + (db - da) * 0.5F : 0.0F;
+                    axes += gap ? 1.0F : 0.0F;
+                }
+                const bool observed = weight_in[j] >= min_w;
+                const bool filled = !observed && axes > 0.0F;
+                distance[row + z] = filled ? sum / axes : distance_in[j];
+                weight[row + z] = filled ? min_w : weight_in[j];
+            }
+        }
+    }
+}
+
 // The block's (kN)^3 samples out of the read with `margin`, unobserved ones filled as the
 // header says.
 void coreSamples(const float* distance_in, const float* weight_in, int margin, float min_w,
                  int fill, float* distance, float* weight) {
+    if (fill == 1) {
+        fillSingleGaps(distance_in, weight_in, margin, min_w, distance, weight);
+        return;
+    }
     const int m = kN + 2 * margin;
     auto in = [&](int x, int y, int z) {
         return ((x + margin) * m + (y + margin)) * m + z + margin;
@@ -123,15 +160,16 @@ BlockMesh meshBlock(const Eigen::Vector3i& block, const float* distance_in, cons
     for (int x = 0; x < kBlockSize; ++x) {
         for (int y = 0; y < kBlockSize; ++y) {
             for (int z = 0; z < kBlockSize; ++z) {
+                // The sign pattern first: most cells lie on one side of the surface.
+                const int lowest = sampleIndex(x, y, z);
                 int cube = 0;
-                bool observed = true;
-                for (int i = 0; i < 8 && observed; ++i) {
-                    const int s =
-                        sampleIndex(x + kCorner[i][0], y + kCorner[i][1], z + kCorner[i][2]);
-                    observed = weight[s] >= min_w;
-                    if (distance[s] < 0.0F) cube |= 1 << i;
+                for (int i = 0; i < 8; ++i) {
+                    cube |= (distance[lowest + kCornerOffset[i]] < 0.0F ? 1 : 0) << i;
                 }
-                if (!observed || pcl::edgeTable[cube] == 0) continue;
+                if (pcl::edgeTable[cube] == 0) continue;
+                bool observed = true;
+                for (int i = 0; i < 8; ++i) observed &= weight[lowest + kCornerOffset[i]] >= min_w;
+                if (!observed) continue;
                 const int* tri = pcl::triTable[cube];
                 for (int k = 0; tri[k] != -1; k += 3) {
                     // With PCL's corner order the tables wind the triangles so that their

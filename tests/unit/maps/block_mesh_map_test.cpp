@@ -69,20 +69,28 @@ TEST_CASE("tsdf_blocks: the blocks re-meshed scan by scan equal a full extractio
     }
 }
 
-TEST_CASE("tsdf_blocks: with a re-mesh tolerance the mesh after finish() is exact",
-          "[maps][tsdf_blocks]") {
+TEST_CASE(
+    "tsdf_blocks: with a re-mesh tolerance or blocks beyond the window the mesh after "
+    "finish() is exact",
+    "[maps][tsdf_blocks]") {
     const RoomScans data = roomScans(1);
-    const auto map = buildMap("type: tsdf_blocks\nremesh_tolerance: 0.05\n", data);
-    const auto stats = map->statistics();
-    const std::map<std::string, double> s(stats.begin(), stats.end());
-    INFO("blocks pending before finish(): " << s.at("blocks_pending"));
-    CHECK(s.at("blocks_pending") > 0.0);
-    map->finish();
-    const TriangleMesh incremental = *map->mesh();
-    const TriangleMesh full = map->extractAll();
-    CHECK(incremental.triangles.size() == full.triangles.size());
-    CHECK(farthestVertex(incremental, full) < 1e-3);
-    CHECK(farthestVertex(full, incremental) < 1e-3);
+    // Blocks left pending: changed under the tolerance, or due beyond target_range (the room
+    // reaches 4.5 m from the path).
+    for (const std::string yaml : {"type: tsdf_blocks\nremesh_tolerance: 0.05\n",
+                                   "type: tsdf_blocks\ntarget_range: 2.0\nscene_chunk: 1\n"}) {
+        INFO(yaml);
+        const auto map = buildMap(yaml, data);
+        const auto stats = map->statistics();
+        const std::map<std::string, double> s(stats.begin(), stats.end());
+        INFO("blocks pending before finish(): " << s.at("blocks_pending"));
+        CHECK(s.at("blocks_pending") > 0.0);
+        map->finish();
+        const TriangleMesh incremental = *map->mesh();
+        const TriangleMesh full = map->extractAll();
+        CHECK(incremental.triangles.size() == full.triangles.size());
+        CHECK(farthestVertex(incremental, full) < 1e-3);
+        CHECK(farthestVertex(full, incremental) < 1e-3);
+    }
 }
 
 TEST_CASE("tsdf_blocks: the mesh of a box room is within a voxel of its walls, and single",
