@@ -25,10 +25,12 @@ using maps_detail::blockKey;
 
 }  // namespace
 
-struct BlockMeshMap::Chunk {
-    unsigned id = 0;         // geometry id in the scene
-    Eigen::Vector3d centre;  // world frame
-    bool attached = false;   // in the scene
+struct BlockMeshMap::SceneSlot {
+    std::shared_ptr<EmbreeBlockScene> scene;
+    std::unordered_map<BlockKey, unsigned> ids;  // chunk -> geometry id, chunks in the scene
+    std::unordered_set<BlockKey> stale;          // chunks re-meshed since the scene was set
+    std::vector<unsigned> free_ids;
+    unsigned next_id = 0;
 };
 
 void BlockMeshMap::Config::validate(const ConfigNode& node) const {
@@ -59,16 +61,44 @@ BlockMeshMap::BlockMeshMap(const Config& config) : config_(config) {
                                 : std::make_unique<tbb::task_arena>();
     chunk_shift_ = 0;
     while ((1 << chunk_shift_) < config.scene_chunk) ++chunk_shift_;
+    slots_.push_back(std::make_unique<SceneSlot>());
+    if (config.async) slots_.push_back(std::make_unique<SceneSlot>());
 }
 
-BlockMeshMap::~BlockMeshMap() = default;
+BlockMeshMap::~BlockMeshMap() {
+    // The update in flight works on the members: let it end first.
+    if (running_.valid()) running_.wait();
+}
 
 void BlockMeshMap::integrate(const Scan& scan, const SE3& pose) {
-    origin_ = pose * scan.origin;
     // Embree's float coordinates are relative to the first sensor position.
-    if (!scene_) scene_ = std::make_shared<EmbreeBlockScene>(origin_);
+    if (!slots_[0]->scene) {
+        for (auto& slot : slots_)
+            slot->scene = std::make_shared<EmbreeBlockScene>(pose * scan.origin);
+    }
+    if (!config_.async) {
+        integrateNow(scan, pose, *slots_[0]);
+        report_ = std::move(next_report_);
+        ++version_;
+        return;
+    }
+    join();
+    SceneSlot& back = *slots_[1 - front_];
+    running_ = std::async(std::launch::async,
+                          [this, scan, pose, &back] { integrateNow(scan, pose, back); });
+}
 
-    const auto start = std::chrono::steady_clock::now();
+void BlockMeshMap::join() {
+    if (!running_.valid()) return;
+    running_.get();
+    front_ = 1 - front_;
+    report_ = std::move(next_report_);
+    ++version_;
+}
+
+void BlockMeshMap::integrateNow(const Scan& scan, const SE3& pose, SceneSlot& slot) {
+    origin_ = pose * scan.origin;
+    auto start = std::chrono::steady_clock::now();
     Scan input = config_.max_range > 0.0 ? cropRange(scan, 0.0, config_.max_range) : scan;
     if (config_.integration_voxel > 0.0) input = voxelDownsample(input, config_.integration_voxel);
     const bool with_normals = input.hasNormals() && config_.min_cosine < 1.0;
@@ -102,14 +132,21 @@ void BlockMeshMap::integrate(const Scan& scan, const SE3& pose) {
         }
     }
     for (const BlockKey key : due) pending_.erase(key);
-    integration_ms_ = msSince(start);
-    update(due);
-    ++version_;
+    UpdateReport& r = next_report_;
+    r.integration_ms = msSince(start);
+
+    start = std::chrono::steady_clock::now();
+    remesh(due);
+    r.extraction_ms = msSince(start);
+    start = std::chrono::steady_clock::now();
+    syncScene(slot);
+    r.commit_ms = msSince(start);
+    r.remeshed = due.size();
+    report(slot);
 }
 
-void BlockMeshMap::update(const std::vector<BlockKey>& keys_in) {
-    // Re-mesh, in parallel: each block reads the field and writes its own mesh.
-    auto start = std::chrono::steady_clock::now();
+void BlockMeshMap::remesh(const std::vector<BlockKey>& keys_in) {
+    // In parallel: each block reads the field and writes its own mesh.
     std::vector<BlockKey> keys = keys_in;
     std::sort(keys.begin(), keys.end());
     std::vector<maps_detail::BlockMesh> meshes(keys.size());
@@ -123,7 +160,6 @@ void BlockMeshMap::update(const std::vector<BlockKey>& keys_in) {
                                                config_.min_weight, config_.fill_holes);
         });
     });
-    std::unordered_set<BlockKey> dirty_chunks;
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const bool had = blocks_.erase(keys[i]) > 0;
         const bool has = !meshes[i].mesh.empty();
@@ -133,56 +169,51 @@ void BlockMeshMap::update(const std::vector<BlockKey>& keys_in) {
         } else {
             empty_signs_[keys[i]] = meshes[i].signs;
         }
-        if (had || has) dirty_chunks.insert(chunkOf(keys[i]));
+        if (!had && !has) continue;
+        const BlockKey chunk = chunkOf(keys[i]);
+        if (has != had) {
+            int& count = chunk_blocks_[chunk];
+            count += has ? 1 : -1;
+            if (count == 0) chunk_blocks_.erase(chunk);
+        }
+        for (auto& slot : slots_) slot->stale.insert(chunk);
     }
-    remeshed_ = keys.size();
-    extraction_ms_ = msSince(start);
+}
 
-    // Rebuild the changed chunks, move the window, commit.
-    start = std::chrono::steady_clock::now();
-    for (const BlockKey key : dirty_chunks) {
-        auto it = chunks_.find(key);
-        if (it == chunks_.end()) {
-            Chunk c;
-            if (free_ids_.empty()) {
-                c.id = next_id_++;
+void BlockMeshMap::syncScene(SceneSlot& slot) {
+    EmbreeBlockScene& scene = *slot.scene;
+    // Out: the chunks that left the window or lost their surface.
+    for (auto it = slot.ids.begin(); it != slot.ids.end();) {
+        if (chunk_blocks_.count(it->first) == 0 || !inWindow(chunkCentre(it->first))) {
+            scene.removeBlock(it->second);
+            slot.free_ids.push_back(it->second);
+            it = slot.ids.erase(it);
+        } else {
+            ++it;
+        }
+    }
+    // In: the window's chunks new to this scene or re-meshed since it was last set.
+    for (const auto& [chunk, count] : chunk_blocks_) {
+        if (!inWindow(chunkCentre(chunk))) continue;
+        auto it = slot.ids.find(chunk);
+        if (it != slot.ids.end() && slot.stale.count(chunk) == 0) continue;
+        if (it == slot.ids.end()) {
+            unsigned id = slot.next_id;
+            if (slot.free_ids.empty()) {
+                ++slot.next_id;
             } else {
-                c.id = free_ids_.back();
-                free_ids_.pop_back();
+                id = slot.free_ids.back();
+                slot.free_ids.pop_back();
             }
-            c.centre = chunkCentre(key);
-            it = chunks_.emplace(key, c).first;
+            it = slot.ids.emplace(chunk, id).first;
         }
-        if (!inWindow(it->second.centre) && !it->second.attached) continue;  // built on entering
-        if (!rebuildChunk(key, it->second)) {
-            free_ids_.push_back(it->second.id);
-            chunks_.erase(it);
-        }
+        scene.setBlock(it->second, chunkMesh(chunk));
     }
-    for (auto it = chunks_.begin(); it != chunks_.end();) {
-        Chunk& c = it->second;
-        const bool in = inWindow(c.centre);
-        if (in && !c.attached && !rebuildChunk(it->first, c)) {
-            free_ids_.push_back(c.id);
-            it = chunks_.erase(it);
-            continue;
-        }
-        if (!in && c.attached) {
-            scene_->removeBlock(c.id);
-            c.attached = false;
-        }
-        ++it;
-    }
-    scene_->commit();
-    commit_ms_ = msSince(start);
+    slot.stale.clear();
+    scene.commit();
 }
 
-BlockKey BlockMeshMap::chunkOf(BlockKey block) const {
-    const Eigen::Vector3i b = blockCoord(block);
-    return blockKey(b.x() >> chunk_shift_, b.y() >> chunk_shift_, b.z() >> chunk_shift_);
-}
-
-bool BlockMeshMap::rebuildChunk(BlockKey chunk_key, Chunk& chunk) {
+TriangleMesh BlockMeshMap::chunkMesh(BlockKey chunk_key) const {
     const Eigen::Vector3i first = blockCoord(chunk_key) * (1 << chunk_shift_);
     const int n = 1 << chunk_shift_;
     TriangleMesh mesh;
@@ -200,14 +231,25 @@ bool BlockMeshMap::rebuildChunk(BlockKey chunk_key, Chunk& chunk) {
             }
         }
     }
-    if (mesh.empty()) {
-        if (chunk.attached) scene_->removeBlock(chunk.id);
-        chunk.attached = false;
-        return false;
-    }
-    scene_->setBlock(chunk.id, mesh);
-    chunk.attached = true;
-    return true;
+    return mesh;
+}
+
+void BlockMeshMap::report(const SceneSlot& slot) {
+    UpdateReport& r = next_report_;
+    r.pending = pending_.size();
+    r.blocks = blocks_.size();
+    r.chunks = slot.scene->numBlocks();
+    r.triangles = slot.scene->numTriangles();
+    std::size_t meshes = 0;
+    for (const auto& [key, block] : blocks_) meshes += block.memoryBytes();
+    r.memory = {{"tsdf_grid", volume_->distanceBytes()},
+                {"weight_grid", volume_->weightBytes()},
+                {"block_meshes", meshes}};
+}
+
+BlockKey BlockMeshMap::chunkOf(BlockKey block) const {
+    const Eigen::Vector3i b = blockCoord(block);
+    return blockKey(b.x() >> chunk_shift_, b.y() >> chunk_shift_, b.z() >> chunk_shift_);
 }
 
 Eigen::Vector3d BlockMeshMap::chunkCentre(BlockKey chunk_key) const {
@@ -222,18 +264,29 @@ bool BlockMeshMap::inWindow(const Eigen::Vector3d& chunk_centre) const {
 }
 
 void BlockMeshMap::finish() {
+    join();
     if (pending_.empty()) return;
     std::vector<BlockKey> keys;
     for (const auto& [key, change] : pending_) keys.push_back(key);
     pending_.clear();
-    update(keys);
+    auto start = std::chrono::steady_clock::now();
+    remesh(keys);
+    next_report_.integration_ms = 0.0;
+    next_report_.extraction_ms = msSince(start);
+    start = std::chrono::steady_clock::now();
+    syncScene(*slots_[front_]);
+    next_report_.commit_ms = msSince(start);
+    next_report_.remeshed = keys.size();
+    report(*slots_[front_]);
+    report_ = std::move(next_report_);
     ++version_;
 }
 
 RegistrationTarget BlockMeshMap::target() const {
     RegistrationTarget t;
     t.version = version_;
-    if (scene_ && scene_->numTriangles() > 0) t.ray_scene = scene_;
+    const auto& scene = slots_[front_]->scene;
+    if (scene && scene->numTriangles() > 0) t.ray_scene = scene;
     return t;
 }
 
@@ -244,23 +297,21 @@ std::size_t BlockMeshMap::memoryBytes() const {
 }
 
 std::vector<std::pair<std::string, std::size_t>> BlockMeshMap::memoryParts() const {
-    std::size_t meshes = 0;
-    for (const auto& [key, block] : blocks_) meshes += block.memoryBytes();
-    return {{"tsdf_grid", volume_->distanceBytes()},
-            {"weight_grid", volume_->weightBytes()},
-            {"block_meshes", meshes}};
+    if (!report_.memory.empty()) return report_.memory;
+    return {{"tsdf_grid", 0}, {"weight_grid", 0}, {"block_meshes", 0}};
 }
 
 std::vector<std::pair<std::string, double>> BlockMeshMap::statistics() const {
-    return {{"integration_ms", integration_ms_},
-            {"extraction_ms", extraction_ms_},
-            {"commit_ms", commit_ms_},
-            {"blocks_remeshed", static_cast<double>(remeshed_)},
-            {"blocks_pending", static_cast<double>(pending_.size())},
-            {"blocks", static_cast<double>(blocks_.size())},
-            {"scene_chunks", scene_ ? static_cast<double>(scene_->numBlocks()) : 0.0},
-            {"scene_triangles", scene_ ? static_cast<double>(scene_->numTriangles()) : 0.0},
-            {"mesh_latency_scans", 0.0}};
+    const UpdateReport& r = report_;
+    return {{"integration_ms", r.integration_ms},
+            {"extraction_ms", r.extraction_ms},
+            {"commit_ms", r.commit_ms},
+            {"blocks_remeshed", static_cast<double>(r.remeshed)},
+            {"blocks_pending", static_cast<double>(r.pending)},
+            {"blocks", static_cast<double>(r.blocks)},
+            {"scene_chunks", static_cast<double>(r.chunks)},
+            {"scene_triangles", static_cast<double>(r.triangles)},
+            {"mesh_latency_scans", running_.valid() ? 1.0 : 0.0}};
 }
 
 namespace {
@@ -292,6 +343,7 @@ TriangleMesh weld(std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>
 }  // namespace
 
 std::optional<TriangleMesh> BlockMeshMap::mesh() const {
+    if (running_.valid()) running_.wait();
     std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> all;
     all.reserve(blocks_.size());
     for (const auto& [key, block] : blocks_) all.emplace_back(key, &block);
@@ -299,6 +351,7 @@ std::optional<TriangleMesh> BlockMeshMap::mesh() const {
 }
 
 TriangleMesh BlockMeshMap::extractAll() const {
+    if (running_.valid()) running_.wait();
     const std::vector<BlockKey> keys = volume_->blockKeys();
     std::vector<maps_detail::BlockMesh> meshes(keys.size());
     constexpr int n = maps_detail::TsdfVolume::kBlockSamples + 6;

@@ -22,6 +22,7 @@
 //     scene_chunk: 4           # blocks along a scene geometry's edge (4: 3.2 m at 0.1 m)
 //     target_range: 60.0       # chunks within this distance of the sensor are ray-cast [m]
 //     threads: 0               # integration and re-meshing threads (TBB), 0 = all cores
+//     async: false             # true: update the map in a background thread (latency 1 scan)
 //
 // Why the 8^3 blocks are grouped into chunks for Embree: a scan changes thousands of blocks,
 // and one Embree geometry per block costs more in per-geometry build overhead and in
@@ -42,6 +43,13 @@
 // (or finish()): no ray is cast on them before, and with max_range beyond target_range they
 // are a third of the blocks a scan changes.
 
+// With async: true, integrate() hands the scan to a background thread and returns: scan k
+// is integrated and re-meshed while scan k+1 registers, into the second of two Embree scenes
+// (double buffered: no ray is cast on a scene being rebuilt), which becomes the target once
+// integrate(k+1) has waited for it. The target of scan k+1 thus holds scans 0..k-1, a latency
+// of one scan, whatever the timing (each update waits for the one before): runs repeat
+// exactly. The cost: each scene applies the chunk changes of two updates.
+
 // The global mesh, mesh(), is the union of all blocks, welded on the edges they share: no
 // wall appears twice by construction. Chunks beyond target_range leave the scene but their
 // blocks keep their meshes. The target is a RayScene only (association ray_cast).
@@ -49,6 +57,7 @@
 // count (TsdfVolume::integrate applies each sample's updates in ray order; each block is
 // meshed on its own).
 
+#include <future>
 #include <limits>
 #include <memory>
 #include <unordered_map>
@@ -82,6 +91,7 @@ public:
         int scene_chunk = 4;
         double target_range = 60.0;
         int threads = 0;
+        bool async = false;
         template <class V>
         void fields(V& v) {
             v("voxel_size", voxel_size, "voxel edge [m]");
@@ -103,6 +113,9 @@ public:
             v("target_range", target_range,
               "ray-cast the chunks within this distance of the sensor [m], 0 = all");
             v("threads", threads, "integration and re-meshing threads, 0 = all cores");
+            v("async", async,
+              "update in a background thread: the next scan registers on the mesh of the "
+              "scans before the last (latency 1 scan)");
         }
         void validate(const ConfigNode& node) const;
     };
@@ -115,14 +128,15 @@ public:
     std::size_t memoryBytes() const override;
     // tsdf_grid, weight_grid, block_meshes.
     std::vector<std::pair<std::string, std::size_t>> memoryParts() const override;
-    // integration_ms, extraction_ms, commit_ms (the last scan's update, split), blocks_remeshed,
-    // blocks_pending (changed, under the tolerance or beyond target_range), blocks, scene_chunks,
-    // scene_triangles, mesh_latency_scans (scans integrated but not yet in the target: 0, the
-    // update is synchronous).
+    // integration_ms, extraction_ms, commit_ms (the update behind the target, split),
+    // blocks_remeshed, blocks_pending (changed, under the tolerance or beyond target_range),
+    // blocks, scene_chunks, scene_triangles, mesh_latency_scans (scans integrated but not yet
+    // in the target: 0, or 1 with async while an update runs).
     std::vector<std::pair<std::string, double>> statistics() const override;
-    // Re-meshes the blocks still pending under remesh_tolerance.
+    // Waits for the update in flight, re-meshes the blocks still pending and makes the target
+    // hold every scan.
     void finish() override;
-    // The union of every block's mesh, welded.
+    // The union of every block's mesh, welded (after the update in flight).
     std::optional<TriangleMesh> mesh() const override;
 
     // The TSDF's marching cubes from scratch: every block re-meshed (what the blocks kept
@@ -130,12 +144,24 @@ public:
     TriangleMesh extractAll() const;
 
 private:
-    struct Chunk;
-    // Re-meshes the blocks, rebuilds the chunks they are in and moves the window: the scene
-    // is committed with everything integrated.
-    void update(const std::vector<maps_detail::BlockKey>& keys);
-    // False when the chunk has no surface left.
-    bool rebuildChunk(maps_detail::BlockKey chunk_key, Chunk& chunk);
+    struct SceneSlot;
+    // What an update measured, shown by statistics() and memoryParts() once its scene is the
+    // target.
+    struct UpdateReport {
+        double integration_ms = 0.0, extraction_ms = 0.0, commit_ms = 0.0;
+        std::size_t remeshed = 0, pending = 0, blocks = 0, chunks = 0, triangles = 0;
+        std::vector<std::pair<std::string, std::size_t>> memory;
+    };
+    // Integrates the scan, re-meshes the blocks due and brings scene slot `slot` up to date.
+    void integrateNow(const Scan& scan, const SE3& pose, SceneSlot& slot);
+    // Re-meshes the blocks and marks their chunks stale in both slots.
+    void remesh(const std::vector<maps_detail::BlockKey>& keys);
+    // Sets the slot's scene to the window's chunks as the blocks now are, and commits it.
+    void syncScene(SceneSlot& slot);
+    TriangleMesh chunkMesh(maps_detail::BlockKey chunk_key) const;
+    void report(const SceneSlot& slot);
+    // Waits for the update in flight (async), making its scene the target; rethrows its error.
+    void join();
     maps_detail::BlockKey chunkOf(maps_detail::BlockKey block) const;
     Eigen::Vector3d chunkCentre(maps_detail::BlockKey chunk_key) const;  // world frame
     bool inWindow(const Eigen::Vector3d& chunk_centre) const;
@@ -148,19 +174,22 @@ private:
     int chunk_shift_ = 2;  // log2(scene_chunk)
     std::unique_ptr<maps_detail::TsdfVolume> volume_;
     std::unique_ptr<tbb::task_arena> arena_;
-    std::shared_ptr<EmbreeBlockScene> scene_;
     std::unordered_map<maps_detail::BlockKey, maps_detail::BlockMesh> blocks_;  // non-empty
     // Summed change since meshed, or kDue.
     std::unordered_map<maps_detail::BlockKey, float> pending_;
     // Blocks meshed empty: the signs their observed samples had (bit 0 -, bit 1 +).
     std::unordered_map<maps_detail::BlockKey, std::uint8_t> empty_signs_;
-    std::unordered_map<maps_detail::BlockKey, Chunk> chunks_;
-    std::vector<unsigned> free_ids_;
-    unsigned next_id_ = 0;
+    // Chunks with a surface: how many of their blocks have one.
+    std::unordered_map<maps_detail::BlockKey, int> chunk_blocks_;
+    // One scene, or two with async: slots_[front_] is the target.
+    std::vector<std::unique_ptr<SceneSlot>> slots_;
+    std::size_t front_ = 0;
     Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
     std::uint64_t version_ = 0;
-    double integration_ms_ = 0.0, extraction_ms_ = 0.0, commit_ms_ = 0.0;
-    std::size_t remeshed_ = 0;
+    // The update in flight (async) and what it will report.
+    std::future<void> running_;
+    UpdateReport next_report_;
+    UpdateReport report_;  // of the target
 };
 
 }  // namespace lidarmesh

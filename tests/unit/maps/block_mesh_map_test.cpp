@@ -148,6 +148,64 @@ TEST_CASE("tsdf_blocks: one and two threads (integration, re-meshing) give the s
     CHECK(one.triangles == two.triangles);
 }
 
+TEST_CASE("tsdf_blocks: with async the target is one scan behind and the mesh is the same",
+          "[maps][tsdf_blocks]") {
+    const RoomScans data = roomScans(3);
+    const std::string yaml = "type: tsdf_blocks\ntarget_range: 3.0\nscene_chunk: 1\n";
+    auto sync = makeMap(yaml);
+    auto async = makeMap(yaml + "async: true\n");
+    std::vector<Eigen::Vector3d> directions;
+    for (int k = 0; k < 300; ++k) {
+        const double a = 0.021 * k;
+        directions.emplace_back(std::cos(a), std::sin(a), 0.3 * std::sin(5.0 * a));
+    }
+    auto statistic = [](const Map& map, const std::string& name) {
+        for (const auto& [key, value] : map.statistics()) {
+            if (key == name) return value;
+        }
+        FAIL("no statistic " << name);
+        return 0.0;
+    };
+    std::vector<RayHit> expected;  // from the synchronous target after the previous scan
+    for (std::size_t i = 0; i < data.scans.size(); ++i) {
+        INFO("scan " << i);
+        async->integrate(data.scans[i], data.poses[i]);
+        CHECK(statistic(*async, "mesh_latency_scans") == 1.0);
+        const RegistrationTarget target = async->target();
+        if (i == 0) {
+            CHECK_FALSE(target.has(TargetKind::RayScene));  // nothing meshed yet
+        } else {
+            // The scene holds scans 0..i-1, exactly as the synchronous map had it then.
+            REQUIRE(target.has(TargetKind::RayScene));
+            std::vector<RayHit> hits;
+            target.ray_scene->intersect({data.poses[i].translation()}, directions, 0.0, 10.0, hits);
+            REQUIRE(hits.size() == expected.size());
+            std::size_t hit = 0;
+            for (std::size_t k = 0; k < hits.size(); ++k) {
+                REQUIRE(hits[k].hit() == expected[k].hit());
+                if (!hits[k].hit()) continue;
+                ++hit;
+                CHECK(std::abs(hits[k].t - expected[k].t) < 1e-9);
+            }
+            CHECK(hit > 30u);  // the walls within target_range
+        }
+        sync->integrate(data.scans[i], data.poses[i]);
+        CHECK(statistic(*sync, "mesh_latency_scans") == 0.0);
+        if (i + 1 < data.scans.size()) {
+            sync->target().ray_scene->intersect({data.poses[i + 1].translation()}, directions, 0.0,
+                                                10.0, expected);
+        }
+    }
+    sync->finish();
+    async->finish();
+    CHECK(statistic(*async, "mesh_latency_scans") == 0.0);
+    const TriangleMesh a = *async->mesh(), b = *sync->mesh();
+    REQUIRE(a.vertices.size() == b.vertices.size());
+    REQUIRE(a.triangles.size() == b.triangles.size());
+    CHECK(a.vertices == b.vertices);
+    CHECK(a.triangles == b.triangles);
+}
+
 TEST_CASE("tsdf_blocks: the target is the committed scene, with the last scan in it",
           "[maps][tsdf_blocks]") {
     const RoomScans data = roomScans(1);
