@@ -36,6 +36,8 @@ variants:
   - {name: surfel, base: ../baselines/surfel.yaml}
   - {name: icp_frame_to_frame, base: ../baselines/icp_frame_to_frame.yaml}
   - {name: icp_frame_to_map, base: ../baselines/icp_frame_to_map.yaml}
+  # Not in the paper: ray casting on the incremental TSDF block mesh, re-meshed every scan.
+  - {name: realtime, base: ../realtime.yaml}
 metrics: [kitti_t_err_percent, kitti_r_err_deg_per_100m, ate_rmse_m, rpe_t_mean_m,
           registration_ms]
 layout: {rows: variant, columns: dataset}

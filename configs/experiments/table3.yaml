@@ -17,14 +17,22 @@ datasets:
   - {name: city, simulate: {world: city, sensor: hdl64, frames: 150, seed: 1,
                             ground_truth: {enabled: false}}}
 base: ../puma.yaml
-variants:
-  - {name: N10, overrides: {map.window: 10, map.min_scans: 10, bootstrap.scans: 10,
-                            map.fuser.every: 10, map.remesh_every: 10}}
-  - {name: N20, overrides: {map.window: 20, map.min_scans: 20, bootstrap.scans: 20,
-                            map.fuser.every: 20, map.remesh_every: 10}}
-  - {name: N30, overrides: {map.remesh_every: 10}}
-grid:  # mesh_sample with its defaults: max_distance 1.0 m, 100 samples a square metre
-  registration.association.type: [ray_cast, mesh_sample]
+variants:  # mesh_sample with its defaults: max_distance 1.0 m, 100 samples a square metre
+  - {name: N10-ray_cast, overrides: {map.window: 10, map.min_scans: 10, bootstrap.scans: 10,
+                                     map.fuser.every: 10, map.remesh_every: 10}}
+  - {name: N10-mesh_sample, overrides: {map.window: 10, map.min_scans: 10, bootstrap.scans: 10,
+                                        map.fuser.every: 10, map.remesh_every: 10,
+                                        registration.association.type: mesh_sample}}
+  - {name: N20-ray_cast, overrides: {map.window: 20, map.min_scans: 20, bootstrap.scans: 20,
+                                     map.fuser.every: 20, map.remesh_every: 10}}
+  - {name: N20-mesh_sample, overrides: {map.window: 20, map.min_scans: 20, bootstrap.scans: 20,
+                                        map.fuser.every: 20, map.remesh_every: 10,
+                                        registration.association.type: mesh_sample}}
+  - {name: N30-ray_cast, overrides: {map.remesh_every: 10}}
+  - {name: N30-mesh_sample, overrides: {map.remesh_every: 10,
+                                        registration.association.type: mesh_sample}}
+  # Not in the paper: ray casting on the incremental TSDF block mesh, re-meshed every scan.
+  - {name: realtime, base: ../realtime.yaml}
 metrics: [kitti_t_err_percent, kitti_r_err_deg_per_100m, ate_rmse_m, registration_ms,
           frame_ms]
 layout: {rows: variant, columns: metric}
