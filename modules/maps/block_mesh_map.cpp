@@ -158,6 +158,7 @@ void BlockMeshMap::remesh(const std::vector<BlockKey>& keys_in) {
             volume_->readBlock(b, margin(), distance, weight);
             meshes[i] = maps_detail::meshBlock(b, distance, weight, margin(), config_.voxel_size,
                                                config_.min_weight, config_.fill_holes);
+            if (config_.hit_normals == "interpolated") meshes[i].mesh.computeVertexNormals();
         });
     });
     for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -225,6 +226,8 @@ TriangleMesh BlockMeshMap::chunkMesh(BlockKey chunk_key) const {
                 const TriangleMesh& m = it->second.mesh;
                 const auto offset = static_cast<int>(mesh.vertices.size());
                 mesh.vertices.insert(mesh.vertices.end(), m.vertices.begin(), m.vertices.end());
+                mesh.vertex_normals.insert(mesh.vertex_normals.end(), m.vertex_normals.begin(),
+                                           m.vertex_normals.end());
                 for (const auto& t : m.triangles) {
                     mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
                 }

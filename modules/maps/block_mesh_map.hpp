@@ -23,6 +23,7 @@
 //     target_range: 60.0       # chunks within this distance of the sensor are ray-cast [m]
 //     threads: 0               # integration and re-meshing threads (TBB), 0 = all cores
 //     async: false             # true: update the map in a background thread (latency 1 scan)
+//     hit_normals: interpolated  # interpolated (vertex normals at the hit) | facet
 //
 // Why the 8^3 blocks are grouped into chunks for Embree: a scan changes thousands of blocks,
 // and one Embree geometry per block costs more in per-geometry build overhead and in
@@ -42,6 +43,13 @@
 // Blocks whose chunk lies beyond target_range are not re-meshed until it comes within range
 // (or finish()): no ray is cast on them before, and with max_range beyond target_range they
 // are a third of the blocks a scan changes.
+
+// hit_normals: a marching-cubes facet of 10 cm voxels tilts by up to ~10 degrees from its
+// neighbours on a noisy wall, so with facet normals a point's point-to-plane residual jumps
+// as its ray crosses from facet to facet, and ICP dithers instead of converging (15 of 15
+// iterations a scan on the city). The vertex normals (area-weighted within each block),
+// interpolated at the hit, vary continuously: measured on 40 city frames, 10 iterations a
+// scan and 4.8 mm instead of 6.0 mm a frame.
 
 // With async: true, integrate() hands the scan to a background thread and returns: scan k
 // is integrated and re-meshed while scan k+1 registers, into the second of two Embree scenes
@@ -92,6 +100,7 @@ public:
         double target_range = 60.0;
         int threads = 0;
         bool async = false;
+        std::string hit_normals = "interpolated";
         template <class V>
         void fields(V& v) {
             v("voxel_size", voxel_size, "voxel edge [m]");
@@ -116,6 +125,9 @@ public:
             v("async", async,
               "update in a background thread: the next scan registers on the mesh of the "
               "scans before the last (latency 1 scan)");
+            v("hit_normals", hit_normals, Choices{"interpolated", "facet"},
+              "normal of a ray's hit: the block's vertex normals interpolated there, or the "
+              "hit triangle's");
         }
         void validate(const ConfigNode& node) const;
     };

@@ -81,7 +81,7 @@ void EmbreeBlockScene::setBlock(unsigned id, const TriangleMesh& mesh) {
             indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
     }
     rtcCommitGeometry(b.geometry);
-    b.planes.assign(mesh);
+    b.planes.assign(mesh, mesh.vertex_normals.size() == mesh.vertices.size());
     s.triangles += b.planes.size();
     ++s.pending;
 }

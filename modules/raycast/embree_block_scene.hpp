@@ -30,7 +30,8 @@ public:
     EmbreeBlockScene& operator=(const EmbreeBlockScene&) = delete;
 
     // Block `id` (any unsigned, best dense from 0) becomes `mesh` (world frame), replacing
-    // what it held; an empty mesh removes it. Seen by rays after the next commit().
+    // what it held; an empty mesh removes it. Seen by rays after the next commit(). With the
+    // mesh's vertex normals, its hits report the normal interpolated there (TrianglePlanes).
     void setBlock(unsigned id, const TriangleMesh& mesh);
     void removeBlock(unsigned id);
     bool contains(unsigned id) const;

@@ -2,10 +2,19 @@
 
 namespace lidarmesh::raycast_detail {
 
-void TrianglePlanes::assign(const TriangleMesh& mesh) {
+void TrianglePlanes::assign(const TriangleMesh& mesh, bool interpolate) {
     const std::size_t n = mesh.triangles.size();
     normals.resize(n);
     offsets.resize(n);
+    corner_normals.clear();
+    if (interpolate && mesh.vertex_normals.size() == mesh.vertices.size()) {
+        corner_normals.resize(3 * n);
+        for (std::size_t i = 0; i < n; ++i) {
+            for (int k = 0; k < 3; ++k) {
+                corner_normals[3 * i + k] = mesh.vertex_normals[mesh.triangles[i][k]].cast<float>();
+            }
+        }
+    }
     for (std::size_t i = 0; i < n; ++i) {
         const auto& tri = mesh.triangles[i];
         const Eigen::Vector3d& v0 = mesh.vertices[tri[0]];
@@ -49,6 +58,8 @@ void castStream(RTCScene scene, const Eigen::Vector3d& offset, const Eigen::Vect
         hits[k].geometry = rays[k].hit.geomID;
         hits[k].triangle = rays[k].hit.primID;
         hits[k].t = rays[k].ray.tfar;
+        hits[k].u = rays[k].hit.u;
+        hits[k].v = rays[k].hit.v;
     }
 }
 

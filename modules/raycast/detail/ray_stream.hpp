@@ -22,11 +22,23 @@
 namespace lidarmesh::raycast_detail {
 
 // Per triangle, in double: the unit normal n (as wound) and n . v0, the triangle's plane.
+// With `interpolate` (and the mesh's vertex normals), also its corners' vertex normals: a hit
+// then reports the normal interpolated at its barycentric coordinates (Phong 1975), which
+// varies continuously across the mesh, while its distance still comes from the plane.
 struct TrianglePlanes {
     std::vector<Eigen::Vector3d> normals;
     std::vector<double> offsets;
-    void assign(const TriangleMesh& mesh);
+    std::vector<Eigen::Vector3f> corner_normals;  // 3 a triangle, or none
+    void assign(const TriangleMesh& mesh, bool interpolate = false);
     std::size_t size() const { return normals.size(); }
+    // The normal reported for a hit of triangle `tri` at barycentric (u, v) (Embree's).
+    Eigen::Vector3d hitNormal(unsigned tri, float u, float v) const {
+        if (corner_normals.empty()) return normals[tri];
+        const Eigen::Vector3f n = (1.0F - u - v) * corner_normals[3 * tri] +
+                                  u * corner_normals[3 * tri + 1] + v * corner_normals[3 * tri + 2];
+        const float length = n.norm();
+        return length > 0.0F ? Eigen::Vector3d((n / length).cast<double>()) : normals[tri];
+    }
 };
 
 // Rays per rtcIntersect1M call: large enough for Embree to sort the stream into packets,
@@ -39,6 +51,7 @@ struct StreamHit {
     unsigned geometry = RTC_INVALID_GEOMETRY_ID;
     unsigned triangle = RTC_INVALID_GEOMETRY_ID;
     float t = 0.0F;
+    float u = 0.0F, v = 0.0F;  // barycentric coordinates of the hit
 };
 
 // One rtcIntersect1M call of `count` <= kStreamSize rays; origins are shifted by -offset.
@@ -85,7 +98,7 @@ void castRays(RTCScene scene, const Eigen::Vector3d& offset,
                     const unsigned tri = stream[k].triangle;
                     RayHit& h = hits[i + k];
                     h.triangle = static_cast<int>(tri);
-                    h.normal = planes.normals[tri];
+                    h.normal = planes.hitNormal(tri, stream[k].u, stream[k].v);
                     h.t = refineDistance(origins[shared ? 0 : i + k], directions[i + k],
                                          planes.normals[tri], planes.offsets[tri], stream[k].t,
                                          near_d, t_far);

@@ -260,6 +260,7 @@ TEST_CASE("tsdf_blocks: its configuration is checked, naming the key", "[maps][t
         {"truncation: 0.5\n", "truncation", ">= 1 voxel"},
         {"voxel_size: -0.1\n", "voxel_size", "> 0"},
         {"target_range: -1\n", "target_range", ">= 0"},
+        {"hit_normals: smooth\n", "hit_normals", "interpolated"},
         {"threads: -2\n", "threads", ">= 0"},
         {"min_cosine: 0\n", "min_cosine", "in (0, 1]"},
         {"fill_holes: 4\n", "fill_holes", "0 (off) to 3 samples"},

@@ -101,3 +101,36 @@ TEST_CASE("block scene: updated block by block, it hits as a scene built from sc
     CHECK(scene.numTriangles() == 0u);
     checkSameHits(scene, held);
 }
+
+TEST_CASE("block scene: with vertex normals a hit reports the normal interpolated there",
+          "[raycast][embree]") {
+    // One triangle in z = 0 (wound up) whose corners carry three different unit normals.
+    TriangleMesh m;
+    m.vertices = {{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}};
+    m.triangles = {{0, 1, 2}};
+    const Eigen::Vector3d n0 = Eigen::Vector3d(0.3, 0.0, 1.0).normalized();
+    const Eigen::Vector3d n1 = Eigen::Vector3d(0.0, 0.3, 1.0).normalized();
+    const Eigen::Vector3d n2 = Eigen::Vector3d(-0.2, -0.2, 1.0).normalized();
+    EmbreeBlockScene facet, smooth;
+    facet.setBlock(0, m);
+    m.vertex_normals = {n0, n1, n2};
+    smooth.setBlock(0, m);
+    facet.commit();
+    smooth.commit();
+    // Straight down onto points of known barycentric coordinates (u on v1, v on v2).
+    for (const auto& [u, v] : std::vector<std::pair<double, double>>{
+             {0.0, 0.0}, {0.98, 0.01}, {0.01, 0.98}, {0.25, 0.25}, {0.6, 0.1}}) {
+        INFO("u " << u << " v " << v);
+        const Eigen::Vector3d origin(u + 1e-3, v + 1e-3, 2.0);
+        std::vector<RayHit> a, b;
+        facet.intersect({origin}, {Eigen::Vector3d(0.0, 0.0, -1.0)}, 0.0, 5.0, a);
+        smooth.intersect({origin}, {Eigen::Vector3d(0.0, 0.0, -1.0)}, 0.0, 5.0, b);
+        REQUIRE(a[0].hit());
+        REQUIRE(b[0].hit());
+        CHECK(a[0].normal.isApprox(Eigen::Vector3d::UnitZ(), 1e-9));
+        CHECK(std::abs(b[0].t - a[0].t) < 1e-9);  // the distance is still the plane's
+        const double uu = u + 1e-3, vv = v + 1e-3;
+        const Eigen::Vector3d expected = ((1.0 - uu - vv) * n0 + uu * n1 + vv * n2).normalized();
+        CHECK((b[0].normal - expected).norm() < 1e-5);
+    }
+}
