@@ -1,6 +1,7 @@
 #include "maps/detail/tsdf_volume.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -13,6 +14,8 @@
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tools/VolumeToMesh.h>
 #include <tbb/parallel_for.h>
+
+#include "core/voxel_table.hpp"
 
 namespace lidarmesh::maps_detail {
 
@@ -104,18 +107,21 @@ struct IntegrationScratch {
     struct LeafUpdates {
         Leaf* distance = nullptr;
         Leaf* weight = nullptr;
-        std::size_t begin = 0, count = 0;
         float change = 0.0F;     // largest change of a distance near the surface
         std::uint8_t fresh = 0;  // signs of first-seen samples near the surface (1: -, 2: +)
         // Sides with a changed sample within the reach of a neighbour's cells (bits 0-2: low
         // x, y, z; 3-5: high x, y, z).
         std::uint8_t faces = 0;
     };
-    std::vector<std::vector<SampleUpdate>> traced;  // per tracing task
-    std::vector<std::uint32_t> leaf_of;             // per update, in ray order
-    std::vector<SampleUpdate> grouped;              // by leaf, in ray order within a leaf
+    // Leaves fall into kShards by a hash of their key: a leaf's updates all go to one shard.
+    static constexpr std::size_t kShards = 64;
+    // Per tracing task: its updates by shard, in ray order; the leaves it reached, in order
+    // of first reach along its rays (a leaf may repeat).
+    std::vector<std::array<std::vector<SampleUpdate>, kShards>> traced;
+    std::vector<std::vector<Voxel>> reached;
     std::vector<LeafUpdates> leaves;
-    std::unordered_map<BlockKey, std::uint32_t> leaf_index;
+    VoxelTable leaf_index{4096};  // leaf coordinate -> index in leaves
+    std::vector<Voxel> leaf_coords;
 };
 
 struct TsdfVolume::Grids {
@@ -153,115 +159,120 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
 }
 
 // The same weighted averages as above, in three steps: (1) rays traced in parallel, each task
-// keeping its updates in ray order; (2) serially, every update filed under its leaf (leaves
-// created as needed), in ray order - a counting sort; (3) leaves updated in parallel, each
-// from its own list straight in its buffers, which keeps the accesses local. Each sample sees
-// its updates in the serial order, so the result is bit-identical for any thread count.
+// filing its updates under the shard of their leaf, in ray order; (2) serially, the leaves
+// reached created (a table lookup per leaf a ray enters, not per update); (3) shards updated
+// in parallel, each from the tasks' lists in task order, so straight in the leaves' buffers.
+// Each sample sees its updates in ray order, whatever the thread count: the result is
+// bit-identical. (Filing each update under its leaf serially, a counting sort, took a quarter
+// of the integration.)
 void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
                            const std::vector<Eigen::Vector3d>& normals,
                            const Eigen::Vector3d& origin, int margin, BlockChanges& changed) {
     using Leaf = IntegrationScratch::Leaf;
     using LeafUpdates = IntegrationScratch::LeafUpdates;
+    constexpr std::size_t kShards = IntegrationScratch::kShards;
     IntegrationScratch& scratch = grids_->scratch;
     const bool use_normals = params_.min_cosine < 1.0 && normals.size() == points.size();
     const RayTracer tracer(params_, origin);
     const std::size_t tasks = (points.size() + kRaysPerTask - 1) / kRaysPerTask;
-    if (scratch.traced.size() < tasks) scratch.traced.resize(tasks);
+    if (scratch.traced.size() < tasks) {
+        scratch.traced.resize(tasks);
+        scratch.reached.resize(tasks);
+    }
+    auto shardOf = [](const Voxel& leaf) {
+        const auto h =
+            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(leaf.x())) * 73856093u) ^
+            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(leaf.y())) * 19349669u) ^
+            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(leaf.z())) * 83492791u);
+        return static_cast<std::size_t>((h * 0x9E3779B97F4A7C15ull) >> 58);  // 64 shards
+    };
+    static_assert(kShards == 64, "shardOf keeps 6 bits");
     tbb::parallel_for(std::size_t{0}, tasks, [&](std::size_t k) {
-        std::vector<SampleUpdate>& out = scratch.traced[k];
-        out.clear();
+        auto& out = scratch.traced[k];
+        for (auto& shard : out) shard.clear();
+        std::vector<Voxel>& reached = scratch.reached[k];
+        reached.clear();
+        Voxel last(std::numeric_limits<int>::min(), 0, 0);
+        std::vector<SampleUpdate>* bucket = nullptr;
         const std::size_t end = std::min(points.size(), (k + 1) * kRaysPerTask);
         for (std::size_t i = k * kRaysPerTask; i < end; ++i) {
             tracer.trace(points[i], use_normals ? &normals[i] : nullptr,
-                         [&out](const openvdb::Coord& c, float d, float w) {
-                             out.push_back({c, d, w});
+                         [&](const openvdb::Coord& c, float d, float w) {
+                             const Voxel leaf(c.x() >> kBlockShift, c.y() >> kBlockShift,
+                                              c.z() >> kBlockShift);
+                             if (leaf != last) {
+                                 last = leaf;
+                                 reached.push_back(leaf);
+                                 bucket = &out[shardOf(leaf)];
+                             }
+                             bucket->push_back({c, d, w});
                          });
         }
     });
 
     std::vector<LeafUpdates>& leaves = scratch.leaves;
-    std::unordered_map<BlockKey, std::uint32_t>& leaf_index = scratch.leaf_index;
-    std::vector<std::uint32_t>& leaf_of = scratch.leaf_of;
+    VoxelTable& leaf_index = scratch.leaf_index;
+    for (const Voxel& v : scratch.leaf_coords) leaf_index.erase(v);
+    scratch.leaf_coords.clear();
     leaves.clear();
-    leaf_index.clear();
-    leaf_of.clear();
-    std::size_t total = 0;
-    for (std::size_t k = 0; k < tasks; ++k) total += scratch.traced[k].size();
-    leaf_of.reserve(total);
-    BlockKey last_key = 0;
-    std::uint32_t last_index = 0;
-    bool have_last = false;
     for (std::size_t k = 0; k < tasks; ++k) {
-        for (const SampleUpdate& u : scratch.traced[k]) {
-            const BlockKey key =
-                blockKey(u.c.x() >> kBlockShift, u.c.y() >> kBlockShift, u.c.z() >> kBlockShift);
-            if (!have_last || key != last_key) {
-                const auto [it, inserted] =
-                    leaf_index.emplace(key, static_cast<std::uint32_t>(leaves.size()));
-                if (inserted) {
-                    LeafUpdates l;
-                    l.distance = grids_->distance->tree().touchLeaf(u.c);
-                    l.weight = grids_->weight->tree().touchLeaf(u.c);
-                    leaves.push_back(l);
-                }
-                last_key = key;
-                last_index = it->second;
-                have_last = true;
-            }
-            leaf_of.push_back(last_index);
-            ++leaves[last_index].count;
-        }
-    }
-    std::size_t offset = 0;
-    for (LeafUpdates& l : leaves) {
-        l.begin = offset;
-        offset += l.count;
-        l.count = 0;
-    }
-    std::vector<SampleUpdate>& grouped = scratch.grouped;
-    if (grouped.size() < total) grouped.resize(total);
-    std::size_t j = 0;
-    for (std::size_t k = 0; k < tasks; ++k) {
-        for (const SampleUpdate& u : scratch.traced[k]) {
-            LeafUpdates& l = leaves[leaf_of[j++]];
-            grouped[l.begin + l.count++] = u;
+        for (const Voxel& leaf : scratch.reached[k]) {
+            const auto [slot, inserted] =
+                leaf_index.insert(leaf, static_cast<std::uint32_t>(leaves.size()));
+            if (!inserted) continue;
+            const openvdb::Coord c(leaf.x() << kBlockShift, leaf.y() << kBlockShift,
+                                   leaf.z() << kBlockShift);
+            LeafUpdates l;
+            l.distance = grids_->distance->tree().touchLeaf(c);
+            l.weight = grids_->weight->tree().touchLeaf(c);
+            leaves.push_back(l);
+            scratch.leaf_coords.push_back(leaf);
         }
     }
 
     // A sample farther than a cell diagonal from the zero level, before and after, on the same
     // side, moves no vertex: its change does not count (see BlockChanges).
     const auto near = static_cast<float>(std::sqrt(3.0) * params_.voxel_size);
-    tbb::parallel_for(std::size_t{0}, leaves.size(), [&](std::size_t k) {
-        LeafUpdates& l = leaves[k];
+    tbb::parallel_for(std::size_t{0}, kShards, [&](std::size_t shard) {
         constexpr int low = kBlockSize - 1;
-        for (std::size_t i = l.begin; i < l.begin + l.count; ++i) {
-            const SampleUpdate& u = grouped[i];
-            const openvdb::Index at = Leaf::coordToOffset(u.c);
-            const float last_w = l.weight->getValue(at);
-            const float last_d = l.distance->getValue(at);
-            const float new_w = last_w + u.w;
-            const float new_d = (last_d * last_w + u.d * u.w) / new_w;
-            l.distance->setValueOn(at, new_d);
-            l.weight->setValueOn(at, new_w);
-            if (last_w <= 0.0F) {
-                if (std::abs(new_d) < near) l.fresh |= new_d < 0.0F ? 1 : 2;
-            } else if ((new_d < 0.0F) != (last_d < 0.0F) ||
-                       std::min(std::abs(new_d), std::abs(last_d)) < near) {
-                l.change = std::max(l.change, std::abs(new_d - last_d));
-            }
-            for (int axis = 0; axis < 3; ++axis) {
-                const int local = u.c[axis] & low;
-                if (local <= margin) l.faces |= static_cast<std::uint8_t>(1 << axis);
-                if (local >= kBlockSize - margin) l.faces |= static_cast<std::uint8_t>(8 << axis);
+        Voxel last(std::numeric_limits<int>::min(), 0, 0);
+        LeafUpdates* l = nullptr;
+        for (std::size_t k = 0; k < tasks; ++k) {
+            for (const SampleUpdate& u : scratch.traced[k][shard]) {
+                const Voxel leaf(u.c.x() >> kBlockShift, u.c.y() >> kBlockShift,
+                                 u.c.z() >> kBlockShift);
+                if (leaf != last) {
+                    last = leaf;
+                    l = &leaves[leaf_index.find(leaf)];
+                }
+                const openvdb::Index at = Leaf::coordToOffset(u.c);
+                const float last_w = l->weight->getValue(at);
+                const float last_d = l->distance->getValue(at);
+                const float new_w = last_w + u.w;
+                const float new_d = (last_d * last_w + u.d * u.w) / new_w;
+                l->distance->setValueOn(at, new_d);
+                l->weight->setValueOn(at, new_w);
+                if (last_w <= 0.0F) {
+                    if (std::abs(new_d) < near) l->fresh |= new_d < 0.0F ? 1 : 2;
+                } else if ((new_d < 0.0F) != (last_d < 0.0F) ||
+                           std::min(std::abs(new_d), std::abs(last_d)) < near) {
+                    l->change = std::max(l->change, std::abs(new_d - last_d));
+                }
+                for (int axis = 0; axis < 3; ++axis) {
+                    const int local = u.c[axis] & low;
+                    if (local <= margin) l->faces |= static_cast<std::uint8_t>(1 << axis);
+                    if (local >= kBlockSize - margin)
+                        l->faces |= static_cast<std::uint8_t>(8 << axis);
+                }
             }
         }
     });
 
     // Each leaf, and its neighbours on the sides it touched within their reach (with the
     // leaf's largest change: a bound on the change of the samples they share).
-    for (const auto& [key, index] : leaf_index) {
+    for (std::size_t index = 0; index < leaves.size(); ++index) {
         const LeafUpdates& l = leaves[index];
-        const Eigen::Vector3i b = blockCoord(key);
+        const Eigen::Vector3i& b = scratch.leaf_coords[index];
         for (int s = 0; s < 27; ++s) {
             const Eigen::Vector3i o(s % 3 - 1, (s / 3) % 3 - 1, s / 9 - 1);
             bool reached = true;
