@@ -64,6 +64,7 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
     using namespace default_stage;
     normals_ = normalsRegistry().create(config.normals, default_stage::normals);
     association_ = associationRegistry().create(config.association, default_stage::association);
+    if (config.gate.adaptive) gate_.emplace(config.gate);
     metric_ = metricRegistry().create(config.metric, default_stage::metric);
     kernel_ = kernelRegistry().create(config.kernel, default_stage::kernel);
     frame_to_frame_ =
@@ -80,6 +81,7 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
     reg["metric"] = metricRegistry().resolve(config.metric, default_stage::metric);
     reg["kernel"] = kernelRegistry().resolve(config.kernel, default_stage::kernel);
     reg["solver"] = config.solver.toYaml();
+    reg["gate"] = config.gate.toYaml();
     resolved_["registration"] = reg;
     YAML::Node boot(YAML::NodeType::Map);
     boot["scans"] = config.bootstrap_scans;
@@ -126,9 +128,8 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
     const auto points_kinds = std::vector<TargetKind>{TargetKind::Points, TargetKind::Voxels};
     if (!overlaps(boot_provides, points_kinds)) {
         config.bootstrap_map["type"].fail(
-            "the bootstrap registers with point_map association, but map '" +
-            typeOf(boot["map"]) + "' provides " + join(boot_provides) +
-            "; use last_scan or points");
+            "the bootstrap registers with point_map association, but map '" + typeOf(boot["map"]) +
+            "' provides " + join(boot_provides) + "; use last_scan or points");
     }
     const auto f2f = frame_to_frame_->accepts();
     if (!overlaps(f2f, boot_provides)) {
@@ -170,8 +171,8 @@ Scan OdometryPipeline::deskewed(const Scan& scan, const SE3& motion) const {
                         ": preprocess.deskew is 'times' but the scan has no per-point times; "
                         "use 'azimuth' (times from the point directions)");
     }
-    const std::vector<double> fractions = times ? sweepFractionsFromTimes(scan, c.sweep_period)
-                                                : sweepFractionsFromAzimuth(scan);
+    const std::vector<double> fractions =
+        times ? sweepFractionsFromTimes(scan, c.sweep_period) : sweepFractionsFromAzimuth(scan);
     return deskew(scan, fractions, motion, c.deskew_reference);
 }
 
@@ -182,8 +183,8 @@ FrameResult OdometryPipeline::processFrame(const Scan& input,
     Scan source;
     std::optional<Scan> vertex_map;  // what registration uses instead of `scan`, if anything
     // Constant-velocity model: the last motion, repeated (identity until two poses exist).
-    const SE3 motion = poses_.size() > 1 ? poses_[poses_.size() - 2].inverse() * poses_.back()
-                                         : SE3::identity();
+    const SE3 motion =
+        poses_.size() > 1 ? poses_[poses_.size() - 2].inverse() * poses_.back() : SE3::identity();
     {
         ScopedTimer t(out.timings, "preprocess");
         scan = cropRange(input, config_.preprocess.min_range, config_.preprocess.max_range);
@@ -225,12 +226,16 @@ FrameResult OdometryPipeline::processFrame(const Scan& input,
                 out.status = TrackStatus::Bootstrap;
             } else {
                 association_->setTarget(target);
+                if (gate_) association_->setMaxDistance(gate_->gate());
+                out.gate = association_->maxDistance();
                 r = registerScan(source.points, source.normals, source.origin, prediction,
                                  {*association_, *metric_, *kernel_}, config_.solver);
                 out.status = TrackStatus::Tracked;
                 if (lost(r, prediction)) {
                     r = registerFrameToFrame(source, prediction);
                     out.status = TrackStatus::Fallback;
+                } else if (gate_) {
+                    gate_->update(prediction.inverse() * r.pose);
                 }
             }
             if (lost(r, prediction)) {

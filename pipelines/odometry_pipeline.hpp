@@ -18,6 +18,7 @@
 #include "maps/map.hpp"
 #include "normals/normal_estimator.hpp"
 #include "pipelines/pipeline_config.hpp"
+#include "registration/adaptive_gate.hpp"
 #include "registration/gauss_newton.hpp"
 #include "registration/kernel.hpp"
 #include "registration/metric.hpp"
@@ -33,6 +34,7 @@ struct FrameResult {
     TrackStatus status = TrackStatus::First;
     std::size_t correspondences = 0;
     int iterations = 0;
+    double gate = 0.0;     // the association's outlier gate [m] (0 without registration)
     FrameTimings timings;  // preprocess, normals, registration, map
 };
 
@@ -64,6 +66,7 @@ private:
     YAML::Node resolved_;
     std::unique_ptr<NormalEstimator> normals_;
     std::unique_ptr<Association> association_;
+    std::optional<AdaptiveGate> gate_;  // registration.gate.adaptive
     std::unique_ptr<Association> frame_to_frame_;
     std::unique_ptr<Metric> metric_;
     std::unique_ptr<Kernel> kernel_;

@@ -29,11 +29,12 @@ PipelineConfig PipelineConfig::fromYaml(const ConfigNode& root) {
     c.preprocess = PreprocessConfig::fromYaml(root["preprocess"]);
     c.normals = root["normals"];
     const ConfigNode reg = root["registration"];
-    checkKeys(reg, {"association", "metric", "kernel", "solver"});
+    checkKeys(reg, {"association", "metric", "kernel", "solver", "gate"});
     c.association = reg["association"];
     c.metric = reg["metric"];
     c.kernel = reg["kernel"];
     c.solver = SolverConfig::fromYaml(reg["solver"]);
+    c.gate = AdaptiveGateConfig::fromYaml(reg["gate"]);
     const ConfigNode boot = root["bootstrap"];
     checkKeys(boot, {"scans", "association", "map"});
     if (boot["scans"].defined()) {

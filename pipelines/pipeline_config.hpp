@@ -6,7 +6,8 @@
 //                  map_points}
 //   normals:      {type: range_image | pca | none, ...}
 //   registration: {association: {type, ...}, metric: {type, ...}, kernel: {type, ...},
-//                  solver: {max_iterations, convergence}}
+//                  solver: {max_iterations, convergence},
+//                  gate: {adaptive, initial, min_motion, max_range, sigmas}}
 //   bootstrap:    {scans, association: {type, ...}, map: {type: last_scan | points, ...}}
 //   tracking:     {min_correspondences, max_jump}
 //   map:          {type: points | ..., ...}
@@ -19,6 +20,7 @@
 
 #include "core/config.hpp"
 #include "core/config_node.hpp"
+#include "registration/adaptive_gate.hpp"
 #include "registration/gauss_newton.hpp"
 
 namespace lidarmesh {
@@ -31,7 +33,7 @@ struct PreprocessConfig : Config<PreprocessConfig> {
     // the scan's per-point times, "azimuth" derives them from each point's direction (KITTI's
     // scans have no times). PUMA does not deskew.
     std::string deskew = "none";
-    double sweep_period = 0.1;      // seconds per sweep (and between frames)
+    double sweep_period = 0.1;  // seconds per sweep (and between frames)
     // The fraction of the sweep the frame's pose refers to: the middle (0.5), as KISS-ICP, is
     // what an undeskewed scan registers to, so the first frames (before a motion estimate
     // exists) agree with the rest; 0 = the sweep start (the simulator's ground truth).
@@ -98,6 +100,7 @@ struct PipelineConfig {
     ConfigNode metric;
     ConfigNode kernel;
     SolverConfig solver;
+    AdaptiveGateConfig gate;
     int bootstrap_scans = 0;  // frame-to-frame ICP for the first N scans
     ConfigNode bootstrap_association;
     // What the bootstrap (and the lost-track fallback) registers against: the previous scan

@@ -124,9 +124,10 @@ RunSummary runSequence(const RunOptions& options) {
         const FrameResult result = pipeline.processFrame(frame.scan, given);
         const Map& map = pipeline.map();
         for (const auto& [stage, seconds] : result.timings.stages) timings.add(stage, seconds);
-        writer.addFrame(i, result.pose, timings,
-                        {toString(result.status), result.iterations, result.correspondences},
-                        {map.memoryBytes(), map.memoryParts(), map.statistics()});
+        writer.addFrame(
+            i, result.pose, timings,
+            {toString(result.status), result.iterations, result.correspondences, result.gate},
+            {map.memoryBytes(), map.memoryParts(), map.statistics()});
         local_meshes.update(map.target(), i);
         estimate.poses.push_back(result.pose);
         if (result.status == TrackStatus::Lost) ++summary.lost_frames;

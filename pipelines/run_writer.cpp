@@ -33,7 +33,7 @@ RunWriter::RunWriter(const std::string& out_dir, const std::vector<std::string>&
     poses_ = openPartial(path("poses.txt"));
     timings_ = openPartial(path("timings.csv"));
     memory_ = openPartial(path("memory.csv"));
-    timings_ << "frame,status,iterations,correspondences";
+    timings_ << "frame,status,iterations,correspondences,gate";
     for (const auto& s : stages_) timings_ << "," << s;
     timings_ << ",total\n";
 }
@@ -102,7 +102,7 @@ void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings&
     }
     poses_ << line << "\n";
     timings_ << index << "," << track.status << "," << track.iterations << ","
-             << track.correspondences;
+             << track.correspondences << "," << track.gate;
     for (const auto& s : stages_) timings_ << "," << timings.get(s);
     timings_ << "," << timings.total() << "\n";
     memory_ << index << "," << map.bytes;

@@ -42,6 +42,7 @@ struct FrameTrack {
     std::string status;
     int iterations = 0;
     std::size_t correspondences = 0;
+    double gate = 0.0;  // the association's outlier gate [m]
 };
 
 class RunWriter {

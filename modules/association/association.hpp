@@ -22,6 +22,10 @@ public:
     // True when each target lies on the source point's own sensor ray (ray casting): the
     // difference p - q then measures range only, so a metric must use the target normal.
     virtual bool pairsAlongRays() const { return false; }
+    // The outlier gate from now on [m]: pairs farther apart are dropped (an adaptive gate,
+    // registration/adaptive_gate.hpp, sets it before every scan).
+    virtual void setMaxDistance(double metres) = 0;
+    virtual double maxDistance() const = 0;
     // Use `target` from now on; rebuilds the search structure only if its version changed.
     virtual void setTarget(const RegistrationTarget& target) = 0;
     // Pairs for `points` (world frame, under the current pose estimate) seen from `origin`

@@ -30,6 +30,8 @@ public:
 
     std::vector<TargetKind> accepts() const override { return {TargetKind::Mesh}; }
     bool providesNormals() const override { return true; }
+    void setMaxDistance(double metres) override { config_.max_distance = metres; }
+    double maxDistance() const override { return config_.max_distance; }
     void setTarget(const RegistrationTarget& target) override;
     void associate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
                    Correspondences& out) const override;

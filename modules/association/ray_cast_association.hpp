@@ -36,6 +36,8 @@ public:
         return {TargetKind::Mesh, TargetKind::RayScene};
     }
     bool providesNormals() const override { return true; }
+    void setMaxDistance(double metres) override { config_.max_distance = metres; }
+    double maxDistance() const override { return config_.max_distance; }
     bool pairsAlongRays() const override { return true; }
     void setTarget(const RegistrationTarget& target) override;
     void associate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,

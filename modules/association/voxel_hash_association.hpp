@@ -19,6 +19,8 @@ public:
 
     std::vector<TargetKind> accepts() const override { return {TargetKind::Voxels}; }
     bool providesNormals() const override { return false; }
+    void setMaxDistance(double metres) override { config_.max_distance = metres; }
+    double maxDistance() const override { return config_.max_distance; }
     void setTarget(const RegistrationTarget& target) override { voxels_ = target.voxels; }
     void associate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
                    Correspondences& out) const override;

@@ -96,3 +96,26 @@ TEST_CASE("voxel_hash and the kd-tree search give the same poses with a gate of 
         CHECK(d.angle() < 1e-6);
     }
 }
+
+TEST_CASE("frame_to_map.yaml with the adaptive gate tracks and narrows its gate",
+          "[pipeline][point_map][gate]") {
+    PipelineConfig config = PipelineConfig::load(kConfig);
+    config.gate.adaptive = true;
+    OdometryPipeline pipeline(config);
+    CHECK(pipeline.resolvedConfig()["registration"]["gate"]["adaptive"].as<bool>());
+    std::vector<double> gates;
+    for (std::size_t i = 0; i < city().numFrames(); ++i) {
+        const FrameResult r = pipeline.processFrame(city().frame(i).scan);
+        if (r.status == TrackStatus::Tracked) gates.push_back(r.gate);
+        const SE3 truth = city().sensorPose(city().frameTime(0)).inverse() *
+                          city().sensorPose(city().frameTime(i));
+        CHECK((r.pose.translation() - truth.translation()).norm() < 0.02);
+    }
+    REQUIRE(gates.size() >= 8);
+    CHECK(gates.front() == config.gate.initial);  // nothing measured before the first scan
+    // Then 3 RMS deviations of the constant-velocity model: the first prediction (no motion
+    // yet) is a metre off, the later ones centimetres, so the gate shrinks scan by scan
+    // (measured: 2.98 m after the first, 1.20 m after the eleventh).
+    for (std::size_t i = 2; i < gates.size(); ++i) CHECK(gates[i] < gates[i - 1]);
+    CHECK(gates.back() < 1.5);
+}
