@@ -26,6 +26,14 @@
 #     reference keeps extrapolated Poisson blobs that the 10 % pruning misses);
 #   - fuser.merge: nearest_view merges a wall seen by two windows into one sheet (the
 #     reference removes bit-identical duplicates only, so overlapping walls stay doubled).
+# mesher.threads: 0 runs pcl::Poisson on all cores: 12.2 s a window against 20.5 s on one (2
+# cores, idle, 4 windows of the city); the poses move by at most 44 um over 8 windows and the
+# mesh by 86 of 254k vertices, and two runs on the same machine gave bit-identical poses. It is
+# the one step of the method that can use both cores: each scan registers on the mesh of the
+# window ending at the previous scan, whose pose that registration gives, so windows cannot be
+# meshed ahead of the odometry without changing the method (puma_async.yaml does, below).
+# Use threads: 1 with experiment --workers > 1 (OpenMP threads spinning against each other
+# made a window 1.6x slower than one thread), or for results independent of the core count.
 # puma_async.yaml meshes in the background (odometry at the sensor's rate).
 preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.0}
 normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0,
@@ -46,6 +54,6 @@ map:
   async: false          # true: re-mesh in the background, register on the latest mesh
   voxel: 0.1            # one point a 10 cm voxel in the window before Poisson
   mesher: {type: poisson, backend: pcl, density: support, density_radius: 0.0, depth: 10,
-           scale: 1.1, threads: 1, max_distance: 1.0}
+           scale: 1.1, threads: 0, max_distance: 1.0}
   pruner: {type: density_quantile, quantile: 0.1}
   fuser: {type: mesh_window, every: 30, merge: nearest_view, distance: 0.1, normal_angle: 45.0}

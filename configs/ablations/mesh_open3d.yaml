@@ -3,4 +3,5 @@
 # that support each vertex. Figures: the README's "Mesh maps".
 base: ../puma.yaml
 map:
-  mesher: {backend: open3d, density: octree}
+  # One thread: Open3D's threaded solver differs by a triangle or two from run to run.
+  mesher: {backend: open3d, density: octree, threads: 1}

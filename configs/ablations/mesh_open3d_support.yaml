@@ -4,4 +4,5 @@
 # against 94.8 / 94.7 % and 3.4 / 3.6 cm with pcl; the map stage took 0.95x pcl's time.
 base: ../puma.yaml
 map:
-  mesher: {backend: open3d}
+  # One thread: Open3D's threaded solver differs by a triangle or two from run to run.
+  mesher: {backend: open3d, threads: 1}

@@ -9,3 +9,6 @@ base: ../puma.yaml
 map:
   remesh_every: 5
   async: true
+  # The background meshing on one core: OpenMP threads spinning against the odometry's TBB
+  # threads slow both.
+  mesher: {threads: 1}

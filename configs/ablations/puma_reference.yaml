@@ -10,5 +10,5 @@ normals: {vertex_map: scan}
 bootstrap: {map: {type: last_scan}}
 map:
   voxel: 0.0
-  mesher: {backend: open3d, density: octree, max_distance: 0.0}
+  mesher: {backend: open3d, density: octree, max_distance: 0.0, threads: 1}
   fuser: {merge: none}

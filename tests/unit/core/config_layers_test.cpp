@@ -88,7 +88,9 @@ TEST_CASE(
         OdometryPipeline(PipelineConfig::load(dir + "puma.yaml")).resolvedConfig();
     const std::set<std::string> vertex_map{"normals.vertex_map"};
     const std::set<std::string> bootstrap{"bootstrap.map"};
-    const std::set<std::string> mesher{"map.mesher.backend", "map.mesher.density"};
+    // Open3D's Poisson on one thread (bit-reproducible), puma.yaml's pcl on all cores.
+    const std::set<std::string> mesher{"map.mesher.backend", "map.mesher.density",
+                                       "map.mesher.threads"};
     const std::set<std::string> voxel{"map.voxel"};
     const std::set<std::string> trim{"map.mesher.max_distance"};
     const std::set<std::string> merge{"map.fuser.merge"};
@@ -107,9 +109,9 @@ TEST_CASE(
         {"register_all_points.yaml", vertex_map},
         {"bootstrap_frame_to_frame.yaml", bootstrap},
         {"mesh_open3d.yaml", mesher},
-        {"mesh_open3d_support.yaml", {"map.mesher.backend"}},
+        {"mesh_open3d_support.yaml", {"map.mesher.backend", "map.mesher.threads"}},
         {"mesh_full_window.yaml", voxel},
-        {"puma_async.yaml", {"map.async", "map.remesh_every"}},
+        {"puma_async.yaml", {"map.async", "map.remesh_every", "map.mesher.threads"}},
         {"puma_reference.yaml", reference}};
     for (const auto& [file, paths] : ablations) {
         INFO(file);

@@ -4,4 +4,6 @@ base: ../../../puma.yaml
 normals: {width: 500, height: 16}   # the 16-beam CI sensor, 500 firings a turn
 bootstrap: {scans: 5}
 tracking: {min_correspondences: 500}
-map: {window: 5, min_scans: 5, remesh_every: 5, mesher: {depth: 7}, fuser: {every: 5}}
+# One Poisson thread: CI runs two tests at once on 2 cores, and its figures stay independent of
+# the machine's core count.
+map: {window: 5, min_scans: 5, remesh_every: 5, mesher: {depth: 7, threads: 1}, fuser: {every: 5}}
