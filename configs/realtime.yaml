@@ -3,26 +3,30 @@
 # scan into a per-chunk Embree scene, so each scan registers on a mesh that already holds the
 # previous scan (mesh latency 0 scans behind, i.e. the target of scan k holds scans 0..k-1).
 #
-# Measured at ba55a35 on the shared 2 cores (load average 2.5-3.5 from other work, so about
-# one core was ours; times are upper bounds), all on the simulated city, seed 1:
-#   lidarmesh bench odometry --config configs/realtime.yaml --world city --frames 150 --seed 1
-#       --no-stage-benchmarks
-#     frame 315 ms median, 613 ms p95 (targets 100 / 150 ms: NOT met); registration 55 ms,
-#     map 240 ms (integration 99, re-meshing 87, scene commit 44 ms median); latency max 0;
-#     per-frame error 6.7 mm, 0.012 deg (target 5 mm: NOT met); drift 0.19 % of 133.8 m
-#     (target 0.1 %: NOT met); ATE 7.8 cm.
+# Measured at 06c7b8f (this file with convergence 1e-3) on the 2 cores here, idle, city seed 1:
+#   lidarmesh bench odometry --config configs/realtime.yaml --frames 150 --no-stage-benchmarks
+#     frame 248 ms median (234-264, 3 runs), 382 ms p95 (targets 100 / 150 ms: NOT met, 2.5x);
+#     registration 23 ms (4 ICP iterations, p95 15), map 200 ms (integration 72, re-meshing 64,
+#     scene commit 55 ms median); CPU 384-443 ms a frame; latency max 0;
+#     per-frame error 5.0 mm, 0.010 deg (target 5 mm: met); drift 0.176 % of 133.8 m
+#     (target 0.1 %: NOT met); ATE 7.6 cm.
 #   lidarmesh simulate --world city --frames 90 --seed 1 --gt-range 50 --out city90
 #   lidarmesh run --config configs/realtime.yaml --data city90 --sequence 00 --out rt
 #   lidarmesh evaluate map --gt city90/ground_truth.ply --mesh rt/mesh.ply
-#     F@10cm 91.9 % (precision 94.3 %, recall 89.7 %; target 94 %: NOT met), accuracy
-#     3.77 cm (target 4 cm: met); 4.6 mm a frame, ATE 1.7 cm over 81.4 m.
+#     F@10cm 91.7 % (precision 94.3 %, recall 89.2 %; target 94 %: NOT met), accuracy
+#     3.54 cm (target 4 cm: met).
+# convergence 1e-3 rather than 1e-4: near the optimum the ray-cast pairs flip between two sets
+# and the update never falls below 1e-4 (15 of 15 iterations on most frames); at 1e-3 the
+# errors are lower (5.0 against 5.8 mm a frame, the same drift) at a quarter of the iterations.
+# map.async: true (latency 1 scan) measured 243 against 248 ms here: the frame is CPU-bound on
+# 2 cores, so the map is updated in the foreground.
 # Where the time goes (perf, map_stats.csv): a scan updates ~1 M TSDF samples (53k rays after
 # the 10 cm integration voxel, ~20 samples each: min_cosine 0.3 follows grazing rays up to
 # 1 m each way, which is what meshes the road beyond a few metres: recall 64 % -> 89 % at
-# ground-truth poses), and a LiDAR scan changes nearly every block in view (4-6k of 5-7k
-# blocks with surface), so re-meshing and the scene rebuild are close to a full local
-# rebuild every scan. Where the F-score is lost: 70 % of the missed ground truth lies 35-60 m
-# from the path, seen only at long range where the rings are 0.3-0.6 m apart.
+# ground-truth poses), and a LiDAR scan changes nearly every block in view (5-6k re-meshed a
+# scan, half of them ending empty), so re-meshing and the scene rebuild are close to a full
+# local rebuild every scan. Where the F-score is lost: 70 % of the missed ground truth lies
+# 35-60 m from the path, seen only at long range where the rings are 0.3-0.6 m apart.
 # Settings measured against each other (90 frames, F@10cm, own poses unless noted):
 #   fill_holes 0 / 1 / 2 / 3 at max_range 50: 90.6 / 91.5 / 91.7 / 91.9 %; fill_holes 2 at
 #   max_range 70 / 100: 92.1 / 92.2 % but re-meshes 2.4x the blocks of fill_holes 0;
@@ -34,7 +38,7 @@ registration:
   association: {type: ray_cast, max_distance: 1.0}
   metric: {type: point_to_plane}
   kernel: {type: huber, scale: 0.5}
-  solver: {max_iterations: 15, convergence: 1.0e-4}
+  solver: {max_iterations: 15, convergence: 1.0e-3}
 bootstrap: {scans: 0, association: {type: point_map, max_distance: 1.0}}
 tracking: {min_correspondences: 500, max_jump: 0.4}
 map:
@@ -51,3 +55,5 @@ map:
   scene_chunk: 4
   target_range: 50.0
   threads: 0
+  async: false              # true: re-mesh in the background, latency 1 scan (see above)
+  hit_normals: interpolated # vertex normals at the hit: ICP converges (facets: it dithers)

@@ -1,8 +1,8 @@
 // configs/realtime.yaml: ray-cast ICP on map: tsdf_blocks builds, and registers 12 frames of
 // the quick simulated city with every frame tracked on the mesh (no bootstrap, no fallback):
-// within 1 cm of the ground-truth motion per frame on average (measured 6.8 mm), 5 cm at
-// worst (measured 1.7 cm; the second frame registers on the mesh of one scan), and 3 cm of
-// the ground truth at the end (measured 5.0 mm).
+// within 1 cm of the ground-truth motion per frame on average (measured 4.6 mm), 5 cm at
+// worst (measured 1.1 cm; the second frame registers on the mesh of one scan), and 3 cm of
+// the ground truth at the end (measured 4.9 mm).
 
 #include <catch2/catch.hpp>
 
