@@ -6,8 +6,8 @@ frame-to-frame ICP is compared against in tests/integration/kitti_odometry_test.
 Settings fixed by the test's specification: voxel 0.25 m, max correspondence 1 m, Huber 0.5,
 constant-velocity initial guess. Run once with Debian's interpreter (python3-open3d):
 
-    /usr/bin/python3 scripts/kitti_open3d_reference.py ../shared/data/kitti00_frames0-7/sequences/00 \
-        tests/fixtures/kitti00_frames0-7_open3d_f2f.txt
+    /usr/bin/python3 scripts/kitti_open3d_reference.py ../shared/data/hdl64_clip0-7 \
+        tests/fixtures/hdl64_clip0-7_open3d_f2f.txt
 """
 import sys
 from pathlib import Path
