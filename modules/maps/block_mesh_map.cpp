@@ -6,8 +6,8 @@
 
 #include <tbb/parallel_for.h>
 
-#include "core/scan_filters.hpp"
 #include "maps/detail/block_mesher.hpp"
+#include "maps/detail/integration_points.hpp"
 #include "maps/detail/tsdf_volume.hpp"
 #include "raycast/embree_block_scene.hpp"
 
@@ -57,6 +57,7 @@ BlockMeshMap::BlockMeshMap(const Config& config) : config_(config) {
     p.linear_weighting = config.weighting == "linear";
     p.min_cosine = config.min_cosine;
     volume_ = std::make_unique<maps_detail::TsdfVolume>(p);
+    rays_ = std::make_unique<maps_detail::IntegrationPoints>();
     arena_ = config.threads > 0 ? std::make_unique<tbb::task_arena>(config.threads)
                                 : std::make_unique<tbb::task_arena>();
     chunk_shift_ = 0;
@@ -99,18 +100,11 @@ void BlockMeshMap::join() {
 void BlockMeshMap::integrateNow(const Scan& scan, const SE3& pose, SceneSlot& slot) {
     origin_ = pose * scan.origin;
     auto start = std::chrono::steady_clock::now();
-    Scan input = config_.max_range > 0.0 ? cropRange(scan, 0.0, config_.max_range) : scan;
-    if (config_.integration_voxel > 0.0) input = voxelDownsample(input, config_.integration_voxel);
-    const bool with_normals = input.hasNormals() && config_.min_cosine < 1.0;
-    std::vector<Eigen::Vector3d> points(input.size()), normals;
-    for (std::size_t i = 0; i < input.size(); ++i) points[i] = pose * input.points[i];
-    if (with_normals) {
-        normals.resize(input.size());
-        for (std::size_t i = 0; i < input.size(); ++i)
-            normals[i] = pose.rotation() * input.normals[i];
-    }
+    rays_->select(scan, pose, config_.max_range, config_.integration_voxel,
+                  config_.min_cosine < 1.0);
     maps_detail::TsdfVolume::BlockChanges changed;
-    arena_->execute([&] { volume_->integrate(points, normals, origin_, margin(), changed); });
+    arena_->execute(
+        [&] { volume_->integrate(rays_->points(), rays_->normals(), origin_, margin(), changed); });
     // Due: blocks whose summed change reached the tolerance (all, at 0), and blocks without a
     // surface that now have samples of both signs. Due blocks outside the ray-cast window wait
     // (as kDue) until their chunk enters it or finish(): nothing casts rays on them before.
@@ -193,7 +187,9 @@ void BlockMeshMap::syncScene(SceneSlot& slot) {
             ++it;
         }
     }
-    // In: the window's chunks new to this scene or re-meshed since it was last set.
+    // In: the window's chunks new to this scene or re-meshed since it was last set, their
+    // meshes assembled in parallel.
+    std::vector<std::pair<unsigned, BlockKey>> changed;
     for (const auto& [chunk, count] : chunk_blocks_) {
         if (!inWindow(chunkCentre(chunk))) continue;
         auto it = slot.ids.find(chunk);
@@ -208,8 +204,19 @@ void BlockMeshMap::syncScene(SceneSlot& slot) {
             }
             it = slot.ids.emplace(chunk, id).first;
         }
-        scene.setBlock(it->second, chunkMesh(chunk));
+        changed.emplace_back(it->second, chunk);
     }
+    // In id order, so that the scene's changes do not depend on the hash tables' order.
+    std::sort(changed.begin(), changed.end());
+    std::vector<TriangleMesh> meshes(changed.size());
+    std::vector<std::pair<unsigned, const TriangleMesh*>> blocks(changed.size());
+    arena_->execute([&] {
+        tbb::parallel_for(std::size_t{0}, changed.size(), [&](std::size_t i) {
+            meshes[i] = chunkMesh(changed[i].second);
+            blocks[i] = {changed[i].first, &meshes[i]};
+        });
+        scene.setBlocks(blocks);
+    });
     slot.stale.clear();
     scene.commit();
 }
@@ -217,21 +224,30 @@ void BlockMeshMap::syncScene(SceneSlot& slot) {
 TriangleMesh BlockMeshMap::chunkMesh(BlockKey chunk_key) const {
     const Eigen::Vector3i first = blockCoord(chunk_key) * (1 << chunk_shift_);
     const int n = 1 << chunk_shift_;
-    TriangleMesh mesh;
+    std::vector<const TriangleMesh*> parts;
+    std::size_t vertices = 0, triangles = 0;
     for (int x = 0; x < n; ++x) {
         for (int y = 0; y < n; ++y) {
             for (int z = 0; z < n; ++z) {
                 const auto it = blocks_.find(blockKey(first.x() + x, first.y() + y, first.z() + z));
                 if (it == blocks_.end()) continue;
-                const TriangleMesh& m = it->second.mesh;
-                const auto offset = static_cast<int>(mesh.vertices.size());
-                mesh.vertices.insert(mesh.vertices.end(), m.vertices.begin(), m.vertices.end());
-                mesh.vertex_normals.insert(mesh.vertex_normals.end(), m.vertex_normals.begin(),
-                                           m.vertex_normals.end());
-                for (const auto& t : m.triangles) {
-                    mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
-                }
+                parts.push_back(&it->second.mesh);
+                vertices += it->second.mesh.vertices.size();
+                triangles += it->second.mesh.triangles.size();
             }
+        }
+    }
+    TriangleMesh mesh;
+    mesh.vertices.reserve(vertices);
+    mesh.vertex_normals.reserve(vertices);
+    mesh.triangles.reserve(triangles);
+    for (const TriangleMesh* m : parts) {
+        const auto offset = static_cast<int>(mesh.vertices.size());
+        mesh.vertices.insert(mesh.vertices.end(), m->vertices.begin(), m->vertices.end());
+        mesh.vertex_normals.insert(mesh.vertex_normals.end(), m->vertex_normals.begin(),
+                                   m->vertex_normals.end());
+        for (const auto& t : m->triangles) {
+            mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
         }
     }
     return mesh;

@@ -81,6 +81,7 @@ class EmbreeBlockScene;
 
 namespace maps_detail {
 class TsdfVolume;
+class IntegrationPoints;
 struct BlockMesh;
 }  // namespace maps_detail
 
@@ -185,6 +186,7 @@ private:
     Config config_;
     int chunk_shift_ = 2;  // log2(scene_chunk)
     std::unique_ptr<maps_detail::TsdfVolume> volume_;
+    std::unique_ptr<maps_detail::IntegrationPoints> rays_;  // the scan's, kept for their buffers
     std::unique_ptr<tbb::task_arena> arena_;
     std::unordered_map<maps_detail::BlockKey, maps_detail::BlockMesh> blocks_;  // non-empty
     // Summed change since meshed, or kDue.

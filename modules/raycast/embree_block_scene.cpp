@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include <tbb/parallel_for.h>
+
 #include <embree3/rtcore.h>
 
 #include "raycast/detail/ray_stream.hpp"
@@ -48,42 +50,64 @@ EmbreeBlockScene::EmbreeBlockScene(const Eigen::Vector3d& offset)
 
 EmbreeBlockScene::~EmbreeBlockScene() = default;
 
-void EmbreeBlockScene::setBlock(unsigned id, const TriangleMesh& mesh) {
-    if (mesh.triangles.empty()) {
-        removeBlock(id);
-        return;
-    }
+void EmbreeBlockScene::setBlock(unsigned id, const TriangleMesh& mesh) { setBlocks({{id, &mesh}}); }
+
+void EmbreeBlockScene::setBlocks(
+    const std::vector<std::pair<unsigned, const TriangleMesh*>>& blocks) {
     Impl& s = *impl_;
-    if (id >= s.blocks.size()) s.blocks.resize(id + 1);
-    Impl::Block& b = s.blocks[id];
-    if (!b.geometry) {
-        b.geometry = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        rtcSetGeometryBuildQuality(b.geometry, RTC_BUILD_QUALITY_LOW);
-        rtcAttachGeometryByID(s.scene, b.geometry, id);
-        ++s.live;
-    } else {
-        s.triangles -= b.planes.size();
+    // Serially, what touches the scene: geometries attached, buffers allocated.
+    struct Fill {
+        const TriangleMesh* mesh;
+        unsigned id;  // not a pointer into s.blocks: it may grow while the fills are listed
+        float* vertices;
+        unsigned* indices;
+    };
+    std::vector<Fill> fills;
+    fills.reserve(blocks.size());
+    for (const auto& [id, mesh] : blocks) {
+        if (mesh->triangles.empty()) {
+            removeBlock(id);
+            continue;
+        }
+        if (id >= s.blocks.size()) s.blocks.resize(id + 1);
+        Impl::Block& b = s.blocks[id];
+        if (!b.geometry) {
+            b.geometry = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+            rtcSetGeometryBuildQuality(b.geometry, RTC_BUILD_QUALITY_LOW);
+            rtcAttachGeometryByID(s.scene, b.geometry, id);
+            ++s.live;
+        } else {
+            s.triangles -= b.planes.size();
+        }
+        // New buffers on the attached geometry: Embree rebuilds its BVH at the next commit.
+        auto* vertices = static_cast<float*>(
+            rtcSetNewGeometryBuffer(b.geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                    3 * sizeof(float), mesh->vertices.size()));
+        auto* indices = static_cast<unsigned*>(
+            rtcSetNewGeometryBuffer(b.geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(unsigned), mesh->triangles.size()));
+        raycast_detail::throwOnDeviceError(s.device, "allocating a block's buffers");
+        fills.push_back({mesh, id, vertices, indices});
     }
-    // New buffers on the attached geometry: Embree rebuilds its BVH at the next scene commit.
-    auto* vertices = static_cast<float*>(
-        rtcSetNewGeometryBuffer(b.geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                3 * sizeof(float), mesh.vertices.size()));
-    auto* indices = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(b.geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                3 * sizeof(unsigned), mesh.triangles.size()));
-    raycast_detail::throwOnDeviceError(s.device, "allocating a block's buffers");
-    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-        const Eigen::Vector3f v = (mesh.vertices[i] - s.offset).cast<float>();
-        std::copy(v.data(), v.data() + 3, vertices + 3 * i);
+    // In parallel, each block's own memory: its buffers and hit planes.
+    tbb::parallel_for(std::size_t{0}, fills.size(), [&](std::size_t f) {
+        const Fill& fill = fills[f];
+        const TriangleMesh& mesh = *fill.mesh;
+        for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+            const Eigen::Vector3f v = (mesh.vertices[i] - s.offset).cast<float>();
+            std::copy(v.data(), v.data() + 3, fill.vertices + 3 * i);
+        }
+        for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+            for (int k = 0; k < 3; ++k)
+                fill.indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
+        }
+        s.blocks[fill.id].planes.assign(mesh, mesh.vertex_normals.size() == mesh.vertices.size());
+    });
+    for (const Fill& fill : fills) {
+        rtcCommitGeometry(s.blocks[fill.id].geometry);
+        s.triangles += s.blocks[fill.id].planes.size();
+        ++s.pending;
     }
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-        for (int k = 0; k < 3; ++k)
-            indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
-    }
-    rtcCommitGeometry(b.geometry);
-    b.planes.assign(mesh, mesh.vertex_normals.size() == mesh.vertices.size());
-    s.triangles += b.planes.size();
-    ++s.pending;
 }
 
 void EmbreeBlockScene::removeBlock(unsigned id) {

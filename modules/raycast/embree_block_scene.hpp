@@ -14,6 +14,8 @@
 
 #include <cstddef>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -33,6 +35,9 @@ public:
     // what it held; an empty mesh removes it. Seen by rays after the next commit(). With the
     // mesh's vertex normals, its hits report the normal interpolated there (TrianglePlanes).
     void setBlock(unsigned id, const TriangleMesh& mesh);
+    // setBlock of each (id, mesh), ids distinct: the buffers and hit planes are filled in
+    // parallel (TBB), the scene itself is changed on the calling thread.
+    void setBlocks(const std::vector<std::pair<unsigned, const TriangleMesh*>>& blocks);
     void removeBlock(unsigned id);
     bool contains(unsigned id) const;
     // Rebuilds what changed since the last commit (none: nothing happens).

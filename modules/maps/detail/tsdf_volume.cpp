@@ -320,18 +320,19 @@ void TsdfVolume::readBlock(const Eigen::Vector3i& block, int margin, float* dist
                 const Leaf* d_leaf = distance_access.probeConstLeaf(leaf_origin);
                 const Leaf* w_leaf = weight_access.probeConstLeaf(leaf_origin);
                 if (!d_leaf || !w_leaf) continue;
+                // A leaf stores z fastest: each (x, y) row of the overlap is one run in both.
+                const float* d_values = d_leaf->buffer().data();
+                const float* w_values = w_leaf->buffer().data();
+                const int z0 = std::max(lz, lo.z());
+                const int run = std::min(lz + kBlockSize - 1, hi.z()) - z0 + 1;
                 for (int x = std::max(lx, lo.x()); x <= std::min(lx + kBlockSize - 1, hi.x());
                      ++x) {
                     for (int y = std::max(ly, lo.y()); y <= std::min(ly + kBlockSize - 1, hi.y());
                          ++y) {
-                        for (int z = std::max(lz, lo.z());
-                             z <= std::min(lz + kBlockSize - 1, hi.z()); ++z) {
-                            const openvdb::Index offset =
-                                Leaf::coordToOffset(openvdb::Coord(x, y, z));
-                            const int i = ((x - lo.x()) * n + (y - lo.y())) * n + (z - lo.z());
-                            distance[i] = d_leaf->getValue(offset);
-                            weight[i] = w_leaf->getValue(offset);
-                        }
+                        const openvdb::Index from = Leaf::coordToOffset(openvdb::Coord(x, y, z0));
+                        const int to = ((x - lo.x()) * n + (y - lo.y())) * n + (z0 - lo.z());
+                        std::copy_n(d_values + from, run, distance + to);
+                        std::copy_n(w_values + from, run, weight + to);
                     }
                 }
             }

@@ -1,6 +1,6 @@
-// EmbreeBlockScene: a scene updated block by block (blocks set, replaced, removed, committed
-// in several rounds) returns the same hits as an EmbreeScene built from scratch from the union
-// of the blocks it holds at that moment.
+// EmbreeBlockScene: a scene updated block by block or in batches (blocks set, replaced,
+// removed, committed in several rounds) returns the same hits as an EmbreeScene built from scratch
+// from the union of the blocks it holds at that moment.
 
 #include <map>
 #include <random>
@@ -99,6 +99,42 @@ TEST_CASE("block scene: updated block by block, it hits as a scene built from sc
     held.clear();
     scene.commit();
     CHECK(scene.numTriangles() == 0u);
+    checkSameHits(scene, held);
+}
+
+TEST_CASE("block scene: blocks set in one batch hit as a scene built from scratch",
+          "[raycast][blocks]") {
+    EmbreeBlockScene scene(Eigen::Vector3d(4.0, 4.0, 0.0));
+    std::map<unsigned, TriangleMesh> held;
+    auto batch = [&](const std::vector<std::pair<unsigned, double>>& lifts) {
+        std::vector<TriangleMesh> meshes;
+        for (const auto& [id, lift] : lifts) {
+            meshes.push_back(tile(static_cast<int>(id % 8), static_cast<int>(id / 8), lift));
+        }
+        std::vector<std::pair<unsigned, const TriangleMesh*>> blocks;
+        for (std::size_t i = 0; i < lifts.size(); ++i) {
+            blocks.emplace_back(lifts[i].first, &meshes[i]);
+            held[lifts[i].first] = meshes[i];
+        }
+        scene.setBlocks(blocks);
+        scene.commit();
+    };
+    // Ascending new ids: the scene's block table grows with each block of the batch, and
+    // each block still gets its own buffers and planes.
+    std::vector<std::pair<unsigned, double>> floor;
+    for (unsigned id = 0; id < 64; ++id) floor.emplace_back(id, 0.0);
+    batch(floor);
+    CHECK(scene.numBlocks() == 64u);
+    checkSameHits(scene, held);
+    // Replaced blocks and, in the same batch, an empty mesh that removes one.
+    const TriangleMesh none;
+    std::vector<std::pair<unsigned, double>> raised;
+    for (unsigned id = 0; id < 64; id += 3) raised.emplace_back(id, 0.4);
+    batch(raised);
+    scene.setBlocks({{5, &none}});
+    held.erase(5);
+    scene.commit();
+    CHECK(!scene.contains(5));
     checkSameHits(scene, held);
 }
 
