@@ -10,6 +10,8 @@
 #     scene commit 55 ms median); CPU 384-443 ms a frame; latency max 0;
 #     per-frame error 5.0 mm, 0.010 deg (target 5 mm: met); drift 0.176 % of 133.8 m
 #     (target 0.1 %: NOT met); ATE 7.6 cm.
+#   At c22c185 (same poses and mesh, byte for byte): 258-279 ms against 272-294 ms for the
+#     binary before it, alternating 150-frame runs on cores shared with niced builds.
 #   lidarmesh simulate --world city --frames 90 --seed 1 --gt-range 50 --out city90
 #   lidarmesh run --config configs/realtime.yaml --data city90 --sequence 00 --out rt
 #   lidarmesh evaluate map --gt city90/ground_truth.ply --mesh rt/mesh.ply
