@@ -10,6 +10,7 @@ PACKAGES=(
   libpcl-dev libflann-dev libnanoflann-dev
   libembree-dev libopen3d-dev libopenvdb-dev
   libcli11-dev catch2 libbenchmark-dev
+  libmeshoptimizer-dev
   python3-matplotlib python3-numpy python3-scipy
 )
 

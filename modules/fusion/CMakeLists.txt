@@ -1,1 +1,2 @@
-lidarmesh_module(fusion DEPENDS lidarmesh_core TBB::tbb)
+find_package(meshoptimizer REQUIRED)
+lidarmesh_module(fusion DEPENDS lidarmesh_core TBB::tbb meshoptimizer::meshoptimizer)

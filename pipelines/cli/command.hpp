@@ -22,5 +22,6 @@ void addEvaluateCommand(CLI::App& app, Action& action);
 void addBenchCommand(CLI::App& app, Action& action);
 void addStagesCommand(CLI::App& app, Action& action);
 void addExperimentCommand(CLI::App& app, Action& action);
+void addDecimateCommand(CLI::App& app, Action& action);
 
 }  // namespace lidarmesh::cli

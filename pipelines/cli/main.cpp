@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     cli::addBenchCommand(app, action);
     cli::addStagesCommand(app, action);
     cli::addExperimentCommand(app, action);
+    cli::addDecimateCommand(app, action);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,259 @@
+#include "fusion/mesh_decimation.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <unordered_map>
+#include <unordered_set>
+
+#include <meshoptimizer.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include "fusion/detail/surface_index.hpp"
+
+namespace lidarmesh {
+
+namespace {
+
+// Halvings of the target before a tile is kept as it was.
+constexpr int kMaxAttempts = 6;
+
+struct PositionHash {
+    std::size_t operator()(const Eigen::Vector3d& p) const {
+        std::size_t h = 0;
+        for (int k = 0; k < 3; ++k) {
+            // +0.0 and -0.0 compare equal: hash them alike.
+            const double x = p[k] == 0.0 ? 0.0 : p[k];
+            h = h * 0x9E3779B97F4A7C15ull + std::hash<double>{}(x);
+        }
+        return h;
+    }
+};
+
+struct TriangleHash {
+    std::size_t operator()(const std::array<int, 3>& t) const {
+        return (static_cast<std::size_t>(t[0]) * 73856093u) ^
+               (static_cast<std::size_t>(t[1]) * 19349669u) ^
+               (static_cast<std::size_t>(t[2]) * 83492791u);
+    }
+};
+
+// The triangle's indices rotated so that the smallest comes first (same winding): two copies
+// of one triangle compare equal, its flipped twin (the other face of a thin wall) does not.
+std::array<int, 3> canonical(const Eigen::Vector3i& t) {
+    int k = 0;
+    if (t[1] < t[k]) k = 1;
+    if (t[2] < t[k]) k = 2;
+    return {t[k], t[(k + 1) % 3], t[(k + 2) % 3]};
+}
+
+void recomputeNormals(TriangleMesh& mesh, bool vertex_normals) {
+    mesh.computeTriangleNormals();
+    if (vertex_normals) {
+        mesh.computeVertexNormals();
+    } else {
+        mesh.vertex_normals.clear();
+    }
+}
+
+}  // namespace
+
+TriangleMesh weldVertices(const TriangleMesh& mesh) {
+    std::unordered_map<Eigen::Vector3d, int, PositionHash> first;
+    first.reserve(mesh.vertices.size());
+    std::vector<int> remap(mesh.vertices.size());
+    std::vector<bool> keep(mesh.vertices.size(), false);
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const auto [it, inserted] = first.emplace(mesh.vertices[i], static_cast<int>(i));
+        remap[i] = it->second;
+        keep[i] = inserted;
+    }
+    TriangleMesh out = mesh;
+    out.triangles.clear();
+    out.triangle_normals.clear();
+    std::unordered_set<std::array<int, 3>, TriangleHash> seen;
+    seen.reserve(mesh.triangles.size());
+    for (const auto& t : mesh.triangles) {
+        const Eigen::Vector3i w(remap[t[0]], remap[t[1]], remap[t[2]]);
+        if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) continue;
+        if (!seen.insert(canonical(w)).second) continue;
+        out.triangles.push_back(w);
+    }
+    out.keepVertices(keep);
+    out.removeUnreferencedVertices();
+    if (!mesh.triangle_normals.empty()) out.computeTriangleNormals();
+    return out;
+}
+
+double sampledDistance(const TriangleMesh& from, const TriangleMesh& to, double limit) {
+    if (from.triangles.empty()) return 0.0;
+    if (to.triangles.empty()) return std::numeric_limits<double>::infinity();
+    std::vector<Eigen::Vector3d> samples = from.vertices;
+    samples.reserve(from.vertices.size() + 4 * from.triangles.size());
+    for (const auto& t : from.triangles) {
+        const Eigen::Vector3d& a = from.vertices[t[0]];
+        const Eigen::Vector3d& b = from.vertices[t[1]];
+        const Eigen::Vector3d& c = from.vertices[t[2]];
+        samples.push_back((a + b + c) / 3.0);
+        samples.push_back(0.5 * (a + b));
+        samples.push_back(0.5 * (b + c));
+        samples.push_back(0.5 * (c + a));
+    }
+    Eigen::Vector3d lo = samples.front(), hi = samples.front();
+    for (const auto& p : samples) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    std::vector<int> ids(to.triangles.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
+    const fusion_detail::SurfaceIndex index(to, ids, limit, lo, hi);
+    const double limit2 = limit * limit;
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, samples.size(), 4096), 0.0,
+        [&](const tbb::blocked_range<std::size_t>& range, double worst) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                const Eigen::Vector3d& p = samples[i];
+                double best = std::numeric_limits<double>::infinity();
+                index.forEachNear(p, [&](int tri) {
+                    const auto& t = to.triangles[tri];
+                    const Eigen::Vector3d q = fusion_detail::closestPointOnTriangle(
+                        p, to.vertices[t[0]], to.vertices[t[1]], to.vertices[t[2]]);
+                    best = std::min(best, (q - p).squaredNorm());
+                });
+                if (best > limit2) return std::numeric_limits<double>::infinity();
+                worst = std::max(worst, std::sqrt(best));
+            }
+            return worst;
+        },
+        [](double a, double b) { return std::max(a, b); });
+}
+
+namespace {
+
+// One tile's simplification: the triangles `tris` of `mesh` (global indices) decimated on their
+// own, their open borders - the tile's cut included - locked; the result in global indices.
+struct TileResult {
+    std::vector<Eigen::Vector3i> triangles;
+    double error = 0.0;
+    int attempts = 0;
+    bool over_bound = false;  // every simplification exceeded the bound: kept as it was
+};
+
+TileResult decimateTile(const TriangleMesh& mesh, const std::vector<int>& tris, double max_error) {
+    TileResult result;
+    TriangleMesh local;
+    std::unordered_map<int, int> local_of;
+    std::vector<int> global_of;
+    for (const int t : tris) {
+        Eigen::Vector3i lt;
+        for (int k = 0; k < 3; ++k) {
+            const int g = mesh.triangles[t][k];
+            const auto [it, inserted] = local_of.emplace(g, static_cast<int>(global_of.size()));
+            if (inserted) {
+                global_of.push_back(g);
+                local.vertices.push_back(mesh.vertices[g]);
+            }
+            lt[k] = it->second;
+        }
+        local.triangles.push_back(lt);
+    }
+    for (const int t : tris) result.triangles.push_back(mesh.triangles[t]);
+    // Float positions about the tile's first vertex: kilometres from the origin, float
+    // coordinates would carry millimetre steps into the error.
+    const Eigen::Vector3d origin = local.vertices.front();
+    std::vector<float> positions(3 * local.vertices.size());
+    for (std::size_t i = 0; i < local.vertices.size(); ++i) {
+        const Eigen::Vector3f p = (local.vertices[i] - origin).cast<float>();
+        std::copy(p.data(), p.data() + 3, positions.begin() + 3 * i);
+    }
+    std::vector<unsigned> indices(3 * local.triangles.size());
+    for (std::size_t i = 0; i < local.triangles.size(); ++i) {
+        for (int k = 0; k < 3; ++k)
+            indices[3 * i + k] = static_cast<unsigned>(local.triangles[i][k]);
+    }
+    const float scale =
+        meshopt_simplifyScale(positions.data(), local.vertices.size(), 3 * sizeof(float));
+    if (!(scale > 0.0F)) return result;
+    std::vector<unsigned> out(indices.size());
+    double target = max_error;
+    for (int attempt = 0; attempt < kMaxAttempts; ++attempt, target *= 0.5) {
+        ++result.attempts;
+        const std::size_t count = meshopt_simplify(
+            out.data(), indices.data(), indices.size(), positions.data(), local.vertices.size(),
+            3 * sizeof(float), 0, static_cast<float>(target / scale), meshopt_SimplifyLockBorder,
+            nullptr);
+        if (count == indices.size()) return result;  // nothing to collapse at this target
+        TriangleMesh candidate = local;
+        candidate.triangles.clear();
+        for (std::size_t i = 0; i + 2 < count; i += 3) {
+            candidate.triangles.emplace_back(static_cast<int>(out[i]), static_cast<int>(out[i + 1]),
+                                             static_cast<int>(out[i + 2]));
+        }
+        const double limit = 2.0 * max_error;
+        const double error = std::max(sampledDistance(local, candidate, limit),
+                                      sampledDistance(candidate, local, limit));
+        if (error > max_error) continue;
+        result.triangles.clear();
+        for (const auto& t : candidate.triangles) {
+            result.triangles.emplace_back(global_of[t[0]], global_of[t[1]], global_of[t[2]]);
+        }
+        result.error = error;
+        return result;
+    }
+    result.over_bound = true;
+    return result;
+}
+
+}  // namespace
+
+TriangleMesh decimateMesh(const TriangleMesh& mesh, const MeshDecimationConfig& config,
+                          MeshDecimationReport* report) {
+    MeshDecimationReport r;
+    r.input_vertices = mesh.vertices.size();
+    r.input_triangles = mesh.triangles.size();
+    const bool vertex_normals = mesh.vertex_normals.size() == mesh.vertices.size();
+    TriangleMesh out = weldVertices(mesh);
+    r.welded_vertices = out.vertices.size();
+    if (config.max_error > 0.0 && !out.triangles.empty()) {
+        // Triangles by the tile (a column over x, y) of their centroid, tiles in key order.
+        // Columns, not cubes: a cube's floor would cut the road plane (noise puts every
+        // other triangle's centroid on the other side) into two tiles, each with the other's
+        // triangles as holes to lock.
+        std::map<std::array<int, 2>, std::vector<int>> tiles;
+        for (std::size_t i = 0; i < out.triangles.size(); ++i) {
+            const auto& t = out.triangles[i];
+            const Eigen::Vector3d c =
+                (out.vertices[t[0]] + out.vertices[t[1]] + out.vertices[t[2]]) /
+                (3.0 * config.tile);
+            tiles[{static_cast<int>(std::floor(c.x())), static_cast<int>(std::floor(c.y()))}]
+                .push_back(static_cast<int>(i));
+        }
+        std::vector<const std::vector<int>*> lists;
+        for (const auto& [key, tris] : tiles) lists.push_back(&tris);
+        std::vector<TileResult> results(lists.size());
+        tbb::parallel_for(std::size_t{0}, lists.size(), [&](std::size_t i) {
+            results[i] = decimateTile(out, *lists[i], config.max_error);
+        });
+        out.triangles.clear();
+        for (const TileResult& t : results) {
+            out.triangles.insert(out.triangles.end(), t.triangles.begin(), t.triangles.end());
+            r.measured_error = std::max(r.measured_error, t.error);
+            r.attempts = std::max(r.attempts, t.attempts);
+            r.tiles += 1;
+            r.tiles_kept += t.over_bound ? 1 : 0;
+        }
+        out.triangle_normals.clear();
+        out.removeUnreferencedVertices();
+    }
+    recomputeNormals(out, vertex_normals);
+    r.output_vertices = out.vertices.size();
+    r.output_triangles = out.triangles.size();
+    if (report) *report = r;
+    return out;
+}
+
+}  // namespace lidarmesh
