@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 
 #include "fusion/detail/surface_index.hpp"
+#include "fusion/mesh_decimation.hpp"
 
 namespace lidarmesh {
 
@@ -164,7 +165,9 @@ void appendWithoutDuplicates(TriangleMesh& global, const TriangleMesh& window,
 
 void MeshWindowFuser::fuse(TriangleMesh& global, const TriangleMesh& window_in) const {
     if (window_in.empty()) return;
-    TriangleMesh window = window_in;
+    MeshDecimationConfig decimation;
+    decimation.max_error = config_.max_error;
+    TriangleMesh window = config_.max_error > 0.0 ? decimateMesh(window_in, decimation) : window_in;
     if (window.triangle_normals.size() != window.triangles.size()) window.computeTriangleNormals();
     if (global.triangle_normals.size() != global.triangles.size()) global.computeTriangleNormals();
 

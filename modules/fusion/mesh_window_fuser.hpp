@@ -21,6 +21,14 @@
 // overlap, no two same-facing sheets closer than `distance` remain.
 // In every mode bit-identical vertices are then merged and repeated triangles dropped, as the
 // reference does. Opposite faces of a thin wall have opposite normals and are both kept.
+//
+// With max_error > 0 the window is first welded and decimated within that bound
+// (fusion/mesh_decimation.hpp): flat road and walls need few triangles, and the global mesh
+// keeps what the window's surface needs rather than one triangle per Poisson cell. Off by
+// default: the overlap test above judges a triangle by its centroid, and a decimated
+// window's large triangles can reach past the other window's edge with their centroid over
+// it (measured on the two-window wall of mesh_map_test: 34 of 1118 rays through two sheets,
+// against none undecimated). Decimating the finished mesh (`lidarmesh decimate`) is exact.
 
 #include <string>
 
@@ -35,6 +43,7 @@ public:
         std::string merge = "nearest_view";
         double distance = 0.1;       // metres: closer surfaces are one surface
         double normal_angle = 45.0;  // degrees
+        double max_error = 0.0;      // metres, 0 = no decimation
         template <class V>
         void fields(V& v) {
             v("every", every, "fuse the local mesh every M scans");
@@ -42,12 +51,16 @@ public:
               "overlapping surface: keep the nearer view, keep the first, or stack (reference)");
             v("distance", distance, "surfaces closer than this are the same surface [m]");
             v("normal_angle", normal_angle, "... if their normals differ by less than this [deg]");
+            v("max_error", max_error,
+              "decimate each window within this distance of its surface before fusing [m], "
+              "0 = off");
         }
         void validate(const ConfigNode& node) const {
             require(every >= 1, node, "every", ">= 1", every);
             require(distance > 0.0, node, "distance", "> 0", distance);
             require(normal_angle > 0.0 && normal_angle < 90.0, node, "normal_angle", "in (0, 90)",
                     normal_angle);
+            require(max_error >= 0.0, node, "max_error", ">= 0 m (0 = no decimation)", max_error);
         }
     };
     explicit MeshWindowFuser(const Config& config) : config_(config) {}

@@ -6,6 +6,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "fusion/mesh_decimation.hpp"
 #include "maps/detail/block_mesher.hpp"
 #include "maps/detail/integration_points.hpp"
 #include "maps/detail/tsdf_volume.hpp"
@@ -48,6 +49,7 @@ void BlockMeshMap::Config::validate(const ConfigNode& node) const {
             scene_chunk);
     require(target_range >= 0.0, node, "target_range", ">= 0", target_range);
     require(threads >= 0, node, "threads", ">= 0", threads);
+    require(mesh_max_error >= 0.0, node, "mesh_max_error", ">= 0 m (0 = off)", mesh_max_error);
 }
 
 BlockMeshMap::BlockMeshMap(const Config& config) : config_(config) {
@@ -366,7 +368,11 @@ std::optional<TriangleMesh> BlockMeshMap::mesh() const {
     std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> all;
     all.reserve(blocks_.size());
     for (const auto& [key, block] : blocks_) all.emplace_back(key, &block);
-    return weld(std::move(all));
+    TriangleMesh welded = weld(std::move(all));
+    if (config_.mesh_max_error <= 0.0) return welded;
+    MeshDecimationConfig decimation;
+    decimation.max_error = config_.mesh_max_error;
+    return decimateMesh(welded, decimation);
 }
 
 TriangleMesh BlockMeshMap::extractAll() const {

@@ -24,6 +24,7 @@
 //     threads: 0               # integration and re-meshing threads (TBB), 0 = all cores
 //     async: false             # true: update the map in a background thread (latency 1 scan)
 //     hit_normals: interpolated  # interpolated (vertex normals at the hit) | facet
+//     mesh_max_error: 0.0      # decimate mesh() within this distance [m], 0 = off
 //
 // Why the 8^3 blocks are grouped into chunks for Embree: a scan changes thousands of blocks,
 // and one Embree geometry per block costs more in per-geometry build overhead and in
@@ -102,6 +103,7 @@ public:
         int threads = 0;
         bool async = false;
         std::string hit_normals = "interpolated";
+        double mesh_max_error = 0.0;
         template <class V>
         void fields(V& v) {
             v("voxel_size", voxel_size, "voxel edge [m]");
@@ -129,6 +131,9 @@ public:
             v("hit_normals", hit_normals, Choices{"interpolated", "facet"},
               "normal of a ray's hit: the block's vertex normals interpolated there, or the "
               "hit triangle's");
+            v("mesh_max_error", mesh_max_error,
+              "decimate the global mesh (mesh(), mesh.ply) within this distance of its "
+              "surface [m], 0 = off");
         }
         void validate(const ConfigNode& node) const;
     };
@@ -149,7 +154,8 @@ public:
     // Waits for the update in flight, re-meshes the blocks still pending and makes the target
     // hold every scan.
     void finish() override;
-    // The union of every block's mesh, welded (after the update in flight).
+    // The union of every block's mesh, welded (after the update in flight), and decimated
+    // within mesh_max_error if set (fusion/mesh_decimation.hpp).
     std::optional<TriangleMesh> mesh() const override;
 
     // The TSDF's marching cubes from scratch: every block re-meshed (what the blocks kept

@@ -1,9 +1,11 @@
 // fuser: {type: mesh_window}: a wall seen by two windows (3 cm apart, as pose drift leaves
 // them) becomes one sheet, each part from the window that saw it closer; the reference's
-// stacking keeps two; opposite faces of a thin wall both stay; exact duplicates go.
+// stacking keeps two; opposite faces of a thin wall both stay; exact duplicates go; with
+// max_error a window is decimated within that bound.
 
 #include <catch2/catch.hpp>
 
+#include "fusion/mesh_decimation.hpp"
 #include "fusion/mesh_window_fuser.hpp"
 #include "unit/meshing/mesh_test_support.hpp"
 
@@ -130,4 +132,21 @@ TEST_CASE("mesh_window fuser: fusing the same window twice adds nothing", "[fusi
         CHECK(global.vertices.size() == a.vertices.size());
         CHECK(global.triangles.size() == a.triangles.size());
     }
+}
+
+TEST_CASE("mesh_window fuser: with max_error a window joins decimated, within the bound",
+          "[fusion][fus][decimation]") {
+    const TriangleMesh wall = gridWall(0.0, 0.0, 4.0, 2.0);
+    MeshWindowFuser::Config c;
+    c.max_error = 0.01;
+    TriangleMesh global;
+    MeshWindowFuser(c).fuse(global, wall);
+    // A flat wall needs few triangles, not 2 per 10 cm cell (its border is kept: 140 edges,
+    // so about as many triangles); it still blocks every ray.
+    CHECK(global.triangles.size() < wall.triangles.size() / 10);
+    const SheetCount sheets = countSheets(global, 0.2, 3.8);
+    CHECK(sheets.one == sheets.rays);
+    CHECK(std::max(sampledDistance(wall, global, 0.05), sampledDistance(global, wall, 0.05)) <=
+          0.01);
+    CHECK(global.hasAttribute("view_distance"));
 }

@@ -1,7 +1,8 @@
 // map: {type: tsdf_blocks} in the simulated box room (room_scans.hpp): the blocks re-meshed
 // scan by scan give the mesh a full extraction of the same TSDF gives; the mesh lies within a
 // voxel of the walls, covers what was seen, with normals to free space and no doubled wall;
-// the result does not depend on the thread count; the target is a committed ray-cast scene
+// the result does not depend on the thread count; mesh_max_error decimates the mesh within
+// its bound; the target is a committed ray-cast scene
 // that hits the walls; the configuration is checked key by key.
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "core/kdtree.hpp"
+#include "fusion/mesh_decimation.hpp"
 #include "maps/block_mesh_map.hpp"
 #include "raycast/ray_caster.hpp"
 #include "unit/maps/room_scans.hpp"
@@ -146,6 +148,20 @@ TEST_CASE("tsdf_blocks: one and two threads (integration, re-meshing) give the s
     REQUIRE(one.triangles.size() == two.triangles.size());
     CHECK(one.vertices == two.vertices);
     CHECK(one.triangles == two.triangles);
+}
+
+TEST_CASE("tsdf_blocks: with mesh_max_error the mesh is decimated within that distance",
+          "[maps][tsdf_blocks][decimation]") {
+    const RoomScans data = roomScans(1);
+    const auto full = buildMap("type: tsdf_blocks\n", data)->mesh();
+    const auto compact = buildMap("type: tsdf_blocks\nmesh_max_error: 0.02\n", data)->mesh();
+    REQUIRE(full);
+    REQUIRE(compact);
+    // The room's flat walls need far fewer triangles than one per cell.
+    CHECK(compact->triangles.size() < full->triangles.size() / 2);
+    CHECK(std::max(sampledDistance(*full, *compact, 0.1), sampledDistance(*compact, *full, 0.1)) <=
+          0.02);
+    CHECK(compact->vertex_normals.size() == compact->vertices.size());
 }
 
 TEST_CASE("tsdf_blocks: with async the target is one scan behind and the mesh is the same",
