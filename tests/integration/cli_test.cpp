@@ -32,7 +32,8 @@ std::size_t countLines(const fs::path& p) {
 }  // namespace
 
 TEST_CASE("--help works for the tool and every subcommand", "[cli]") {
-    for (const std::string cmd : {"", "run", "simulate", "evaluate", "bench", "stages"}) {
+    for (const std::string cmd :
+         {"", "run", "simulate", "evaluate", "bench", "stages", "experiment", "decimate"}) {
         std::string out;
         INFO(cmd);
         CHECK(runCli(cmd + " --help", &out) == 0);
@@ -53,8 +54,7 @@ TEST_CASE("A misspelt stage type exits 2 naming the file, line, key and valid ty
     CHECK(runCli("run --config " + cfg.string() + " --data " + dir.string() + " --out " +
                      (dir / "out").string(),
                  &out) == 2);
-    CHECK_THAT(out, Catch::Contains("typo.yaml:3") &&
-                        Catch::Contains("registration.kernel.type") &&
+    CHECK_THAT(out, Catch::Contains("typo.yaml:3") && Catch::Contains("registration.kernel.type") &&
                         Catch::Contains("unknown kernel type 'hubber'") &&
                         Catch::Contains("valid types: cauchy, geman_mcclure, huber"));
     CHECK(!fs::exists(dir / "out"));
@@ -86,7 +86,8 @@ TEST_CASE("run writes a complete, self-describing run folder", "[cli][sim]") {
                    &out) == 0);
     const fs::path res = dir / "res";
     REQUIRE(runCli("run --config " + config("frame_to_map.yaml") + " --data " +
-                       (dir / "data").string() + " --sequence 00 --frames 1:6 --out " + res.string(),
+                       (dir / "data").string() + " --sequence 00 --frames 1:6 --out " +
+                       res.string(),
                    &out) == 0);
     INFO(out);
     CHECK_THAT(out, Catch::Contains("5 frames") && Catch::Contains("ATE"));
@@ -213,4 +214,43 @@ TEST_CASE("evaluate map: a mesh or a cloud against a ground-truth cloud", "[cli]
     // A point cloud given as --mesh is a data error naming the file.
     CHECK(runCli("evaluate map --gt " + g + " --mesh " + c, &out) == 1);
     CHECK_THAT(out, Catch::Contains("model.ply") && Catch::Contains("--cloud"));
+}
+
+TEST_CASE("decimate writes a smaller mesh within its bound, and refuses bad arguments",
+          "[cli][decimation]") {
+    const auto dir = scratchDir("cli_decimate");
+    // A 4 m x 4 m floor of 10 cm cells, 3200 triangles.
+    lidarmesh::TriangleMesh floor;
+    for (int i = 0; i <= 40; ++i)
+        for (int j = 0; j <= 40; ++j) floor.vertices.emplace_back(0.1 * i, 0.1 * j, 0.0);
+    for (int i = 0; i < 40; ++i) {
+        for (int j = 0; j < 40; ++j) {
+            const int v = i * 41 + j;
+            floor.triangles.emplace_back(v, v + 41, v + 42);
+            floor.triangles.emplace_back(v, v + 42, v + 1);
+        }
+    }
+    const fs::path in = dir / "floor.ply", out_ply = dir / "compact.ply";
+    lidarmesh::writePly(in.string(), floor);
+    std::string out;
+    REQUIRE(runCli("decimate " + in.string() + " --out " + out_ply.string() +
+                       " --max-error 0.01 --json " + (dir / "d.json").string(),
+                   &out) == 0);
+    const lidarmesh::TriangleMesh compact = lidarmesh::readPly(out_ply.string());
+    CHECK(compact.triangles.size() < floor.triangles.size() / 10);
+    const auto j = nlohmann::json::parse(std::ifstream(dir / "d.json"));
+    CHECK(j["input_triangles"] == 3200);
+    CHECK(j["output_triangles"] == compact.triangles.size());
+    CHECK(j["measured_error_m"].get<double>() <= 0.01);
+    // The input as output, a negative bound, a missing mesh: usage errors, nothing written.
+    CHECK(runCli("decimate " + in.string() + " --out " + in.string(), &out) == 2);
+    CHECK_THAT(out, Catch::Contains("is the input mesh"));
+    CHECK(
+        runCli("decimate " + in.string() + " --out " + (dir / "x.ply").string() + " --max-error -1",
+               &out) == 2);
+    CHECK(runCli("decimate " + (dir / "none.ply").string() + " --out " + (dir / "x.ply").string(),
+                 &out) == 2);
+    CHECK_THAT(out, Catch::Contains("none.ply"));
+    CHECK(!fs::exists(dir / "x.ply"));
+    CHECK(lidarmesh::readPly(in.string()).triangles.size() == 3200);
 }
