@@ -1,5 +1,6 @@
 #include "pipelines/run_sequence.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -131,6 +132,18 @@ RunSummary runSequence(const RunOptions& options) {
         local_meshes.update(map.target(), i);
         estimate.poses.push_back(result.pose);
         if (result.status == TrackStatus::Lost) ++summary.lost_frames;
+        if (const std::size_t dropped = frame.scan.non_finite_dropped; dropped > 0) {
+            // Once, then summed up after the run: a driver's no-return points recur every scan.
+            if (summary.scans_with_non_finite == 0) {
+                std::fprintf(stderr,
+                             "lidarmesh: warning: %s: %zu of %zu points have NaN or Inf "
+                             "coordinates, left out (counted per scan in run.json)\n",
+                             frame.source.c_str(), dropped, dropped + frame.scan.size());
+            }
+            ++summary.scans_with_non_finite;
+            summary.non_finite_dropped += dropped;
+            summary.non_finite_max = std::max(summary.non_finite_max, dropped);
+        }
         ++summary.frames;
         if (options.progress) progress.update(summary.frames);
     }
@@ -156,6 +169,16 @@ RunSummary runSequence(const RunOptions& options) {
     info["wall_time_s"] = summary.wall_seconds;
     info["mean_hz"] = summary.wall_seconds > 0 ? summary.frames / summary.wall_seconds : 0.0;
     info["lost_frames"] = summary.lost_frames;
+    info["non_finite_points"] = {{"dropped", summary.non_finite_dropped},
+                                 {"scans", summary.scans_with_non_finite},
+                                 {"max_in_a_scan", summary.non_finite_max}};
+    if (summary.scans_with_non_finite > 1) {
+        std::fprintf(stderr,
+                     "lidarmesh: warning: %zu points with NaN or Inf coordinates left out in %zu "
+                     "scans (at most %zu in one)\n",
+                     summary.non_finite_dropped, summary.scans_with_non_finite,
+                     summary.non_finite_max);
+    }
     if (options.save_local_meshes > 0) info["local_meshes_saved"] = local_meshes.saved();
     info["poses_source"] = pipeline.usesGroundTruthPoses() ? "ground_truth" : "estimated";
     if (gt) {

@@ -36,6 +36,8 @@ struct RunSummary {
     double wall_seconds = 0.0;
     std::optional<OdometryErrors> errors;  // when the data has ground truth
     std::size_t lost_frames = 0;
+    // Points the readers left out for NaN / Inf coordinates: in all, scans with any, most in one.
+    std::size_t non_finite_dropped = 0, scans_with_non_finite = 0, non_finite_max = 0;
 };
 
 RunSummary runSequence(const RunOptions& options);

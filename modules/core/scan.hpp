@@ -21,6 +21,8 @@ struct Scan {
     int height = 0;
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // sensor centre in this frame
     double stamp = 0.0;                                // seconds
+    // Points the reader left out for NaN / Inf coordinates (drivers' "no return" points).
+    std::size_t non_finite_dropped = 0;
 
     std::size_t size() const { return points.size(); }
     bool empty() const { return points.empty(); }

@@ -26,7 +26,7 @@ Scan readKittiBin(const std::string& path) {
         scan.points.emplace_back(v[0], v[1], v[2]);
         scan.intensities.push_back(v[3]);
     }
-    io_detail::checkScan(scan, path);
+    io_detail::dropNonFinitePoints(scan, path);
     return scan;
 }
 

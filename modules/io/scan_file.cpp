@@ -20,7 +20,7 @@ Scan readScanFile(const std::string& path) {
             ext.empty() ? "no file extension" : "unknown extension '" + ext + "'";
         throw DataError(path + ": " + what + "; valid scan files: .bin (KITTI), .ply, .pcd");
     }
-    io_detail::checkScan(scan, path);
+    io_detail::dropNonFinitePoints(scan, path);
     return scan;
 }
 

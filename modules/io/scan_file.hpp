@@ -1,6 +1,8 @@
 #pragma once
 // Single scan files. Every reader returns a scan with at least one point and only finite
-// coordinates; anything else is a lidarmesh::DataError naming the file and the problem.
+// coordinates: points with a NaN or Inf coordinate (a driver's "no return") are left out and
+// counted in Scan::non_finite_dropped; a file with no finite point, or a bad one, is a
+// lidarmesh::DataError naming the file and the problem.
 
 #include <string>
 

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -253,4 +254,36 @@ TEST_CASE("decimate writes a smaller mesh within its bound, and refuses bad argu
     CHECK_THAT(out, Catch::Contains("none.ply"));
     CHECK(!fs::exists(dir / "x.ply"));
     CHECK(lidarmesh::readPly(in.string()).triangles.size() == 3200);
+}
+
+TEST_CASE("run leaves out NaN points, says so once, and counts them in run.json",
+          "[cli][sim][errors]") {
+    const auto dir = scratchDir("cli_nan_points");
+    std::string out;
+    REQUIRE(runCli("simulate --world city --frames 4 --seed 2 --out " + (dir / "data").string(),
+                   &out) == 0);
+    // Scans 1 and 2 get no-return points, as a driver delivers them: NaN, and an Inf.
+    const fs::path velodyne = dir / "data" / "sequences" / "00" / "velodyne";
+    for (const char* name : {"000001.bin", "000002.bin"}) {
+        std::fstream f(velodyne / name, std::ios::in | std::ios::out | std::ios::binary);
+        const float nan = std::numeric_limits<float>::quiet_NaN();
+        const float inf = std::numeric_limits<float>::infinity();
+        for (int k = 0; k < 10; ++k) {
+            f.seekp(16 * (100 * k + 7));
+            f.write(reinterpret_cast<const char*>(k % 2 ? &nan : &inf), sizeof(float));
+        }
+    }
+    const fs::path res = dir / "res";
+    REQUIRE(runCli("run --config " + config("frame_to_map.yaml") + " --data " +
+                       (dir / "data").string() + " --sequence 00 --out " + res.string(),
+                   &out) == 0);
+    INFO(out);
+    CHECK_THAT(out, Catch::Contains("000001.bin: 10 of") && Catch::Contains("NaN or Inf"));
+    CHECK_THAT(out, Catch::Contains("20 points with NaN or Inf coordinates left out in 2 scans"));
+    const nlohmann::json run = nlohmann::json::parse(std::ifstream(res / "run.json"));
+    CHECK(run["non_finite_points"]["dropped"] == 20);
+    CHECK(run["non_finite_points"]["scans"] == 2);
+    CHECK(run["non_finite_points"]["max_in_a_scan"] == 10);
+    CHECK(run["lost_frames"] == 0);
+    CHECK(countLines(res / "poses.txt") == 4);
 }

@@ -20,7 +20,7 @@ namespace {
 
 // One named field of every point of the cloud, converted to double.
 class FieldReader {
-  public:
+public:
     FieldReader(const pcl::PCLPointCloud2& cloud, const pcl::PCLPointField& field)
         : cloud_(cloud), field_(field) {}
 
@@ -47,7 +47,7 @@ class FieldReader {
         }
     }
 
-  private:
+private:
     template <class T>
     static double load(const std::uint8_t* p) {
         T v;
@@ -124,6 +124,14 @@ Scan readPcdScan(const std::string& path) {
             if (nx && ny && nz) scan.normals.emplace_back(nx->at(r, c), ny->at(r, c), nz->at(r, c));
             if (intensity) scan.intensities.push_back(static_cast<float>(intensity->at(r, c)));
         }
+    }
+    // An organised cloud (height > 1, PCL's convention) keeps its pixel grid, so that the
+    // points left after dropping its NaN ones still know where they were.
+    if (cloud.height > 1) {
+        scan.width = static_cast<int>(cloud.width);
+        scan.height = static_cast<int>(cloud.height);
+        scan.pixels.resize(n);
+        for (std::size_t i = 0; i < n; ++i) scan.pixels[i] = static_cast<int>(i);
     }
     return scan;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The checks every scan reader applies before handing a scan on.
+// What every scan reader applies before handing a scan on.
 
 #include <string>
 
@@ -7,8 +7,10 @@
 
 namespace lidarmesh::io_detail {
 
-// DataError naming `path` if the scan has no points, or if any coordinate is NaN or Inf (the
-// message gives the first bad point's index and the number of bad points).
-void checkScan(const Scan& scan, const std::string& path);
+// Drops the points with a NaN or Inf coordinate - drivers and PCL's organised clouds deliver
+// "no return" points as NaN - with their normals, times, intensities and pixels, so an
+// organised scan keeps its layout (the pixel of each point left), and counts them in
+// scan.non_finite_dropped. DataError naming `path` if the scan has no points, or none finite.
+void dropNonFinitePoints(Scan& scan, const std::string& path);
 
 }  // namespace lidarmesh::io_detail

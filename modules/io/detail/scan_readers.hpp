@@ -1,6 +1,6 @@
 #pragma once
 // The per-format scan readers behind readScanFile. They return what the file holds; the
-// caller applies checkScan().
+// caller applies dropNonFinitePoints().
 
 #include <string>
 

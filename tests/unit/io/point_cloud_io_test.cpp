@@ -71,16 +71,34 @@ TEST_CASE("io: a PCD written by PCL is read with intensities and normals", "[io]
     CHECK(readPointCloud((dir / "ascii.pcd").string()).size() == 2);
 }
 
-TEST_CASE("io: a PCD with NaN points or a bad header is refused", "[io][pcd][errors]") {
+TEST_CASE("io: a PCD's NaN points are left out, an organised one keeps its pixels", "[io][pcd]") {
+    const fs::path dir = test::scratchDir("io_pcd_nan");
+    // 3 x 2 organised, as PCL's organised clouds mark "no return": NaN.
+    pcl::PointCloud<pcl::PointXYZ> cloud(3, 2);
+    for (int i = 0; i < 6; ++i) cloud[i] = pcl::PointXYZ(1.0F + i, 0, 0);
+    cloud[1] = pcl::PointXYZ(std::nanf(""), std::nanf(""), std::nanf(""));
+    cloud[4] = pcl::PointXYZ(std::nanf(""), 0, 0);
+    cloud.is_dense = false;
+    REQUIRE(pcl::io::savePCDFileBinary((dir / "nan.pcd").string(), cloud) == 0);
+    const Scan scan = readScanFile((dir / "nan.pcd").string());
+    REQUIRE(scan.size() == 4);
+    CHECK(scan.non_finite_dropped == 2);
+    CHECK(scan.isOrganised());
+    CHECK(scan.width == 3);
+    CHECK(scan.height == 2);
+    CHECK(scan.pixels == std::vector<int>{0, 2, 3, 5});
+    CHECK(scan.points[1].x() == 3.0);
+}
+
+TEST_CASE("io: a PCD with only NaN points or a bad header is refused", "[io][pcd][errors]") {
     const fs::path dir = test::scratchDir("io_pcd_bad");
     pcl::PointCloud<pcl::PointXYZ> cloud;
-    cloud.push_back(pcl::PointXYZ(1, 2, 3));
+    cloud.push_back(pcl::PointXYZ(std::nanf(""), 0, 0));
     cloud.push_back(pcl::PointXYZ(std::nanf(""), 0, 0));
     cloud.is_dense = false;
     REQUIRE(pcl::io::savePCDFileBinary((dir / "nan.pcd").string(), cloud) == 0);
     REQUIRE_DATA_ERROR(readScanFile((dir / "nan.pcd").string()),
-                       Catch::Contains("nan.pcd") && Catch::Contains("1 of 2 points") &&
-                           Catch::Contains("point 1"));
+                       Catch::Contains("nan.pcd") && Catch::Contains("all 2 points"));
     // PCL 1.13 itself segfaults on these two (PCL issue #5854); readScanFile must not.
     test::writeText(dir / "garbage.pcd", "not a pcd\n");
     REQUIRE_DATA_ERROR(readScanFile((dir / "garbage.pcd").string()),

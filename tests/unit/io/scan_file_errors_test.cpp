@@ -32,19 +32,28 @@ TEST_CASE("io: a .bin whose size is not a multiple of 16 is refused", "[io][erro
                        Contains(bin.string()) && Contains("20 bytes is not a multiple of 16"));
 }
 
-TEST_CASE("io: NaN and Inf points are refused with the first index and the count", "[io][errors]") {
+TEST_CASE("io: NaN and Inf points are left out and counted; a scan of only those is refused",
+          "[io][errors]") {
     const fs::path dir = test::scratchDir("io_nan");
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float inf = std::numeric_limits<float>::infinity();
-    test::writeFloats(dir / "scan.bin", {1, 2,   3,   0,  //
-                                         4, 5,   6,   0,  //
-                                         7, nan, 9,   0,  //
-                                         1, 1,   1,   0,  //
+    test::writeFloats(dir / "scan.bin", {1, 2,   3,   0.5F,   //
+                                         4, 5,   6,   0.25F,  //
+                                         7, nan, 9,   0,      //
+                                         1, 1,   1,   0.75F,  //
                                          2, 2,   inf, 0});
     const std::string path = (dir / "scan.bin").string();
-    REQUIRE_DATA_ERROR(readKittiBin(path),
-                       Contains(path) && Contains("2 of 5 points have NaN or Inf coordinates") &&
-                           Contains("the first is point 2"));
+    const Scan scan = readKittiBin(path);
+    REQUIRE(scan.size() == 3);
+    CHECK(scan.non_finite_dropped == 2);
+    CHECK(scan.points[2] == Eigen::Vector3d(1, 1, 1));
+    // Each point keeps its own intensity.
+    CHECK(scan.intensities == std::vector<float>{0.5F, 0.25F, 0.75F});
+    test::writeFloats(dir / "none.bin", {nan, 0, 0, 0, 0, inf, 0, 0});
+    const std::string none = (dir / "none.bin").string();
+    REQUIRE_DATA_ERROR(readScanFile(none), Contains(none) &&
+                                               Contains("all 2 points have NaN or Inf") &&
+                                               Contains("at least one finite point"));
 }
 
 TEST_CASE("io: an empty scan file is refused", "[io][errors]") {
