@@ -20,8 +20,8 @@
 #include "io/atomic_file.hpp"
 #include "io/mesh_io.hpp"
 #include "io/point_cloud_io.hpp"
-#include "pipelines/map_metrics_json.hpp"
 #include "io/trajectory_io.hpp"
+#include "pipelines/map_metrics_json.hpp"
 
 namespace lidarmesh::cli {
 
@@ -288,10 +288,13 @@ void addMap(CLI::App* parent, Action& action) {
 
 void addEvaluateCommand(CLI::App& app, Action& action) {
     auto* cmd = app.add_subcommand(
-        "evaluate", "accuracy of poses (odometry) or of a map (map) against ground truth");
+        "evaluate",
+        "accuracy of poses (odometry) or of a map (map) against ground truth, or a map's "
+        "consistency without it (consistency)");
     cmd->require_subcommand(1);
     addOdometry(cmd, action);
     addMap(cmd, action);
+    addEvaluateConsistency(cmd, action);
 }
 
 }  // namespace lidarmesh::cli
