@@ -6,19 +6,24 @@
 // ones plus deskewing, which these scans need). Without ground truth, what can be checked is
 // that every frame is tracked and that independent registrations agree: the clip's README
 // measures three ICPs within 1-3 cm of each other a frame. Measured: 6.9 mm (frame to frame)
-// and 8.4 mm (frame to map) a frame from the reference.
+// and 8.4 mm (frame to map) a frame from the reference. And the ground-truth-free map
+// consistency (evaluate consistency, on the raw scans): frame to map builds a crisper map
+// than the reference's trajectory (mean map entropy -3.559 against -3.530; realtime.yaml
+// -3.621); frame to frame -3.490 (it registers deskewed scans, the map is of raw ones).
 #include <catch2/catch.hpp>
 
 #include "eval/odometry_metrics.hpp"
 #include "io/trajectory_io.hpp"
 #include "pipelines/run_sequence.hpp"
+#include "pipelines/scan_map_consistency.hpp"
 #include "support/test_data.hpp"
 
 using namespace lidarmesh;
 
 namespace {
 
-Trajectory runConfig(const std::string& config, const std::string& tag, const std::string& data) {
+Trajectory runConfig(const std::string& config, const std::string& tag, const std::string& data,
+                     std::string* out_dir = nullptr) {
     RunOptions o;
     o.config_file = std::string(LIDARMESH_SOURCE_DIR) + "/configs/" + config;
     o.data = data;
@@ -27,6 +32,7 @@ Trajectory runConfig(const std::string& config, const std::string& tag, const st
     const RunSummary s = runSequence(o);
     REQUIRE(s.frames == 8);
     CHECK(s.lost_frames == 0);
+    if (out_dir) *out_dir = o.out_dir;
     return readKittiPoses(o.out_dir + "/poses.txt");
 }
 
@@ -58,8 +64,21 @@ TEST_CASE("real HDL-64E clip: frame-to-map ICP agrees with the Open3D reference"
           "[integration][kitti]") {
     const auto data = test::sharedData("hdl64_clip0-7");
     if (!data) return;
-    const Trajectory ours = runConfig("kitti/frame_to_map.yaml", "hdl64_f2m", data->string());
+    std::string run;
+    const Trajectory ours = runConfig("kitti/frame_to_map.yaml", "hdl64_f2m", data->string(), &run);
     const double step = meanStepDifference(ours, openThreeDReference());
     WARN("frame-to-map against Open3D: mean step difference " << step << " m");
     CHECK(step < 0.05);
+    // Its map is at least as crisp as the one the reference's trajectory builds.
+    auto entropy = [&](const std::string& poses) {
+        ScanMapConsistencyOptions o;
+        o.data = data->string();
+        o.poses = poses;
+        return evaluateScanMapConsistency(o).mean_map_entropy;
+    };
+    const double mine = entropy(run + "/poses.txt");
+    const double reference =
+        entropy(std::string(LIDARMESH_SOURCE_DIR) + "/tests/fixtures/hdl64_clip0-7_open3d_f2f.txt");
+    WARN("mean map entropy: frame to map " << mine << ", Open3D reference " << reference);
+    CHECK(mine <= reference);
 }
