@@ -10,8 +10,9 @@
 #     scene commit 55 ms median); CPU 384-443 ms a frame; latency max 0;
 #     per-frame error 5.0 mm, 0.010 deg (target 5 mm: met); drift 0.176 % of 133.8 m
 #     (target 0.1 %: NOT met); ATE 7.6 cm.
-#   At c22c185 (same poses and mesh, byte for byte): 258-279 ms against 272-294 ms for the
-#     binary before it, alternating 150-frame runs on cores shared with niced builds.
+#   At c22c185 (same poses and mesh, byte for byte), idle cores, alternating with the binary
+#     before it: frame 177 / 189 ms against 239 ms median, p95 302 / 296 against 379 ms
+#     (map 135-150 ms: integration 47-49, re-meshing 46-52, commit 36-40; registration 19-20).
 #   lidarmesh simulate --world city --frames 90 --seed 1 --gt-range 50 --out city90
 #   lidarmesh run --config configs/realtime.yaml --data city90 --sequence 00 --out rt
 #   lidarmesh evaluate map --gt city90/ground_truth.ply --mesh rt/mesh.ply
