@@ -12,6 +12,13 @@ endif()
 
 option(LIDARMESH_BUILD_TESTS "Build the test suite" ON)
 option(LIDARMESH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(LIDARMESH_BUILD_PYTHON "Build the Python module (pybind11)" ON)
+
+# The libraries stay static but are position independent: the Python module links them into
+# a shared object, and stage plugins (shared objects) run against the executable's copy.
+# -fno-semantic-interposition keeps calls inside our code direct and inlinable, as they are
+# in the position-independent executable without -fPIC (nothing interposes our symbols).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 
@@ -39,7 +46,11 @@ function(lidarmesh_module name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   add_library(lidarmesh_${name} STATIC ${sources})
   add_library(lidarmesh::${name} ALIAS lidarmesh_${name})
-  target_include_directories(lidarmesh_${name} PUBLIC ${PROJECT_SOURCE_DIR}/modules)
+  target_include_directories(lidarmesh_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/modules>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+    $<INSTALL_INTERFACE:include/lidarmesh>)
+  target_compile_options(lidarmesh_${name} PRIVATE -fno-semantic-interposition)
   target_link_libraries(lidarmesh_${name} PUBLIC lidarmesh_third_party ${ARG_DEPENDS})
   foreach(dep ${ARG_SYSTEM_DEPENDS})
     get_target_property(dirs ${dep} INTERFACE_INCLUDE_DIRECTORIES)
@@ -55,8 +66,16 @@ function(lidarmesh_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
 endfunction()
 
+# core/version.hpp: LIDARMESH_VERSION for the code, the CLI's --version and run.json.
+configure_file(modules/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/core/version.hpp
+  @ONLY)
+
 add_subdirectory(modules)
 add_subdirectory(pipelines)
+if(LIDARMESH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+include(cmake/install.cmake)
 
 if(LIDARMESH_BUILD_TESTS)
   enable_testing()

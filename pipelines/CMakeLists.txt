@@ -1,11 +1,14 @@
 # The odometry-and-mapping pipeline (a library, so tests drive it directly) and the CLI.
 file(GLOB pipeline_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(lidarmesh_pipeline STATIC ${pipeline_sources})
-target_include_directories(lidarmesh_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/modules
-                                                     ${PROJECT_SOURCE_DIR})
-target_link_libraries(lidarmesh_pipeline PUBLIC ${LIDARMESH_MODULES})
+target_include_directories(lidarmesh_pipeline PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/modules> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/lidarmesh>)
+# ${CMAKE_DL_LIBS}: dlopen of stage plugins (plugins.cpp).
+target_link_libraries(lidarmesh_pipeline PUBLIC ${LIDARMESH_MODULES} ${CMAKE_DL_LIBS})
 target_compile_definitions(lidarmesh_pipeline PRIVATE
-  LIDARMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LIDARMESH_VERSION="${PROJECT_VERSION}")
+  LIDARMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(lidarmesh_pipeline PRIVATE -fno-semantic-interposition)
 lidarmesh_warnings(lidarmesh_pipeline)
 
 # The CLI, with the Google Benchmark suite (pipelines/bench/*.cpp) behind `lidarmesh bench`.
@@ -16,6 +19,9 @@ add_executable(lidarmesh ${cli_sources})
 target_include_directories(lidarmesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(lidarmesh SYSTEM PRIVATE ${CLI11_INCLUDE_DIRS})
 target_link_libraries(lidarmesh PRIVATE lidarmesh_pipeline CLI11::CLI11 benchmark::benchmark)
+# Its symbols are exported (-rdynamic), so that stage plugins it dlopen()s use its registries
+# and code instead of carrying copies of their own (see modules/core/plugin.hpp).
+set_target_properties(lidarmesh PROPERTIES ENABLE_EXPORTS ON)
 lidarmesh_warnings(lidarmesh)
 
 # The git revision, regenerated at every build (see git_revision.cmake).

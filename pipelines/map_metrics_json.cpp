@@ -15,4 +15,22 @@ nlohmann::json mapMetricsJson(const MapMetrics& m) {
             {"ground_truth_points", m.ground_truth_points}};
 }
 
+namespace {
+struct JsonFields {
+    nlohmann::json& out;
+    template <class T>
+    void operator()(const char* key, const T& value, const char* /*help*/ = "") {
+        out[key] = value;
+    }
+};
+}  // namespace
+
+nlohmann::json mapMetricsConfigJson(const MapMetricsConfig& config) {
+    nlohmann::json settings;
+    JsonFields writer{settings};
+    MapMetricsConfig copy = config;  // fields() visits mutable members
+    copy.fields(writer);
+    return settings;
+}
+
 }  // namespace lidarmesh

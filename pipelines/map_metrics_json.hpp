@@ -10,5 +10,7 @@
 namespace lidarmesh {
 
 nlohmann::json mapMetricsJson(const MapMetrics& m);
+// The settings the metrics were computed with, key by key (the "config" of --json).
+nlohmann::json mapMetricsConfigJson(const MapMetricsConfig& config);
 
 }  // namespace lidarmesh

@@ -6,6 +6,7 @@
 #include "core/deskew.hpp"
 #include "core/error.hpp"
 #include "core/scan_filters.hpp"
+#include "pipelines/plugins.hpp"
 
 namespace lidarmesh {
 
@@ -62,6 +63,7 @@ const std::vector<std::string>& OdometryPipeline::stageNames() {
 
 OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(config) {
     using namespace default_stage;
+    for (const auto& plugin : config.plugins) loadPlugin(plugin);
     normals_ = normalsRegistry().create(config.normals, default_stage::normals);
     association_ = associationRegistry().create(config.association, default_stage::association);
     if (config.gate.adaptive) gate_.emplace(config.gate);
@@ -92,6 +94,9 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
     resolved_["tracking"] = config.tracking.toYaml();
     resolved_["map"] = mapRegistry().resolve(config.map, default_stage::map);
     resolved_["poses"] = config.poses.toYaml();
+    if (!config.plugins.empty()) {
+        for (const auto& plugin : config.plugins) resolved_["plugins"].push_back(plugin);
+    }
 
     // Do the stages fit together? Each failure names both sides and what would fit.
     const std::string assoc = typeOf(reg["association"]);

@@ -1,9 +1,12 @@
 #include "pipelines/pipeline_config.hpp"
 
+#include <filesystem>
 #include <set>
 #include <string>
 
 #include "core/config_layers.hpp"
+#include "core/error.hpp"
+#include "pipelines/plugins.hpp"
 
 namespace lidarmesh {
 
@@ -20,12 +23,31 @@ void checkKeys(const ConfigNode& node, const std::set<std::string>& valid) {
         node[key].fail("unknown key; valid keys here: " + list);
     }
 }
+
+// `plugins: [a.so, ...]`, each found now so that a missing one is named with its line.
+std::vector<std::string> pluginPaths(const ConfigNode& node, const std::string& relative_to) {
+    std::vector<std::string> paths;
+    if (!node.defined()) return paths;
+    if (!node.yaml().IsSequence()) node.fail("expected a list of plugin libraries");
+    for (std::size_t i = 0; i < node.yaml().size(); ++i) {
+        const ConfigNode item(node.yaml()[i], node.file(),
+                              node.path() + "[" + std::to_string(i) + "]", node.line());
+        if (!item.yaml().IsScalar()) item.fail("expected the path of a plugin library");
+        try {
+            paths.push_back(findPlugin(item.yaml().Scalar(), relative_to));
+        } catch (const ConfigError& e) {
+            item.fail(e.what());
+        }
+    }
+    return paths;
+}
 }  // namespace
 
-PipelineConfig PipelineConfig::fromYaml(const ConfigNode& root) {
-    checkKeys(root,
-              {"preprocess", "normals", "registration", "bootstrap", "tracking", "map", "poses"});
+PipelineConfig PipelineConfig::fromYaml(const ConfigNode& root, const std::string& relative_to) {
+    checkKeys(root, {"preprocess", "normals", "registration", "bootstrap", "tracking", "map",
+                     "poses", "plugins"});
     PipelineConfig c;
+    c.plugins = pluginPaths(root["plugins"], relative_to);
     c.preprocess = PreprocessConfig::fromYaml(root["preprocess"]);
     c.normals = root["normals"];
     const ConfigNode reg = root["registration"];
@@ -50,7 +72,8 @@ PipelineConfig PipelineConfig::fromYaml(const ConfigNode& root) {
 }
 
 PipelineConfig PipelineConfig::load(const std::string& file) {
-    return fromYaml(loadLayered(file, [](const ConfigNode& base) { fromYaml(base); }));
+    const std::string dir = std::filesystem::path(file).parent_path().string();
+    return fromYaml(loadLayered(file, [&](const ConfigNode& base) { fromYaml(base, dir); }), dir);
 }
 
 }  // namespace lidarmesh

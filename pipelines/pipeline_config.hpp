@@ -12,9 +12,11 @@
 //   tracking:     {min_correspondences, max_jump}
 //   map:          {type: points | ..., ...}
 //   poses:        {source: estimated | ground_truth}
+//   plugins:      optional: stage plugins to load first, [libmy_stage.so, ...] (plugins.hpp)
 //   base:         optional: another pipeline file that this one changes (config_layers.hpp)
 
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -109,10 +111,13 @@ struct PipelineConfig {
     TrackingConfig tracking;
     ConfigNode map;
     PosesConfig poses;
+    // Absolute paths of the stage plugins the pipeline loads before it builds its stages.
+    std::vector<std::string> plugins;
 
     // Rejects unknown sections and keys (quoting file and line); stage types are checked when
-    // the pipeline is built.
-    static PipelineConfig fromYaml(const ConfigNode& root);
+    // the pipeline is built. Relative plugin paths are looked for in `relative_to` (the YAML's
+    // folder; "" = the working directory), then in the plugin directories.
+    static PipelineConfig fromYaml(const ConfigNode& root, const std::string& relative_to = "");
     // A file may start from another: `base: puma.yaml` (core/config_layers.hpp).
     static PipelineConfig load(const std::string& file);
 };

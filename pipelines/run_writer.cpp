@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/version.hpp"
 #include "io/atomic_file.hpp"
 #include "lidarmesh_git_revision.hpp"
 
@@ -31,6 +32,7 @@ RunWriter::RunWriter(const std::string& out_dir, const std::vector<std::string>&
     std::filesystem::create_directories(dir_, ec);
     if (ec) throw DataError(dir_ + ": cannot create the output folder: " + ec.message());
     poses_ = openPartial(path("poses.txt"));
+    poses_hex_ = openPartial(path("poses_hex.txt"));
     timings_ = openPartial(path("timings.csv"));
     memory_ = openPartial(path("memory.csv"));
     timings_ << "frame,status,iterations,correspondences,gate";
@@ -101,6 +103,14 @@ void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings&
         }
     }
     poses_ << line << "\n";
+    n = 0;
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 4; ++c) {
+            n += std::snprintf(line + n, sizeof(line) - static_cast<std::size_t>(n), "%s%a",
+                               (r == 0 && c == 0) ? "" : " ", T(r, c));
+        }
+    }
+    poses_hex_ << line << "\n";
     timings_ << index << "," << track.status << "," << track.iterations << ","
              << track.correspondences << "," << track.gate;
     for (const auto& s : stages_) timings_ << "," << timings.get(s);
@@ -113,9 +123,10 @@ void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings&
         stats_.flush();
     }
     poses_.flush();
+    poses_hex_.flush();
     timings_.flush();
     memory_.flush();
-    if (!poses_ || !timings_ || !memory_ || (stats_.is_open() && !stats_)) {
+    if (!poses_ || !poses_hex_ || !timings_ || !memory_ || (stats_.is_open() && !stats_)) {
         throw DataError(dir_ + ": writing results failed");
     }
 }
@@ -123,9 +134,11 @@ void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings&
 void RunWriter::finish(nlohmann::json run_info) {
     if (first_frame_) memory_ << "frame,map_bytes\n";
     promote(poses_, path("poses.txt"));
+    promote(poses_hex_, path("poses_hex.txt"));
     promote(timings_, path("timings.csv"));
     promote(memory_, path("memory.csv"));
     if (stats_.is_open()) promote(stats_, path("map_stats.csv"));
+    run_info["version"] = LIDARMESH_VERSION;
     run_info["revision"] = gitRevision();
     run_info["revision_dirty"] = gitDirty();
     AtomicFile f(path("run.json"));

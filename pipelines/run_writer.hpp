@@ -2,11 +2,12 @@
 // Writes one run's folder so that any number in it can be traced to the run that made it:
 //   config.yaml   the fully resolved configuration (written before the first frame)
 //   poses.txt     KITTI 3x4, LiDAR frame, one line per input frame
+//   poses_hex.txt the same poses as C99 hexadecimal floats (%a), exact to the last bit
 //   timings.csv   per frame, per stage seconds, with the tracking status, ICP iterations and
 //                 correspondences
 //   memory.csv    map bytes after every frame, and the map's parts (Map::memoryParts)
 //   map_stats.csv the map's per-frame figures (Map::statistics), when it has any
-//   run.json      git revision, command, data, frames, wall time, metrics
+//   run.json      lidarmesh version, git revision, command, data, frames, wall time, metrics
 //   mesh.ply / map.ply   the map, when it is a mesh or points
 //   local_meshes/        with --save-local-meshes K, every K-th local mesh
 // Per-frame files grow as `<name>.partial`, flushed each frame, and are renamed to their final
@@ -63,7 +64,7 @@ public:
 private:
     std::string dir_;
     std::vector<std::string> stages_;
-    std::ofstream poses_, timings_, memory_, stats_;
+    std::ofstream poses_, poses_hex_, timings_, memory_, stats_;
     std::vector<std::string> memory_columns_, stats_columns_;
     bool first_frame_ = true;
 };

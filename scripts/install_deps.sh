@@ -11,6 +11,7 @@ PACKAGES=(
   libembree-dev libopen3d-dev libopenvdb-dev
   libcli11-dev catch2 libbenchmark-dev
   python3-matplotlib python3-numpy python3-scipy
+  python3-dev pybind11-dev
 )
 
 missing=()

@@ -25,3 +25,21 @@ add_test(NAME plot_scripts_write_png
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_scripts_test.py
     --lidarmesh $<TARGET_FILE:lidarmesh> --work ${CMAKE_CURRENT_BINARY_DIR}/plot_scripts)
 set_tests_properties(plot_scripts_write_png PROPERTIES LABELS "plots;scripts" TIMEOUT 120)
+
+# The Python module (Debian's /usr/bin/python3, PYTHONPATH=build/python) against the CLI: the
+# same poses as `lidarmesh run` to the last bit, the same metrics and error messages.
+if(LIDARMESH_BUILD_PYTHON)
+  add_test(NAME python_module
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/python_module_test.py
+      --lidarmesh $<TARGET_FILE:lidarmesh> --work ${CMAKE_CURRENT_BINARY_DIR}/python_module)
+  set_tests_properties(python_module PROPERTIES LABELS "python" TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()
+
+# `cmake --install` into a prefix, tests/external_stage built against it with
+# find_package(lidarmesh), its plugin run by the installed executable.
+add_test(NAME external_stage
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/external_stage_test.py
+    --build ${PROJECT_BINARY_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/external_stage
+    --cmake ${CMAKE_COMMAND})
+set_tests_properties(external_stage PROPERTIES LABELS "install;plugins" TIMEOUT 600)

@@ -20,8 +20,9 @@
 #include "io/atomic_file.hpp"
 #include "io/mesh_io.hpp"
 #include "io/point_cloud_io.hpp"
-#include "pipelines/map_metrics_json.hpp"
 #include "io/trajectory_io.hpp"
+#include "pipelines/map_metrics_json.hpp"
+#include "pipelines/odometry_metrics_json.hpp"
 
 namespace lidarmesh::cli {
 
@@ -31,35 +32,6 @@ void writeJson(const std::string& path, const nlohmann::json& j) {
     AtomicFile f(path);
     f.stream() << j.dump(2) << "\n";
     f.commit();
-}
-
-nlohmann::json kittiJson(const KittiErrors& e) {
-    return {{"segments", e.segments}, {"t_err_percent", e.t_err}, {"r_err_deg_per_100m", e.r_err}};
-}
-
-nlohmann::json perLengthJson(const std::vector<KittiLengthErrors>& per_length) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& l : per_length) {
-        nlohmann::json j = kittiJson(l.errors);
-        j["length_m"] = l.length;
-        out.push_back(j);
-    }
-    return out;
-}
-
-nlohmann::json odometryJson(const OdometryErrors& e) {
-    return {{"kitti_t_err_percent", e.kitti_t_err},
-            {"kitti_r_err_deg_per_100m", e.kitti_r_err},
-            {"kitti_segments", e.segments},
-            {"kitti_per_length", perLengthJson(e.per_length)},
-            {"ate_rmse_m", e.ate_rmse},
-            {"rpe_t_mean_m", e.rpe_t_mean},
-            {"rpe_t_rmse_m", e.rpe_t_rmse},
-            {"rpe_t_max_m", e.rpe_t_max},
-            {"rpe_r_mean_deg", e.rpe_r_mean},
-            {"rpe_r_rmse_deg", e.rpe_r_rmse},
-            {"rpe_r_max_deg", e.rpe_r_max},
-            {"path_length_m", e.path_length}};
 }
 
 struct OdometryOptions {
@@ -107,20 +79,13 @@ int evaluateOdometryFiles(const OdometryOptions& o) {
         }
     }
     if (!o.json.empty()) {
-        nlohmann::json sequences = nlohmann::json::array();
+        std::vector<std::size_t> frames;
+        std::vector<nlohmann::json> labels;
         for (std::size_t i = 0; i < est.size(); ++i) {
-            nlohmann::json j = odometryJson(p.per_sequence[i]);
-            j["poses"] = o.estimates[i];
-            j["ground_truth"] = o.truths[i];
-            j["frames"] = gt[i].size();
-            sequences.push_back(j);
+            frames.push_back(gt[i].size());
+            labels.push_back({{"poses", o.estimates[i]}, {"ground_truth", o.truths[i]}});
         }
-        nlohmann::json out = {{"kitti", kittiJson(p.kitti)},
-                              {"kitti_per_length", perLengthJson(p.per_length)},
-                              {"sequences", sequences}};
-        // A single sequence keeps the flat keys of run.json's "metrics".
-        if (est.size() == 1) out.update(sequences[0]);
-        writeJson(o.json, out);
+        writeJson(o.json, odometryReportJson(p, frames, labels));
     }
     return 0;
 }
@@ -158,14 +123,6 @@ MapMetricsConfig resolveMapConfig(const MapOptions& o) {
         o.config_file.empty() ? "command line" : o.config_file + " with the command line";
     return MapMetricsConfig::fromYaml(ConfigNode(c.toYaml(), origin, "", 0));
 }
-
-struct JsonFields {
-    nlohmann::json& out;
-    template <class T>
-    void operator()(const char* key, const T& value, const char* /*help*/ = "") {
-        out[key] = value;
-    }
-};
 
 int evaluateMapFiles(const MapOptions& o) {
     MapMetricsConfig config = resolveMapConfig(o);
@@ -208,13 +165,10 @@ int evaluateMapFiles(const MapOptions& o) {
                 config.far_distance, m.far_fraction);
     std::printf("(%.1f s)\n", seconds);
     if (!o.json.empty()) {
-        nlohmann::json settings;
-        JsonFields writer{settings};
-        config.fields(writer);
         nlohmann::json j = {{"model", o.mesh.empty() ? o.cloud : o.mesh},
                             {"model_type", o.mesh.empty() ? "cloud" : "mesh"},
                             {"ground_truth", o.truth},
-                            {"config", settings}};
+                            {"config", mapMetricsConfigJson(config)}};
         j.update(mapMetricsJson(m));
         j["seconds"] = seconds;
         writeJson(o.json, j);

@@ -2,14 +2,26 @@
 
 #include <malloc.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "cli/command.hpp"
 #include "core/error.hpp"
+#include "core/version.hpp"
+#include "pipelines/plugins.hpp"
 
 namespace {
 std::string g_invocation;
+
+// An installed lidarmesh (PREFIX/bin/lidarmesh) loads the plugins of PREFIX/lib/lidarmesh/plugins.
+void addInstalledPluginDirectory() {
+    std::error_code ec;
+    const auto exe = std::filesystem::canonical("/proc/self/exe", ec);
+    if (ec) return;
+    lidarmesh::addPluginDirectory(
+        (exe.parent_path().parent_path() / LIDARMESH_PLUGIN_INSTALL_DIR).string());
 }
+}  // namespace
 
 const std::string& lidarmesh::cli::invocation() { return g_invocation; }
 
@@ -22,6 +34,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < argc; ++i) g_invocation += (i ? " " : "") + std::string(argv[i]);
     CLI::App app{"lidarmesh: modular LiDAR odometry and mesh mapping (PUMA, PPM and baselines)"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("lidarmesh ") + LIDARMESH_VERSION);
     cli::Action action;
     cli::addRunCommand(app, action);
     cli::addSimulateCommand(app, action);
@@ -36,6 +49,9 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : 2;
     }
     try {
+        // Every plugin of the plugin directories, before any stage is named or listed.
+        addInstalledPluginDirectory();
+        loadPluginDirectories();
         return action ? action() : 0;
     } catch (const ConfigError& e) {
         std::cerr << "lidarmesh: configuration error: " << e.what() << "\n";

@@ -112,7 +112,7 @@ TEST_CASE("run writes a complete, self-describing run folder", "[cli][sim]") {
 TEST_CASE("stages lists every kind and rejects an unknown one", "[cli]") {
     std::string out;
     CHECK(runCli("stages", &out) == 0);
-    CHECK_THAT(out, Catch::Contains("ray_cast") && Catch::Contains("welsch") &&
+    CHECK_THAT(out, Catch::Contains("ray_cast") && Catch::Contains("tukey") &&
                         Catch::Contains("density_quantile") && Catch::Contains("max_distance"));
     CHECK(runCli("stages kernels", &out) == 2);
     CHECK_THAT(out, Catch::Contains("valid: normals, association"));

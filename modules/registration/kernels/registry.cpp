@@ -1,6 +1,5 @@
 // The built-in robust kernels: one line each.
 #include "registration/kernels/robust_kernels.hpp"
-#include "registration/kernels/welsch_kernel.hpp"
 
 namespace lidarmesh {
 
@@ -12,7 +11,6 @@ Registry<Kernel>& kernelRegistry() {
         r.add<CauchyKernel>("cauchy", "Cauchy / Lorentzian");
         r.add<GemanMcClureKernel>("geman_mcclure", "Geman-McClure");
         r.add<TukeyKernel>("tukey", "Tukey biweight (zero weight beyond the scale)");
-        r.add<WelschKernel>("welsch", "Welsch / Leclerc (the README's worked example)");
         return r;
     }();
     return registry;

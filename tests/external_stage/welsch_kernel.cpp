@@ -1,12 +1,16 @@
-#pragma once
-// kernel: {type: welsch} - the Welsch (Leclerc) M-estimator, w(u) = exp(-u^2).
-// This file is the README's worked example of adding a stage: one file, one registry line.
+// kernel: {type: welsch} - the Welsch (Leclerc) M-estimator, w(u) = exp(-u^2), as a stage
+// plugin: a class implementing the kernel interface with a nested Config, and the one line
+// that registers it, run by `lidarmesh` when it loads libwelsch_kernel.so.
 
 #include <cmath>
+#include <vector>
 
+#include "core/plugin.hpp"
 #include "registration/kernel.hpp"
 
-namespace lidarmesh {
+namespace {
+
+using namespace lidarmesh;
 
 class WelschKernel : public Kernel {
 public:
@@ -34,4 +38,10 @@ private:
     Config config_;
 };
 
-}  // namespace lidarmesh
+void registerWelsch() {
+    kernelRegistry().add<WelschKernel>("welsch", "Welsch / Leclerc (plugin: libwelsch_kernel.so)");
+}
+
+}  // namespace
+
+LIDARMESH_PLUGIN(registerWelsch)
