@@ -56,6 +56,7 @@ def main():
     parser.add_argument("--work", required=True)
     parser.add_argument("--cmake", default="cmake")
     args = parser.parse_args()
+    args.work, args.build = os.path.abspath(args.work), os.path.abspath(args.build)
     shutil.rmtree(args.work, ignore_errors=True)
     prefix = os.path.join(args.work, "prefix")
     build = os.path.join(args.work, "build")
