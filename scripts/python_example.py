@@ -44,8 +44,9 @@ except lidarmesh.ConfigError as e:
     fail(f"configuration error: {e}")
 for i, (points, truth) in enumerate(sequence):
     pose = pipeline.register_frame(points, times=sequence.times(i))
-    print(f"\rframe {i + 1}/{len(sequence)}: x {pose[0, 3]:7.2f} m", end="", flush=True)
-print()
+    if sys.stdout.isatty():
+        print(f"\rframe {i + 1}/{len(sequence)}: x {pose[0, 3]:7.2f} m", end="", flush=True)
+print(f"{len(sequence)} frames registered")
 
 # %% The figures of `lidarmesh evaluate odometry --json`, and the time per stage.
 metrics = lidarmesh.evaluate_odometry(pipeline.poses, sequence.ground_truth)

@@ -8,6 +8,7 @@
   and figures of `evaluate map --json`.
 - Errors arrive as lidarmesh.ConfigError / DataError with the CLI's messages, and the GIL is
   released while a frame is registered.
+- scripts/python_example.py writes its trajectory PNG.
 
     python_module_test.py --lidarmesh BUILD/pipelines/lidarmesh --work DIR
 (with PYTHONPATH=BUILD/python). Plain asserts: pytest is not among the Debian packages used.
@@ -17,6 +18,7 @@ import json
 import os
 import shutil
 import subprocess
+import sys
 import threading
 import time
 
@@ -184,6 +186,17 @@ def check_gil_released(data):
     assert wakeups >= max(20, spent[0] / 0.01), (wakeups, spent)
 
 
+def check_example_script(lm, work):
+    """scripts/python_example.py runs a simulated drive from Python and writes a PNG."""
+    out = os.path.join(work, "example")
+    script = os.path.join(CONFIGS, "..", "scripts", "python_example.py")
+    run([sys.executable, script, "--lidarmesh", lm, "--frames", 5, "--out", out])
+    with open(os.path.join(out, "trajectory.png"), "rb") as f:
+        assert f.read(8) == b"\x89PNG\r\n\x1a\n"
+    with open(os.path.join(out, "metrics.json")) as f:
+        assert json.load(f)["frames"] == 5
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--lidarmesh", required=True)
@@ -196,6 +209,7 @@ def main():
     check_mesh(args.lidarmesh, args.work, data)
     check_errors(args.lidarmesh, args.work)
     check_gil_released(data)
+    check_example_script(args.lidarmesh, args.work)
     print("python_module: all checks passed")
 
 
