@@ -94,9 +94,8 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
     resolved_["tracking"] = config.tracking.toYaml();
     resolved_["map"] = mapRegistry().resolve(config.map, default_stage::map);
     resolved_["poses"] = config.poses.toYaml();
-    if (!config.plugins.empty()) {
-        for (const auto& plugin : config.plugins) resolved_["plugins"].push_back(plugin);
-    }
+    // Only when there are any, so that configurations without plugins resolve as before.
+    for (const auto& plugin : config.plugins) resolved_["plugins"].push_back(plugin);
 
     // Do the stages fit together? Each failure names both sides and what would fit.
     const std::string assoc = typeOf(reg["association"]);

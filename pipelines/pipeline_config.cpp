@@ -30,8 +30,9 @@ std::vector<std::string> pluginPaths(const ConfigNode& node, const std::string& 
     if (!node.defined()) return paths;
     if (!node.yaml().IsSequence()) node.fail("expected a list of plugin libraries");
     for (std::size_t i = 0; i < node.yaml().size(); ++i) {
-        const ConfigNode item(node.yaml()[i], node.file(),
-                              node.path() + "[" + std::to_string(i) + "]", node.line());
+        const YAML::Node yaml = node.yaml()[i];
+        const int line = yaml.Mark().line >= 0 ? yaml.Mark().line + 1 : node.line();
+        const ConfigNode item(yaml, node.file(), node.path() + "[" + std::to_string(i) + "]", line);
         if (!item.yaml().IsScalar()) item.fail("expected the path of a plugin library");
         try {
             paths.push_back(findPlugin(item.yaml().Scalar(), relative_to));
