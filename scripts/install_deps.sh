@@ -12,6 +12,7 @@ PACKAGES=(
   libcli11-dev catch2 libbenchmark-dev
   libmeshoptimizer-dev
   python3-matplotlib python3-numpy python3-scipy
+  python3-dev pybind11-dev
 )
 
 missing=()
