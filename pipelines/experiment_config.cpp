@@ -241,7 +241,7 @@ std::string TableLayout::tables() const {
 ExperimentConfig ExperimentConfig::load(const std::string& file) {
     const ConfigNode root = ConfigNode::load(file);
     checkKeys(root, {"description", "datasets", "base", "variants", "grid", "metrics",
-                     "map_metrics", "layout", "curves"});
+                     "map_metrics", "layout", "curves", "slurm"});
     ExperimentConfig c;
     c.file = file;
     c.name = fs::path(file).stem().string();
@@ -319,8 +319,9 @@ ExperimentConfig ExperimentConfig::load(const std::string& file) {
     std::set<std::string> seen;
     for (const Named& n : named) {
         for (const auto& [gname, gsettings] : grid) {
-            std::string name =
-                n.name.empty() ? gname : gname.empty() ? n.name : n.name + "-" + gname;
+            std::string name = n.name.empty()  ? gname
+                               : gname.empty() ? n.name
+                                               : n.name + "-" + gname;
             if (name.empty()) name = "base";
             if (!seen.insert(name).second) {
                 root["grid"].fail("two variants are both named '" + name + "'");
@@ -351,6 +352,7 @@ ExperimentConfig ExperimentConfig::load(const std::string& file) {
     if (root["map_metrics"].defined()) {
         c.map_metrics = MapMetricsConfig::fromYaml(root["map_metrics"]);
     }
+    if (root["slurm"].defined()) c.slurm = SlurmSettings::fromYaml(root["slurm"]);
     if (root["layout"].defined()) c.layout = readLayout(root["layout"]);
     const ConfigNode curves = root["curves"];
     if (curves.defined()) {

@@ -16,6 +16,7 @@
 //   map_metrics: {resolution: 0.05}  # optional: eval/map_metrics.hpp settings
 //   layout: {rows: variant, columns: dataset}  # optional: the paper's tables (table.md, ...)
 //   curves: [memory.map_bytes]     # optional: per-frame columns of the runs' CSV files
+//   slurm: {partition: cpu, cpus_per_run: 4}  # optional: --backend slurm (slurm_settings.hpp)
 //
 // With both `variants` and `grid`, every variant is combined with every grid point.
 
@@ -25,6 +26,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "eval/map_metrics.hpp"
+#include "pipelines/slurm_settings.hpp"
 #include "sim/simulation_config.hpp"
 
 namespace lidarmesh {
@@ -85,6 +87,7 @@ struct ExperimentConfig {
     MapMetricsConfig map_metrics;
     TableLayout layout;
     std::vector<CurveSpec> curves;
+    SlurmSettings slurm;
 
     bool needsMapMetrics() const;
     // ConfigError naming the file, line and key for anything unknown or ill-typed.
