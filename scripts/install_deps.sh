@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages lidarmesh needs to build, test and plot. Idempotent: when
-# every package is present it returns in about a second without calling apt.
+# Installs the Debian 12 packages lidarmesh needs to build, test and plot (slurm-wlm and munge:
+# the one-node cluster of scripts/slurm_local.sh that the `slurm` test runs experiments on).
+# Idempotent: when every package is present it returns in about a second without calling apt.
 # Run as root (or with sudo available).
 set -euo pipefail
 
@@ -11,6 +12,7 @@ PACKAGES=(
   libembree-dev libopen3d-dev libopenvdb-dev
   libcli11-dev catch2 libbenchmark-dev
   python3-matplotlib python3-numpy python3-scipy
+  slurm-wlm munge
 )
 
 missing=()

@@ -25,3 +25,15 @@ add_test(NAME plot_scripts_write_png
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_scripts_test.py
     --lidarmesh $<TARGET_FILE:lidarmesh> --work ${CMAKE_CURRENT_BINARY_DIR}/plot_scripts)
 set_tests_properties(plot_scripts_write_png PROPERTIES LABELS "plots;scripts" TIMEOUT 120)
+
+# `lidarmesh experiment --backend slurm` on a real one-node Slurm started and stopped by the
+# test (scripts/slurm_local.sh; Debian's slurm-wlm and munge, as root): the CI twin's tables
+# through Slurm are the local backend's bytes, a resubmission runs only the unfinished run, a
+# cancelled element is reported with its Slurm log. Skipped (exit 77) where Slurm cannot start.
+add_test(NAME slurm_backend
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_backend_test.py
+    --lidarmesh $<TARGET_FILE:lidarmesh>
+    --experiment ${PROJECT_SOURCE_DIR}/configs/experiments/ci_smoke.yaml
+    --work ${CMAKE_CURRENT_BINARY_DIR}/slurm_backend)
+set_tests_properties(slurm_backend PROPERTIES LABELS "slurm;experiment;scripts" TIMEOUT 420
+  SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm)
