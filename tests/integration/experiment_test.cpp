@@ -1,6 +1,8 @@
 // `lidarmesh experiment` as a user meets it: the CI-sized experiment runs both variants, a
 // second invocation reuses the finished runs (their run.json untouched) and writes the same
-// tables, and a bad override fails before anything runs, naming the key.
+// tables, --status and --tables-only read the run folders, and a bad override (or `slurm:`
+// key) fails before anything runs, naming the key. The Slurm backend itself is tested on a
+// real Slurm by tests/scripts/slurm_backend_test.py.
 
 #include <catch2/catch.hpp>
 
@@ -78,6 +80,30 @@ TEST_CASE("the CI experiment runs, resumes without rerunning, and tabulates alik
     CHECK(readText(dir / "summary.md") == md);
     CHECK(readText(dir / "summary.csv") == csv);
     CHECK(readText(dir / "summary.tex") == tex);
+
+    // --status: every run done; --tables-only (what a Slurm backend's tables job runs) rewrites
+    // the same bytes from the run folders.
+    REQUIRE(runCli("experiment " + experiment("ci_smoke.yaml") + " --status --out " + out.string(),
+                   &log) == 0);
+    CHECK(log.find("done     city12/point_to_plane") != std::string::npos);
+    CHECK(log.find("2 done, 0 running, 0 pending, 0 failed, 0 todo of 2 runs") !=
+          std::string::npos);
+    fs::remove(dir / "summary.md");
+    REQUIRE(
+        runCli("experiment " + experiment("ci_smoke.yaml") + " --tables-only --out " + out.string(),
+               &log) == 0);
+    CHECK(readText(dir / "summary.md") == md);
+
+    // A run undone: --status says todo, --tables-only tabulates the other and names it.
+    fs::remove(dir / "city12" / "plane_to_plane" / "run.json");
+    REQUIRE(runCli("experiment " + experiment("ci_smoke.yaml") + " --status --out " + out.string(),
+                   &log) == 0);
+    CHECK(log.find("todo     city12/plane_to_plane") != std::string::npos);
+    CHECK(
+        runCli("experiment " + experiment("ci_smoke.yaml") + " --tables-only --out " + out.string(),
+               &log) == 1);
+    CHECK(log.find("1 of 2 runs are not done") != std::string::npos);
+    CHECK(log.find("plane_to_plane: todo") != std::string::npos);
     fs::remove_all(out);
 }
 
@@ -106,6 +132,19 @@ TEST_CASE("an experiment with a bad override key fails before running, naming th
     CHECK(runCli("experiment " + file.string() + " --out " + (out / "results").string(), &log) ==
           2);
     CHECK(log.find("varients") != std::string::npos);
+    CHECK(log.find("bad.yaml") != std::string::npos);
+
+    // So does an unknown key of its `slurm:` block.
+    std::ofstream(file) << "datasets:\n"
+                           "  - {name: city, simulate: {world: city, frames: 3}}\n"
+                           "base: "
+                        << LIDARMESH_SOURCE_DIR
+                        << "/configs/frame_to_map.yaml\n"
+                           "metrics: [ate_rmse_m]\n"
+                           "slurm: {partition: cpu, cpus: 4}\n";
+    CHECK(runCli("experiment " + file.string() + " --out " + (out / "results").string(), &log) ==
+          2);
+    CHECK(log.find("cpus") != std::string::npos);
     CHECK(log.find("bad.yaml") != std::string::npos);
     fs::remove_all(out);
 }
