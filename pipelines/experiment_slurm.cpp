@@ -166,7 +166,12 @@ SlurmExperimentReport submitSlurmExperiment(const SlurmExperimentOptions& o) {
     report.array_job = submission.array_job;
     report.submitted = todo.size();
     if (!o.wait) {
-        submission.tables_job = submitTablesJob(plan, o, settings, submission.array_job);
+        try {
+            submission.tables_job = submitTablesJob(plan, o, settings, submission.array_job);
+        } catch (const DataError&) {
+            appendSubmission(plan, submission);  // the array runs all the same
+            throw;
+        }
         report.tables_job = submission.tables_job;
     }
     appendSubmission(plan, submission);
