@@ -17,6 +17,9 @@
 // run writer puts it into place (atomic rename) after everything else, so an interrupted
 // experiment reruns exactly the unfinished runs.
 //
+// The runs and their command lines come from experiment_plan.hpp and the tables from
+// experiment_results.hpp, which the Slurm backend (experiment_slurm.hpp) shares.
+//
 // All variants are checked (the base pipeline with the overrides, built as a pipeline) before
 // anything is simulated or run: a bad override is one ConfigError naming the key.
 
