@@ -3,7 +3,8 @@
 (scripts/slurm_local.sh, Debian's slurm-wlm and munge), against the local backend.
 
 1. The CI twin runs locally (--workers 2) and through Slurm (a job array and the dependent
-   tables job): every table and curve file is the same bytes.
+   tables job): the tables job wrote the bytes the local backend writes from those run
+   folders, and the runs computed what the local runs computed (every column but timings).
 2. --status says every run is done.
 3. One run's run.json removed: resubmitting (--wait) submits that run only; its element is
    cancelled while it runs: the experiment fails naming the run, its Slurm log and why, and
@@ -17,7 +18,8 @@ the daemons refuse) the test says why and exits 77, which ctest reports as skipp
     slurm_backend_test.py --lidarmesh BUILD/pipelines/lidarmesh --experiment FILE --work DIR
 """
 import argparse
-import filecmp
+import csv
+import json
 import os
 import shutil
 import subprocess
@@ -75,13 +77,31 @@ def tables(folder):
     return sorted(out)
 
 
-def same_tables(local, slurm, when):
-    names = tables(local)
-    check(names and names == tables(slurm),
-          f"{when}: table files differ: {names} vs {tables(slurm)}")
-    for name in names:
-        check(filecmp.cmp(os.path.join(local, name), os.path.join(slurm, name), shallow=False),
-              f"{when}: {name} differs between the local and the Slurm backend")
+# Columns that time the run: they differ between any two runs, on any backend.
+TIMING = {"registration_ms", "frame_ms", "mean_hz", "wall_time_s"}
+
+
+def compare_with_local(local, slurm_exp, lidarmesh, file, slurm_root, when):
+    """The Slurm backend's tables are the local backend's writer on its run folders (the local
+    backend, reusing them, writes the same bytes), and its runs compute what the local runs
+    compute (every column but the timings equal)."""
+    names = tables(slurm_exp)
+    before = {n: open(os.path.join(slurm_exp, n), "rb").read() for n in names}
+    run([lidarmesh, "experiment", file, "--out", slurm_root])
+    check(names and names == tables(slurm_exp), f"{when}: table files {names}")
+    for n in names:
+        check(open(os.path.join(slurm_exp, n), "rb").read() == before[n],
+              f"{when}: {n} of the Slurm backend is not what the local backend writes")
+    check(tables(local) == names, f"{when}: table files {tables(local)} vs {names}")
+    with open(os.path.join(local, "summary.csv")) as a, \
+            open(os.path.join(slurm_exp, "summary.csv")) as b:
+        la, lb = list(csv.reader(a)), list(csv.reader(b))
+    check(len(la) == len(lb) > 1, f"{when}: summary.csv has {len(la)} vs {len(lb)} rows")
+    header = la[0]
+    for ra, rb in zip(la[1:], lb[1:]):
+        for col, va, vb in zip(header, ra, rb):
+            check(col in TIMING or va == vb,
+                  f"{when}: {ra[0]}/{ra[1]} {col}: {va} locally, {vb} through Slurm")
 
 
 def start_cluster(env_dir):
@@ -124,7 +144,7 @@ def main():
         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         start_cluster(cluster)
-        test(args.lidarmesh, args.experiment, work)
+        test(os.path.abspath(args.lidarmesh), os.path.abspath(args.experiment), work)
     finally:
         print(run([SLURM_LOCAL, "stop"], expect=None)[1].strip())
         watchdog.kill()
@@ -156,7 +176,8 @@ def test(lidarmesh, experiment, work):
     print(f"{name}: {local_s:.1f} s locally (--workers 2), {slurm_s:.1f} s through Slurm "
           f"(submission to tables)", flush=True)
     exp = os.path.join(slurm, name)
-    same_tables(os.path.join(local, name), exp, "array + tables job")
+    compare_with_local(os.path.join(local, name), exp, lidarmesh, file, slurm,
+                       "array + tables job")
 
     # 2. Status.
     _, status = run([lidarmesh, "experiment", file, "--status", "--out", slurm])
@@ -165,28 +186,16 @@ def test(lidarmesh, experiment, work):
     check(runs and " 0 failed" in status and " 0 pending" in status and " 0 todo" in status,
           f"--status after the array: {status}")
 
-    # 3. One run undone, resubmitted (only it), and its element cancelled while it runs.
+    # 3. One run undone, resubmitted (only it), and its element cancelled while the run runs
+    # (a run of the CI twin takes seconds; should it end first, it is undone and tried again).
     victim = runs[-1]
-    os.remove(os.path.join(exp, victim, "run.json"))
-    waiting = subprocess.Popen([lidarmesh, "experiment", file, "--backend", "slurm", "--wait",
-                                "--out", slurm], stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, text=True)
-    element = []
-
-    def running():
-        element[:] = [job for job, state in queued().items() if state == "RUNNING"]
-        return bool(element) or waiting.poll() is not None
-
-    wait_until(running, "the resubmitted element to run", 60, step=0.1)
-    check(len(element) == 1, f"resubmission queued {element}, expected one element")
-    if element:
-        run(["scancel", element[0]])
-    out, _ = waiting.communicate(timeout=120)
-    print(out.strip(), flush=True)
+    for attempt in range(3):
+        out, element, log = cancel_resubmitted(lidarmesh, file, slurm, os.path.join(exp, victim))
+        if not os.path.exists(os.path.join(exp, victim, "run.json")):
+            break
+        print(f"the run ended before it was cancelled (attempt {attempt + 1}); again")
     check("submitted 1 runs" in out, f"the resubmission did not skip the finished runs: {out}")
-    check(waiting.returncode == 1, f"a cancelled element: exit {waiting.returncode}, expected 1")
-    log = os.path.join(exp, "slurm", "logs", (element or ["?"])[0] + ".out")
-    check("1 of" in out and os.path.join(victim) in out and log in out,
+    check("1 of" in out and victim in out and log in out,
           f"the failure report names neither the run {victim} nor its Slurm log {log}: {out}")
     check("CANCELLED" in out, f"the failure report does not say the element was cancelled: {out}")
     _, status = run([lidarmesh, "experiment", file, "--status", "--out", slurm])
@@ -198,7 +207,52 @@ def test(lidarmesh, experiment, work):
     _, out = run([lidarmesh, "experiment", file, "--backend", "slurm", "--wait", "--out", slurm])
     print(out.strip(), flush=True)
     check("1 runs done through Slurm" in out, f"the second resubmission said: {out}")
-    same_tables(os.path.join(local, name), exp, "after the resubmission")
+    compare_with_local(os.path.join(local, name), exp, lidarmesh, file, slurm,
+                       "after the resubmission")
+
+
+def read_submissions(exp):
+    try:
+        with open(os.path.join(exp, "slurm", "submissions.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return []
+
+
+def cancel_resubmitted(lidarmesh, file, slurm, run_dir):
+    """Undoes the run, resubmits with --wait, and cancels its element once the run has started;
+    returns the command's output, the element and its Slurm log."""
+    exp = os.path.dirname(os.path.dirname(run_dir))
+    submitted_before = len(read_submissions(exp))
+    os.remove(os.path.join(run_dir, "run.json"))
+    waiting = subprocess.Popen([lidarmesh, "experiment", file, "--backend", "slurm", "--wait",
+                                "--out", slurm], stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True)
+    element = []
+
+    def started():
+        # The element's script says "run I: ..." just before it starts the run (Slurm says
+        # RUNNING a moment before the script runs, and the run's log.txt is written at its end).
+        if waiting.poll() is not None:
+            return True
+        submissions = read_submissions(exp)
+        if len(submissions) == submitted_before:
+            return False
+        last = submissions[-1]
+        element[:] = [f"{last['array_job']}_{i}" for i in last["runs"]]
+        log = os.path.join(exp, "slurm", "logs", element[0] + ".out")
+        return os.path.exists(log) and "run " in open(log).read()
+
+    wait_until(started, "the resubmitted run to start", 120, step=0.05)
+    check(len(element) == 1, f"resubmission queued {element}, expected one element")
+    if element:
+        run(["scancel", element[0]])
+    out, _ = waiting.communicate(timeout=120)
+    print(out.strip(), flush=True)
+    check(waiting.returncode == 1 or os.path.exists(os.path.join(run_dir, "run.json")),
+          f"a cancelled element: exit {waiting.returncode}, expected 1")
+    log = os.path.join(exp, "slurm", "logs", (element or ["?"])[0] + ".out")
+    return out, element, log
 
 
 if __name__ == "__main__":
