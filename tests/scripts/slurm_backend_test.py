@@ -8,7 +8,7 @@
 2. --status says every run is done.
 3. One run's run.json removed: resubmitting (--wait) submits that run only; its element is
    cancelled while it runs: the experiment fails naming the run, its Slurm log and why, and
-   --status says failed.
+   --status says failed. Then its scan truncated: the report has the run's own error.
 4. Resubmitted once more, it completes and the tables are again the local backend's.
 
 The cluster is started here and stopped on every way out (a watchdog process stops it even if
@@ -202,6 +202,23 @@ def test(lidarmesh, experiment, work):
     print(status.strip())
     check(f"failed   {victim}" in status and log in status and " 1 failed" in status,
           f"--status does not show {victim} failed with its log: {status}")
+
+    # 3b. A run that fails on its own (a truncated scan): its exit code and its error.
+    scan = os.path.join(exp, "data", os.path.dirname(victim), "sequences", "00", "velodyne",
+                        "000005.bin")
+    with open(scan, "rb") as f:
+        kept = f.read()
+    with open(scan, "wb") as f:
+        f.write(kept[:7])
+    try:
+        _, out = run([lidarmesh, "experiment", file, "--backend", "slurm", "--wait", "--out",
+                      slurm], expect=1)
+    finally:
+        with open(scan, "wb") as f:
+            f.write(kept)
+    print(out.strip(), flush=True)
+    check(victim in out and "/slurm/logs/" in out and "exit 1: lidarmesh: data error" in out,
+          f"a failing run is not reported with its Slurm log and its own error: {out}")
 
     # 4. Resubmitted: it completes, and the tables are the local ones again.
     _, out = run([lidarmesh, "experiment", file, "--backend", "slurm", "--wait", "--out", slurm])
