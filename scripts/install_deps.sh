@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages lidarmesh needs to build, test and plot. Idempotent: when
-# every package is present it returns in about a second without calling apt.
+# Installs the Debian 12 packages lidarmesh needs to build, test and plot (slurm-wlm and munge:
+# the one-node cluster of scripts/slurm_local.sh that the `slurm` test runs experiments on).
+# Idempotent: when every package is present it returns in about a second without calling apt.
 # Run as root (or with sudo available).
 set -euo pipefail
 
@@ -13,6 +14,7 @@ PACKAGES=(
   libmeshoptimizer-dev
   python3-matplotlib python3-numpy python3-scipy
   python3-dev pybind11-dev
+  slurm-wlm munge
 )
 
 missing=()
