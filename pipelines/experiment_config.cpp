@@ -49,8 +49,17 @@ const std::vector<MetricInfo>& knownMetrics() {
         {"recall_percent", +1, true},
         {"fscore_percent", +1, true},
         {"far_percent", -1, true},
+        // consistency.json (eval/map_consistency.hpp: no ground truth needed)
+        {"mean_map_entropy", -1, false},
+        {"mean_plane_variance_m2", -1, false},
     };
     return metrics;
+}
+
+bool ExperimentConfig::needsConsistency() const {
+    return std::any_of(metrics.begin(), metrics.end(), [](const MetricInfo& m) {
+        return m.name == "mean_map_entropy" || m.name == "mean_plane_variance_m2";
+    });
 }
 
 bool ExperimentConfig::needsMapMetrics() const {
@@ -241,7 +250,7 @@ std::string TableLayout::tables() const {
 ExperimentConfig ExperimentConfig::load(const std::string& file) {
     const ConfigNode root = ConfigNode::load(file);
     checkKeys(root, {"description", "datasets", "base", "variants", "grid", "metrics",
-                     "map_metrics", "layout", "curves", "slurm"});
+                     "map_metrics", "consistency", "layout", "curves", "slurm"});
     ExperimentConfig c;
     c.file = file;
     c.name = fs::path(file).stem().string();
@@ -348,6 +357,9 @@ ExperimentConfig ExperimentConfig::load(const std::string& file) {
             m.fail("unknown metric '" + name + "' (valid: " + valid + ")");
         }
         c.metrics.push_back(*it);
+    }
+    if (root["consistency"].defined()) {
+        c.consistency = ConsistencyConfig::fromYaml(root["consistency"]);
     }
     if (root["map_metrics"].defined()) {
         c.map_metrics = MapMetricsConfig::fromYaml(root["map_metrics"]);

@@ -14,6 +14,7 @@
 //     registration.metric.type: [point_to_plane, plane_to_plane]
 //   metrics: [ate_rmse_m, registration_ms, map_bytes, fscore_percent]
 //   map_metrics: {resolution: 0.05}  # optional: eval/map_metrics.hpp settings
+//   consistency: {every: 5}          # optional: eval/map_consistency.hpp settings
 //   layout: {rows: variant, columns: dataset}  # optional: the paper's tables (table.md, ...)
 //   curves: [memory.map_bytes]     # optional: per-frame columns of the runs' CSV files
 //   slurm: {partition: cpu, cpus_per_run: 4}  # optional: --backend slurm (slurm_settings.hpp)
@@ -25,6 +26,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "eval/map_consistency.hpp"
 #include "eval/map_metrics.hpp"
 #include "pipelines/slurm_settings.hpp"
 #include "sim/simulation_config.hpp"
@@ -85,11 +87,13 @@ struct ExperimentConfig {
     std::vector<ExperimentVariant> variants;
     std::vector<MetricInfo> metrics;
     MapMetricsConfig map_metrics;
+    ConsistencyConfig consistency;
     TableLayout layout;
     std::vector<CurveSpec> curves;
     SlurmSettings slurm;
 
     bool needsMapMetrics() const;
+    bool needsConsistency() const;  // mean_map_entropy or mean_plane_variance_m2 asked for
     // ConfigError naming the file, line and key for anything unknown or ill-typed.
     static ExperimentConfig load(const std::string& file);
 };

@@ -16,6 +16,7 @@
 #include "pipelines/experiment_summary.hpp"
 #include "pipelines/experiment_tables.hpp"
 #include "pipelines/map_metrics_json.hpp"
+#include "pipelines/scan_map_consistency.hpp"
 
 namespace lidarmesh {
 
@@ -97,6 +98,30 @@ void writeMapMetrics(const fs::path& run_dir, const std::string& ground_truth,
     f.commit();
 }
 
+// consistency.json: the map consistency of the run's own poses on its scans, computed once.
+void writeConsistency(const fs::path& run_dir, const ConsistencyConfig& config) {
+    const nlohmann::json run = readJson(run_dir / "run.json");
+    ScanMapConsistencyOptions o;
+    o.data = run.value("data_path", "");
+    o.sequence = run.value("sequence", "");
+    o.poses = (run_dir / "poses.txt").string();
+    if (run.contains("frames") && run["frames"].size() == 2) {
+        o.frames.first = run["frames"][0].get<std::size_t>();
+        o.frames.end = run["frames"][1].get<std::size_t>();
+    }
+    o.config = config;
+    const ConsistencyMetrics m = evaluateScanMapConsistency(o);
+    nlohmann::json j;
+    j["config_yaml"] = emit(config.toYaml());
+    j["mean_map_entropy"] = m.mean_map_entropy;
+    j["mean_plane_variance_m2"] = m.mean_plane_variance;
+    j["evaluated_points"] = m.evaluated_points;
+    j["map_points"] = m.map_points;
+    AtomicFile f((run_dir / "consistency.json").string());
+    f.stream() << j.dump(2) << "\n";
+    f.commit();
+}
+
 double metricOf(const MetricInfo& metric, const fs::path& dir, const nlohmann::json& run,
                 const nlohmann::json& map) {
     auto number = [](const nlohmann::json& j, const std::string& key) {
@@ -104,6 +129,9 @@ double metricOf(const MetricInfo& metric, const fs::path& dir, const nlohmann::j
     };
     const std::string& n = metric.name;
     if (metric.map_metric) return map.contains("metrics") ? number(map["metrics"], n) : NAN;
+    if (n == "mean_map_entropy" || n == "mean_plane_variance_m2") {
+        return number(readJson(dir / "consistency.json"), n);
+    }
     if (n == "registration_ms")
         return 1e3 * csvColumn(dir / "timings.csv", "registration", Reduce::Mean);
     if (n == "frame_ms") return 1e3 * csvColumn(dir / "timings.csv", "total", Reduce::Mean);
@@ -142,6 +170,9 @@ std::size_t writeExperimentTables(const ExperimentPlan& plan) {
         const std::string& gt = plan.data[run.dataset].ground_truth;
         if (config.needsMapMetrics() && !gt.empty() && !fs::exists(run.dir / "map_metrics.json")) {
             writeMapMetrics(run.dir, gt, config.map_metrics);
+        }
+        if (config.needsConsistency() && !fs::exists(run.dir / "consistency.json")) {
+            writeConsistency(run.dir, config.consistency);
         }
         const nlohmann::json info = readJson(run.dir / "run.json");
         const nlohmann::json map = readJson(run.dir / "map_metrics.json");

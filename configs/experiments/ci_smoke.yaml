@@ -8,5 +8,6 @@ base: ../frame_to_map.yaml
 grid:
   registration.metric.type: [point_to_plane, plane_to_plane]
 metrics: [ate_rmse_m, rpe_t_mean_m, rpe_r_mean_deg, registration_ms, mean_hz, map_bytes,
-          accuracy_m, completeness_m, fscore_percent]
+          accuracy_m, completeness_m, fscore_percent, mean_map_entropy]
 map_metrics: {resolution: 0.1, threshold: 0.2}
+consistency: {every: 2, samples: 20000}   # the ground-truth-free score, for sequences without

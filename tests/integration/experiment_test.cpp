@@ -49,6 +49,7 @@ TEST_CASE("the CI experiment runs, resumes without rerunning, and tabulates alik
         CHECK(fs::exists(run / "poses.txt"));
         CHECK(fs::exists(run / "config.yaml"));
         CHECK(fs::exists(run / "map_metrics.json"));
+        CHECK(fs::exists(run / "consistency.json"));
         CHECK(readText(run / "pipeline.yaml").find("type: " + v) != std::string::npos);
         stamps.push_back(fs::last_write_time(run / "run.json"));
     }
@@ -63,6 +64,8 @@ TEST_CASE("the CI experiment runs, resumes without rerunning, and tabulates alik
         CHECK(run["metrics"]["ate_rmse_m"].get<double>() < 0.2);
         CHECK(run["metrics"]["fscore_percent"].get<double>() > 50.0);
         CHECK(run["metrics"]["map_bytes"].get<double>() > 0.0);
+        // Mean map entropy of a crisp simulated city map: a few nats below zero.
+        CHECK(run["metrics"]["mean_map_entropy"].get<double>() < -3.0);
     }
     const std::string md = readText(dir / "summary.md");
     const std::string csv = readText(dir / "summary.csv");
