@@ -10,10 +10,15 @@
 // consistency (evaluate consistency, on the raw scans): frame to map builds a crisper map
 // than the reference's trajectory (mean map entropy -3.559 against -3.530; realtime.yaml
 // -3.621); frame to frame -3.490 (it registers deskewed scans, the map is of raw ones).
+#include <algorithm>
+#include <filesystem>
+
 #include <catch2/catch.hpp>
 
 #include "eval/odometry_metrics.hpp"
 #include "io/trajectory_io.hpp"
+#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/pipeline_config.hpp"
 #include "pipelines/run_sequence.hpp"
 #include "pipelines/scan_map_consistency.hpp"
 #include "support/test_data.hpp"
@@ -81,4 +86,33 @@ TEST_CASE("real HDL-64E clip: frame-to-map ICP agrees with the Open3D reference"
         entropy(std::string(LIDARMESH_SOURCE_DIR) + "/tests/fixtures/hdl64_clip0-7_open3d_f2f.txt");
     WARN("mean map entropy: frame to map " << mine << ", Open3D reference " << reference);
     CHECK(mine <= reference);
+}
+
+TEST_CASE("real HDL-64E clip: every shipped odometry configuration tracks all 8 scans",
+          "[integration][kitti]") {
+    const auto data = test::sharedData("hdl64_clip0-7");
+    if (!data) return;
+    // Every configs/*.yaml, kitti/, baselines/ and ablations/ pipeline that estimates poses
+    // (the PPM wall mapping integrates at ground-truth poses, which these scans lack). Measured
+    // here: all 27 track every frame, puma.yaml and kitti/puma.yaml in about a minute each.
+    namespace fs = std::filesystem;
+    const fs::path root = fs::path(LIDARMESH_SOURCE_DIR) / "configs";
+    std::vector<std::string> configs;
+    for (const char* folder : {"", "kitti", "baselines", "ablations"}) {
+        for (const auto& e : fs::directory_iterator(root / folder)) {
+            if (e.path().extension() == ".yaml") {
+                configs.push_back(fs::relative(e.path(), root).string());
+            }
+        }
+    }
+    std::sort(configs.begin(), configs.end());
+    std::size_t ran = 0;
+    for (const std::string& config : configs) {
+        INFO(config);
+        const OdometryPipeline pipeline(PipelineConfig::load((root / config).string()));
+        if (pipeline.usesGroundTruthPoses()) continue;
+        runConfig(config, "hdl64_all", data->string());  // 8 frames, none lost
+        ++ran;
+    }
+    CHECK(ran >= 25);
 }
