@@ -15,13 +15,13 @@ namespace lidarmesh {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string emit(const YAML::Node& node) {
+std::string emitYaml(const YAML::Node& node) {
     YAML::Emitter e;
     e << node;
     return std::string(e.c_str()) + "\n";
 }
+
+namespace {
 
 std::string readText(const fs::path& p) {
     std::ifstream in(p);
@@ -39,7 +39,7 @@ std::string resolveVariant(const ExperimentConfig& config, const ExperimentVaria
     const PipelineConfig pipeline = PipelineConfig::fromYaml(ConfigNode(resolved, origin, "", 1));
     const OdometryPipeline check(pipeline);
     return "# " + config.name + " / " + variant.name + ": " + variant.base +
-           " with the overrides of " + config.file + "\n" + emit(resolved);
+           " with the overrides of " + config.file + "\n" + emitYaml(resolved);
 }
 
 RunData locateDataset(const ExperimentDataset& d, const fs::path& exp_dir) {
@@ -54,7 +54,7 @@ RunData prepareDataset(const ExperimentDataset& d, const fs::path& exp_dir, bool
     const RunData out = locateDataset(d, exp_dir);
     if (!d.simulated) return out;
     const fs::path dir = exp_dir / "data" / d.name;
-    const std::string wanted = emit(d.simulation.toYaml());
+    const std::string wanted = emitYaml(d.simulation.toYaml());
     const fs::path stamp = dir / "experiment_simulation.yaml";
     if (fs::exists(stamp) && !force) {
         if (readText(stamp) != wanted) {

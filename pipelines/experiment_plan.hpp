@@ -48,6 +48,10 @@ ExperimentPlan planExperiment(const std::string& file, const std::string& out_ro
 // variant's pipeline.yaml in place.
 void prepareRunFolder(const ExperimentPlan& plan, const ExperimentRun& run);
 
+// A YAML tree as block-style text with a final newline (pipeline.yaml, and the settings the
+// results record beside their figures).
+std::string emitYaml(const YAML::Node& node);
+
 // argv of the run: `executable run -c DIR/pipeline.yaml -d DATA -s SEQ -o DIR [-f FRAMES]`.
 // Its output goes to DIR/log.txt.
 std::vector<std::string> runCommand(const std::string& executable, const ExperimentPlan& plan,

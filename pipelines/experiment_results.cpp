@@ -24,12 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string emit(const YAML::Node& node) {
-    YAML::Emitter e;
-    e << node;
-    return std::string(e.c_str()) + "\n";
-}
-
 // Column `name` of a CSV file: its mean (scaled) or its last / largest value.
 enum class Reduce { Mean, Last, Max };
 double csvColumn(const fs::path& file, const std::string& name, Reduce reduce) {
@@ -91,7 +85,7 @@ void writeMapMetrics(const fs::path& run_dir, const std::string& ground_truth,
     nlohmann::json j;
     j["map"] = map_file;
     j["ground_truth"] = ground_truth;
-    j["config_yaml"] = emit(config.toYaml());
+    j["config_yaml"] = emitYaml(config.toYaml());
     j["metrics"] = mapMetricsJson(m);
     AtomicFile f((run_dir / "map_metrics.json").string());
     f.stream() << j.dump(2) << "\n";
@@ -112,7 +106,7 @@ void writeConsistency(const fs::path& run_dir, const ConsistencyConfig& config) 
     o.config = config;
     const ConsistencyMetrics m = evaluateScanMapConsistency(o);
     nlohmann::json j;
-    j["config_yaml"] = emit(config.toYaml());
+    j["config_yaml"] = emitYaml(config.toYaml());
     j["mean_map_entropy"] = m.mean_map_entropy;
     j["mean_plane_variance_m2"] = m.mean_plane_variance;
     j["evaluated_points"] = m.evaluated_points;

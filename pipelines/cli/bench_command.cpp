@@ -32,10 +32,11 @@ int runBenchmarks(std::vector<std::string> args) {
 // `bench odometry`: its own options, then the stage benchmarks and the sequence.
 Action odometryAction(const std::vector<std::string>& args) {
     auto options = std::make_shared<bench::OdometrySequenceOptions>();
-    CLI::App app("lidarmesh bench odometry: the odometry stage benchmarks (Google Benchmark), "
-                 "then the pipeline over a simulated sequence: per-stage median and p95 ms, Hz, "
-                 "error against the ground truth",
-                 "lidarmesh bench odometry");
+    CLI::App app(
+        "lidarmesh bench odometry: the odometry stage benchmarks (Google Benchmark), "
+        "then the pipeline over a simulated sequence: per-stage median and p95 ms, Hz, "
+        "error against the ground truth",
+        "lidarmesh bench odometry");
     app.add_option("-c,--config", options->config, "pipeline YAML")
         ->capture_default_str()
         ->check(CLI::ExistingFile);
@@ -61,10 +62,10 @@ Action odometryAction(const std::vector<std::string>& args) {
     }
     return [options, repetitions, skip_stages] {
         if (!*skip_stages) {
-            const int code = runBenchmarks(
-                {"--benchmark_filter=BM_Odometry",
-                 "--benchmark_repetitions=" + std::to_string(*repetitions),
-                 "--benchmark_report_aggregates_only=true"});
+            const int code =
+                runBenchmarks({"--benchmark_filter=BM_Odometry",
+                               "--benchmark_repetitions=" + std::to_string(*repetitions),
+                               "--benchmark_report_aggregates_only=true"});
             if (code != 0) return code;
         }
         return bench::runOdometrySequence(*options);

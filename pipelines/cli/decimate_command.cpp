@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/json_output.hpp"
 #include "core/error.hpp"
 #include "fusion/mesh_decimation.hpp"
-#include "io/atomic_file.hpp"
 #include "io/mesh_io.hpp"
 
 namespace lidarmesh::cli {
@@ -62,9 +62,7 @@ int runDecimate(const DecimateOptions& o) {
                                   {"output_triangles", r.output_triangles},
                                   {"output_vertices", r.output_vertices},
                                   {"seconds", seconds}};
-        AtomicFile f(o.json);
-        f.stream() << j.dump(2) << "\n";
-        f.commit();
+        writeJson(o.json, j);
     }
     return 0;
 }

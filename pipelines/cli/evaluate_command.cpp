@@ -13,11 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/json_output.hpp"
 #include "core/config_node.hpp"
 #include "core/error.hpp"
 #include "eval/map_metrics.hpp"
 #include "eval/odometry_metrics.hpp"
-#include "io/atomic_file.hpp"
 #include "io/mesh_io.hpp"
 #include "io/point_cloud_io.hpp"
 #include "io/trajectory_io.hpp"
@@ -27,12 +27,6 @@
 namespace lidarmesh::cli {
 
 namespace {
-
-void writeJson(const std::string& path, const nlohmann::json& j) {
-    AtomicFile f(path);
-    f.stream() << j.dump(2) << "\n";
-    f.commit();
-}
 
 struct OdometryOptions {
     std::vector<std::string> estimates, truths;

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
-#include "io/atomic_file.hpp"
+#include "cli/json_output.hpp"
 #include "pipelines/scan_map_consistency.hpp"
 
 namespace lidarmesh::cli {
@@ -41,9 +41,7 @@ int evaluateConsistencyFiles(ConsistencyCliOptions& o) {
                                   {"max_range_m", o.run.config.max_range},
                                   {"samples", o.run.config.samples},
                                   {"min_neighbours", o.run.config.min_neighbours}};
-        AtomicFile f(o.json);
-        f.stream() << j.dump(2) << "\n";
-        f.commit();
+        writeJson(o.json, j);
     }
     return 0;
 }
