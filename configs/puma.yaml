@@ -57,3 +57,7 @@ map:
            scale: 1.1, threads: 0, max_distance: 1.0}
   pruner: {type: density_quantile, quantile: 0.1}
   fuser: {type: mesh_window, every: 30, merge: nearest_view, distance: 0.1, normal_angle: 45.0}
+  # The global mesh in 32 m tiles: one farther than 60 m from the window's sensor positions
+  # (the window meshes points within 50 m) is final, decimated within 1 cm and written to
+  # <out>/mesh_tiles/, so memory follows the window, not the drive (README, "Compact maps").
+  global_mesh: {tile: 32, final_distance: 60, max_error: 0.01, spill: true}

@@ -34,7 +34,12 @@ const std::vector<MetricInfo>& knownMetrics() {
         {"frame_ms", -1, false},
         {"map_bytes", -1, false},
         {"map_bytes_max", -1, false},
-        {"mesh_bytes", -1, false},  // memory.csv global_mesh: a mesh map's mesh, as PUMA counts
+        {"mesh_bytes", -1, false},  // memory.csv global_mesh: a mesh map's mesh in memory
+        // run.json: the whole global mesh once the run is over (compact, in memory and
+        // spilled), per km of path, and the process's peak resident set
+        {"global_mesh_bytes", -1, false},
+        {"global_mesh_mb_per_km", -1, false},
+        {"peak_rss_bytes", -1, false},
         // map_stats.csv after the last frame: the PPM's plane fit (the PPM paper's wall)
         {"plane_rms_m", -1, false},
         {"plane_correlation", +1, false},

@@ -132,6 +132,17 @@ double metricOf(const MetricInfo& metric, const fs::path& dir, const nlohmann::j
     if (n == "map_bytes") return csvColumn(dir / "memory.csv", "map_bytes", Reduce::Last);
     if (n == "map_bytes_max") return csvColumn(dir / "memory.csv", "map_bytes", Reduce::Max);
     if (n == "mesh_bytes") return csvColumn(dir / "memory.csv", "global_mesh", Reduce::Last);
+    if (n == "global_mesh_bytes" || n == "global_mesh_mb_per_km") {
+        const nlohmann::json& after =
+            run.contains("map_after_finish") ? run["map_after_finish"] : nlohmann::json();
+        const double bytes =
+            after.contains("statistics") ? number(after["statistics"], "global_mesh_bytes") : NAN;
+        if (n == "global_mesh_bytes") return bytes;
+        // Per km of the ground truth's path (runs without ground truth have none).
+        const double km =
+            run.contains("metrics") ? 1e-3 * number(run["metrics"], "path_length_m") : NAN;
+        return km > 0.0 ? 1e-6 * bytes / km : NAN;
+    }
     if (n.compare(0, 5, "plane") == 0 || n.compare(0, 9, "raw_plane") == 0) {
         return csvColumn(dir / "map_stats.csv", n, Reduce::Last);
     }

@@ -20,7 +20,8 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 bool isCount(const std::string& name) {
     return name == "map_bytes" || name == "map_bytes_max" || name == "mesh_bytes" ||
-           name == "num_frames" || name == "lost_frames" || name == "kitti_segments";
+           name == "global_mesh_bytes" || name == "peak_rss_bytes" || name == "num_frames" ||
+           name == "lost_frames" || name == "kitti_segments";
 }
 
 }  // namespace

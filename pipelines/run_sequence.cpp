@@ -16,6 +16,7 @@
 #include "io/scan_source.hpp"
 #include "io/trajectory_io.hpp"
 #include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/process_memory.hpp"
 #include "pipelines/progress.hpp"
 #include "pipelines/run_writer.hpp"
 
@@ -105,6 +106,7 @@ RunSummary runSequence(const RunOptions& options) {
     for (const auto& stage : OdometryPipeline::stageNames()) stages.push_back(stage);
     RunWriter writer(options.out_dir, stages);
     writer.writeConfig(pipeline.resolvedConfig());
+    pipeline.map().setOutputFolder(options.out_dir);
     const auto start = std::chrono::steady_clock::now();
     Progress progress("run", end - options.frames.first);
     RunSummary summary;
@@ -128,7 +130,7 @@ RunSummary runSequence(const RunOptions& options) {
         writer.addFrame(
             i, result.pose, timings,
             {toString(result.status), result.iterations, result.correspondences, result.gate},
-            {map.memoryBytes(), map.memoryParts(), map.statistics()});
+            {map.memoryBytes(), map.memoryParts(), map.statistics(), currentRssBytes()});
         local_meshes.update(map.target(), i);
         estimate.poses.push_back(result.pose);
         if (result.status == TrackStatus::Lost) ++summary.lost_frames;
@@ -152,7 +154,7 @@ RunSummary runSequence(const RunOptions& options) {
     summary.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    if (const auto mesh = pipeline.map().mesh()) writePly(writer.path("mesh.ply"), *mesh);
+    pipeline.map().writeMesh(writer.path("mesh.ply"));
     if (const auto cloud = pipeline.map().cloud()) {
         writePointCloudPly(writer.path("map.ply"), cloud->points,
                            cloud->hasNormals() ? &cloud->normals : nullptr);
@@ -167,6 +169,17 @@ RunSummary runSequence(const RunOptions& options) {
     info["frames"] = {options.frames.first, end};
     info["num_frames"] = summary.frames;
     info["wall_time_s"] = summary.wall_seconds;
+    info["peak_rss_bytes"] = peakRssBytes();
+    {
+        // After finish(): what the map holds once the drive is over (e.g. its decimated tiles).
+        nlohmann::json after;
+        for (const auto& [name, bytes] : pipeline.map().memoryParts())
+            after["memory"][name] = bytes;
+        for (const auto& [name, value] : pipeline.map().statistics()) {
+            after["statistics"][name] = value;
+        }
+        info["map_after_finish"] = after;
+    }
     info["mean_hz"] = summary.wall_seconds > 0 ? summary.frames / summary.wall_seconds : 0.0;
     info["lost_frames"] = summary.lost_frames;
     info["non_finite_points"] = {{"dropped", summary.non_finite_dropped},

@@ -56,7 +56,7 @@ namespace {
 // Values in the order of `columns`, 0 for a name `values` lacks.
 template <class T>
 void writeColumns(std::ofstream& out, const std::vector<std::string>& columns,
-                  const std::vector<std::pair<std::string, T>>& values) {
+                  const std::vector<std::pair<std::string, T>>& values, const char* end = "\n") {
     for (std::size_t c = 0; c < columns.size(); ++c) {
         T v{};
         if (c < values.size() && values[c].first == columns[c]) {
@@ -68,7 +68,7 @@ void writeColumns(std::ofstream& out, const std::vector<std::string>& columns,
         }
         out << "," << v;
     }
-    out << "\n";
+    out << end;
 }
 }  // namespace
 
@@ -81,7 +81,7 @@ void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings&
             memory_columns_.push_back(name);
             memory_ << "," << name;
         }
-        memory_ << "\n";
+        memory_ << ",process_rss\n";
         if (!map.statistics.empty()) {
             stats_ = openPartial(path("map_stats.csv"));
             stats_ << "frame";
@@ -116,7 +116,8 @@ void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings&
     for (const auto& s : stages_) timings_ << "," << timings.get(s);
     timings_ << "," << timings.total() << "\n";
     memory_ << index << "," << map.bytes;
-    writeColumns(memory_, memory_columns_, map.memory_parts);
+    writeColumns(memory_, memory_columns_, map.memory_parts, "");
+    memory_ << "," << map.process_rss << "\n";
     if (stats_.is_open()) {
         stats_ << index;
         writeColumns(stats_, stats_columns_, map.statistics);
@@ -132,7 +133,7 @@ void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings&
 }
 
 void RunWriter::finish(nlohmann::json run_info) {
-    if (first_frame_) memory_ << "frame,map_bytes\n";
+    if (first_frame_) memory_ << "frame,map_bytes,process_rss\n";
     promote(poses_, path("poses.txt"));
     promote(poses_hex_, path("poses_hex.txt"));
     promote(timings_, path("timings.csv"));

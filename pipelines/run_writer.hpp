@@ -5,7 +5,8 @@
 //   poses_hex.txt the same poses as C99 hexadecimal floats (%a), exact to the last bit
 //   timings.csv   per frame, per stage seconds, with the tracking status, ICP iterations and
 //                 correspondences
-//   memory.csv    map bytes after every frame, and the map's parts (Map::memoryParts)
+//   memory.csv    map bytes after every frame, the map's parts (Map::memoryParts), and the
+//                 process's resident set (process_rss)
 //   map_stats.csv the map's per-frame figures (Map::statistics), when it has any
 //   run.json      lidarmesh version, git revision, command, data, frames, wall time, metrics
 //   mesh.ply / map.ply   the map, when it is a mesh or points
@@ -36,6 +37,7 @@ struct MapFrame {
     std::size_t bytes = 0;
     std::vector<std::pair<std::string, std::size_t>> memory_parts;
     std::vector<std::pair<std::string, double>> statistics;
+    std::size_t process_rss = 0;  // the whole process's resident set, bytes
 };
 
 // How a frame was registered: its tracking status and the ICP's work (timings.csv).

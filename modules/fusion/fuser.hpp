@@ -13,6 +13,9 @@ public:
     // Scans between two fusions (M); 0 = never.
     virtual int every() const = 0;
     virtual void fuse(TriangleMesh& global, const TriangleMesh& window) const = 0;
+    // How far beyond the window's bounding box fuse() may change the global mesh [m]: a map
+    // that hands it only the part of the global mesh near the window hands it at least this.
+    virtual double reach() const { return 0.0; }
 };
 
 // The built-in fusers (mesh_window, none).

@@ -67,6 +67,7 @@ public:
 
     int every() const override { return config_.every; }
     void fuse(TriangleMesh& global, const TriangleMesh& window) const override;
+    double reach() const override { return config_.distance; }
 
 private:
     Config config_;

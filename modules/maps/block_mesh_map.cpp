@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <unordered_set>
 
 #include <tbb/parallel_for.h>
@@ -23,6 +24,11 @@ double msSince(std::chrono::steady_clock::time_point start) {
 using maps_detail::blockCoord;
 using maps_detail::BlockKey;
 using maps_detail::blockKey;
+
+TriangleMesh weld(std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> blocks);
+
+// Evicted blocks are looked for every this many scans: the TSDF's leaves are walked each time.
+constexpr std::uint64_t kEvictEvery = 10;
 
 }  // namespace
 
@@ -50,9 +56,31 @@ void BlockMeshMap::Config::validate(const ConfigNode& node) const {
     require(target_range >= 0.0, node, "target_range", ">= 0", target_range);
     require(threads >= 0, node, "threads", ">= 0", threads);
     require(mesh_max_error >= 0.0, node, "mesh_max_error", ">= 0 m (0 = off)", mesh_max_error);
+    require(evict_distance >= 0.0, node, "evict_distance", ">= 0 m (0 = off)", evict_distance);
+    if (evict_distance > 0.0) {
+        // Nothing a ray can still change or is cast on may leave, nor a neighbour of such a
+        // block (its re-meshing reads their shared samples): eviction goes by chunk centre, so
+        // two chunk diagonals of margin.
+        const double chunk = maps_detail::kBlockSize * scene_chunk * voxel_size;
+        const double reach = std::max(max_range, target_range) + truncation * voxel_size +
+                             2.0 * std::sqrt(3.0) * chunk;
+        if (max_range <= 0.0 || target_range <= 0.0 || evict_distance <= reach) {
+            node["evict_distance"].fail(
+                "evicts blocks a scan can still change or cast rays on; use max_range > 0, "
+                "target_range > 0 and evict_distance > max(max_range, target_range) + "
+                "truncation + two scene chunk diagonals (" +
+                std::to_string(reach) + " m here)");
+        }
+        if (mesh_max_error > 0.0) {
+            node["mesh_max_error"].fail(
+                "decimates the whole mesh at the end, but with evict_distance the mesh is kept "
+                "as tiles; use global_mesh.max_error instead");
+        }
+    }
 }
 
-BlockMeshMap::BlockMeshMap(const Config& config) : config_(config) {
+BlockMeshMap::BlockMeshMap(const Config& config)
+    : config_(config), tiles_(config.global_mesh.tile) {
     maps_detail::TsdfParams p;
     p.voxel_size = config.voxel_size;
     p.truncation = config.truncation * config.voxel_size;
@@ -138,7 +166,76 @@ void BlockMeshMap::integrateNow(const Scan& scan, const SE3& pose, SceneSlot& sl
     syncScene(slot);
     r.commit_ms = msSince(start);
     r.remeshed = due.size();
+    if (config_.evict_distance > 0.0 && ++integrated_ % kEvictEvery == 0) {
+        evictFarBlocks(config_.evict_distance);
+    }
     report(slot);
+}
+
+void BlockMeshMap::evictFarBlocks(double distance) {
+    const double d2 = distance * distance;
+    std::vector<BlockKey> keys;
+    for (const BlockKey key : volume_->blockKeys()) {
+        if (distance < 0.0 || (chunkCentre(chunkOf(key)) - origin_).squaredNorm() > d2) {
+            keys.push_back(key);
+        }
+    }
+    // Pending changes first: what leaves is the surface of the TSDF as it is now. So are the
+    // pending blocks whose cells read an evicted block's samples (a block reads its +x, +y, +z
+    // neighbours' and `margin` more each way): they can no longer change, but a block due
+    // outside the ray-cast window waits for finish(), when those samples would be gone.
+    const std::unordered_set<BlockKey> leaving(keys.begin(), keys.end());
+    const int m = margin();
+    std::vector<BlockKey> due;
+    for (const auto& [key, change] : pending_) {
+        const Eigen::Vector3i b = blockCoord(key);
+        bool reads_leaving = leaving.count(key) > 0;
+        for (int dx = -m; dx <= 1 + m && !reads_leaving; ++dx) {
+            for (int dy = -m; dy <= 1 + m && !reads_leaving; ++dy) {
+                for (int dz = -m; dz <= 1 + m && !reads_leaving; ++dz) {
+                    reads_leaving = leaving.count(blockKey(b.x() + dx, b.y() + dy, b.z() + dz));
+                }
+            }
+        }
+        if (reads_leaving) due.push_back(key);
+    }
+    for (const BlockKey key : due) pending_.erase(key);
+    remesh(due);
+    std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> meshes;
+    for (const BlockKey key : keys) {
+        const auto it = blocks_.find(key);
+        if (it != blocks_.end()) meshes.emplace_back(key, &it->second);
+    }
+    if (!meshes.empty()) {
+        // Welded on their shared edges, then to the tiles around them by position (a vertex
+        // on an edge two blocks share is computed from the same samples: bit-identical).
+        TriangleMesh evicted = weld(std::move(meshes));
+        evicted.vertex_normals.clear();
+        evicted.triangle_normals.clear();
+        for (auto& v : evicted.vertices) v = maps_detail::MeshTiles::snapped(v);
+        Eigen::Vector3d lo = evicted.vertices.front(), hi = lo;
+        for (const auto& v : evicted.vertices) {
+            lo = lo.cwiseMin(v);
+            hi = hi.cwiseMax(v);
+        }
+        TriangleMesh near = tiles_.take(lo, hi);
+        near.append(evicted);
+        tiles_.put(weldVertices(near));
+    }
+    for (const BlockKey key : keys) {
+        empty_signs_.erase(key);
+        if (blocks_.erase(key) == 0) continue;
+        const auto it = chunk_blocks_.find(chunkOf(key));
+        if (it != chunk_blocks_.end() && --it->second == 0) chunk_blocks_.erase(it);
+    }
+    volume_->removeBlocks(keys);
+    evicted_ += keys.size();
+    const GlobalMeshConfig& g = config_.global_mesh;
+    if (g.final_distance > 0.0) {
+        const std::vector<Eigen::Vector3d> sensor =
+            distance < 0.0 ? std::vector<Eigen::Vector3d>{} : std::vector<Eigen::Vector3d>{origin_};
+        tiles_.finalizeFarFrom(sensor, g.final_distance, g.max_error);
+    }
 }
 
 void BlockMeshMap::remesh(const std::vector<BlockKey>& keys_in) {
@@ -263,9 +360,13 @@ void BlockMeshMap::report(const SceneSlot& slot) {
     r.triangles = slot.scene->numTriangles();
     std::size_t meshes = 0;
     for (const auto& [key, block] : blocks_) meshes += block.memoryBytes();
+    r.evicted = evicted_;
+    r.tiles = tiles_.sizes();
     r.memory = {{"tsdf_grid", volume_->distanceBytes()},
                 {"weight_grid", volume_->weightBytes()},
-                {"block_meshes", meshes}};
+                {"block_meshes", meshes},
+                {"global_mesh", r.tiles.memory_geometry},
+                {"global_mesh_attributes", r.tiles.memory_attributes}};
 }
 
 BlockKey BlockMeshMap::chunkOf(BlockKey block) const {
@@ -286,7 +387,10 @@ bool BlockMeshMap::inWindow(const Eigen::Vector3d& chunk_centre) const {
 
 void BlockMeshMap::finish() {
     join();
-    if (pending_.empty()) return;
+    if (pending_.empty()) {
+        evictAll();
+        return;
+    }
     std::vector<BlockKey> keys;
     for (const auto& [key, change] : pending_) keys.push_back(key);
     pending_.clear();
@@ -301,6 +405,17 @@ void BlockMeshMap::finish() {
     report(*slots_[front_]);
     report_ = std::move(next_report_);
     ++version_;
+    evictAll();
+}
+
+void BlockMeshMap::evictAll() {
+    // The drive is over: every block joins the tiles, and every tile is final.
+    if (config_.evict_distance <= 0.0) return;
+    evictFarBlocks(-1.0);
+    report(*slots_[front_]);
+    report_.memory = next_report_.memory;
+    report_.evicted = next_report_.evicted;
+    report_.tiles = next_report_.tiles;
 }
 
 RegistrationTarget BlockMeshMap::target() const {
@@ -319,7 +434,11 @@ std::size_t BlockMeshMap::memoryBytes() const {
 
 std::vector<std::pair<std::string, std::size_t>> BlockMeshMap::memoryParts() const {
     if (!report_.memory.empty()) return report_.memory;
-    return {{"tsdf_grid", 0}, {"weight_grid", 0}, {"block_meshes", 0}};
+    return {{"tsdf_grid", 0},
+            {"weight_grid", 0},
+            {"block_meshes", 0},
+            {"global_mesh", 0},
+            {"global_mesh_attributes", 0}};
 }
 
 std::vector<std::pair<std::string, double>> BlockMeshMap::statistics() const {
@@ -332,7 +451,13 @@ std::vector<std::pair<std::string, double>> BlockMeshMap::statistics() const {
             {"blocks", static_cast<double>(r.blocks)},
             {"scene_chunks", static_cast<double>(r.chunks)},
             {"scene_triangles", static_cast<double>(r.triangles)},
-            {"mesh_latency_scans", running_.valid() ? 1.0 : 0.0}};
+            {"mesh_latency_scans", running_.valid() ? 1.0 : 0.0},
+            {"evicted_blocks", static_cast<double>(r.evicted)},
+            {"global_tiles", static_cast<double>(r.tiles.tiles)},
+            {"global_tiles_spilled", static_cast<double>(r.tiles.spilled_tiles)},
+            {"global_mesh_bytes",
+             static_cast<double>(r.tiles.memory_geometry + r.tiles.memory_attributes +
+                                 r.tiles.spilled_bytes)}};
 }
 
 namespace {
@@ -369,10 +494,39 @@ std::optional<TriangleMesh> BlockMeshMap::mesh() const {
     all.reserve(blocks_.size());
     for (const auto& [key, block] : blocks_) all.emplace_back(key, &block);
     TriangleMesh welded = weld(std::move(all));
+    if (config_.evict_distance > 0.0) {
+        // The evicted tiles and the blocks still in the TSDF, welded where they meet.
+        for (auto& v : welded.vertices) v = maps_detail::MeshTiles::snapped(v);
+        TriangleMesh joined = tiles_.joined();
+        welded.vertex_normals.clear();
+        welded.triangle_normals.clear();
+        joined.append(welded);
+        joined = weldVertices(joined);
+        joined.computeTriangleNormals();
+        joined.computeVertexNormals();
+        return joined;
+    }
     if (config_.mesh_max_error <= 0.0) return welded;
     MeshDecimationConfig decimation;
     decimation.max_error = config_.mesh_max_error;
     return decimateMesh(welded, decimation);
+}
+
+bool BlockMeshMap::writeMesh(const std::string& path) const {
+    if (running_.valid()) running_.wait();
+    if (config_.evict_distance > 0.0 && blocks_.empty()) {
+        if (tiles_.sizes().triangles == 0) return false;
+        tiles_.writePly(path);
+        return true;
+    }
+    return Map::writeMesh(path);
+}
+
+void BlockMeshMap::setOutputFolder(const std::string& folder) {
+    const GlobalMeshConfig& g = config_.global_mesh;
+    if (config_.evict_distance > 0.0 && g.spill && g.final_distance > 0.0) {
+        tiles_.spillTo(folder + "/mesh_tiles");
+    }
 }
 
 TriangleMesh BlockMeshMap::extractAll() const {

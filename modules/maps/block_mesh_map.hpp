@@ -25,6 +25,8 @@
 //     async: false             # true: update the map in a background thread (latency 1 scan)
 //     hit_normals: interpolated  # interpolated (vertex normals at the hit) | facet
 //     mesh_max_error: 0.0      # decimate mesh() within this distance [m], 0 = off
+//     evict_distance: 0.0      # blocks farther than this leave the TSDF for the global mesh
+//     global_mesh: {tile: 32, final_distance: 0, max_error: 0, spill: true}
 //
 // Why the 8^3 blocks are grouped into chunks for Embree: a scan changes thousands of blocks,
 // and one Embree geometry per block costs more in per-geometry build overhead and in
@@ -59,6 +61,16 @@
 // of one scan, whatever the timing (each update waits for the one before): runs repeat
 // exactly. The cost: each scene applies the chunk changes of two updates.
 
+// evict_distance > 0 bounds the map by what is near the sensor rather than by the drive:
+// every 10 scans, the blocks whose chunk lies farther than that from the sensor (beyond
+// max_range and target_range, so no ray reaches them or is cast on them) are re-meshed if
+// pending, their meshes join the global mesh tiles (maps/detail/mesh_tiles.hpp, welded to
+// what is already there), and their TSDF samples are dropped. Tiles farther than
+// global_mesh.final_distance are then final: decimated within global_mesh.max_error and, with
+// spill and an output folder, written to <out>/mesh_tiles/. A drive that comes back within
+// evict_distance of an evicted block starts that block afresh: its surface is meshed again
+// beside the evicted one.
+//
 // The global mesh, mesh(), is the union of all blocks, welded on the edges they share: no
 // wall appears twice by construction. Chunks beyond target_range leave the scene but their
 // blocks keep their meshes. The target is a RayScene only (association ray_cast).
@@ -74,6 +86,8 @@
 #include <tbb/task_arena.h>
 
 #include "maps/detail/block_key.hpp"
+#include "maps/detail/mesh_tiles.hpp"
+#include "maps/global_mesh_config.hpp"
 #include "maps/map.hpp"
 
 namespace lidarmesh {
@@ -104,6 +118,8 @@ public:
         bool async = false;
         std::string hit_normals = "interpolated";
         double mesh_max_error = 0.0;
+        double evict_distance = 0.0;
+        GlobalMeshConfig global_mesh;
         template <class V>
         void fields(V& v) {
             v("voxel_size", voxel_size, "voxel edge [m]");
@@ -134,6 +150,11 @@ public:
             v("mesh_max_error", mesh_max_error,
               "decimate the global mesh (mesh(), mesh.ply) within this distance of its "
               "surface [m], 0 = off");
+            v("evict_distance", evict_distance,
+              "blocks farther than this from the sensor leave the TSDF and join the global "
+              "mesh tiles [m], 0 = keep every block");
+            v("global_mesh", global_mesh,
+              "the tiles evicted blocks are kept in (with evict_distance > 0)");
         }
         void validate(const ConfigNode& node) const;
     };
@@ -144,12 +165,14 @@ public:
     void integrate(const Scan& scan, const SE3& pose) override;
     RegistrationTarget target() const override;
     std::size_t memoryBytes() const override;
-    // tsdf_grid, weight_grid, block_meshes.
+    // tsdf_grid, weight_grid, block_meshes, global_mesh and global_mesh_attributes (evicted
+    // blocks' tiles in memory).
     std::vector<std::pair<std::string, std::size_t>> memoryParts() const override;
     // integration_ms, extraction_ms, commit_ms (the update behind the target, split),
     // blocks_remeshed, blocks_pending (changed, under the tolerance or beyond target_range),
     // blocks, scene_chunks, scene_triangles, mesh_latency_scans (scans integrated but not yet
-    // in the target: 0, or 1 with async while an update runs).
+    // in the target: 0, or 1 with async while an update runs), evicted_blocks, global_tiles,
+    // global_tiles_spilled, global_mesh_bytes (evicted tiles, compact, in memory and spilled).
     std::vector<std::pair<std::string, double>> statistics() const override;
     // Waits for the update in flight, re-meshes the blocks still pending and makes the target
     // hold every scan.
@@ -157,6 +180,9 @@ public:
     // The union of every block's mesh, welded (after the update in flight), and decimated
     // within mesh_max_error if set (fusion/mesh_decimation.hpp).
     std::optional<TriangleMesh> mesh() const override;
+    // With evict_distance > 0, mesh.ply streamed from the tiles (finish() evicts every block).
+    bool writeMesh(const std::string& path) const override;
+    void setOutputFolder(const std::string& folder) override;
 
     // The TSDF's marching cubes from scratch: every block re-meshed (what the blocks kept
     // incrementally must equal).
@@ -169,6 +195,8 @@ private:
     struct UpdateReport {
         double integration_ms = 0.0, extraction_ms = 0.0, commit_ms = 0.0;
         std::size_t remeshed = 0, pending = 0, blocks = 0, chunks = 0, triangles = 0;
+        std::size_t evicted = 0;
+        maps_detail::MeshTiles::Sizes tiles;
         std::vector<std::pair<std::string, std::size_t>> memory;
     };
     // Integrates the scan, re-meshes the blocks due and brings scene slot `slot` up to date.
@@ -179,6 +207,10 @@ private:
     void syncScene(SceneSlot& slot);
     TriangleMesh chunkMesh(maps_detail::BlockKey chunk_key) const;
     void report(const SceneSlot& slot);
+    // Moves the blocks farther than `distance` from origin_ (all with a negative distance)
+    // out of the TSDF into the tiles; then finalises the tiles beyond final_distance.
+    void evictFarBlocks(double distance);
+    void evictAll();  // finish(): with evict_distance > 0, every block, every tile final
     // Waits for the update in flight (async), making its scene the target; rethrows its error.
     void join();
     maps_detail::BlockKey chunkOf(maps_detail::BlockKey block) const;
@@ -209,7 +241,10 @@ private:
     // The update in flight (async) and what it will report.
     std::future<void> running_;
     UpdateReport next_report_;
-    UpdateReport report_;  // of the target
+    UpdateReport report_;           // of the target
+    maps_detail::MeshTiles tiles_;  // evicted blocks' meshes
+    std::size_t evicted_ = 0;
+    std::uint64_t integrated_ = 0;
 };
 
 }  // namespace lidarmesh

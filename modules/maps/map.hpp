@@ -42,6 +42,14 @@ public:
     // The map as a mesh (written to mesh.ply) or as points (written to map.ply), if it is one.
     virtual std::optional<TriangleMesh> mesh() const { return std::nullopt; }
     virtual std::optional<PointCloud> cloud() const { return std::nullopt; }
+    // Writes mesh() to `path` as writePly does; false (nothing written) if the map is not a
+    // mesh. A map whose mesh is not in memory at once (the mesh map's spilled tiles) streams
+    // it instead.
+    virtual bool writeMesh(const std::string& path) const;
+    // The run's output folder, given before the first scan by `lidarmesh run`: a map may keep
+    // files there as it goes (the mesh map's final global mesh tiles, mesh_tiles/). Callers
+    // without an output folder (benchmarks, Python) do not call it.
+    virtual void setOutputFolder(const std::string& /*folder*/) {}
 };
 
 Registry<Map>& mapRegistry();

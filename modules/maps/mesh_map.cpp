@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 
 #include "core/error.hpp"
@@ -54,7 +55,8 @@ MeshMap::MeshMap(const Config& config)
     : config_(config),
       mesher_(config.mesher.create()),
       pruner_(config.pruner.create()),
-      fuser_(config.fuser.create()) {
+      fuser_(config.fuser.create()),
+      global_(config.global_mesh.tile) {
     const std::string problem =
         attributeMismatch(*mesher_, config.mesher.type(), *pruner_, config.pruner.type());
     if (!problem.empty()) throw ConfigError("map 'mesh': " + problem);
@@ -72,7 +74,8 @@ void MeshMap::integrate(const Scan& scan, const SE3& pose) {
                         "' needs point normals, but the scan has none; use normals: "
                         "{type: range_image} or {type: pca}");
     }
-    window_.push_back(maps_detail::WindowScan::from(scan, pose, mesher_->needsNormals()));
+    window_.push_back(
+        maps_detail::WindowScan::from(scan, pose, mesher_->needsNormals(), config_.voxel));
     window_bytes_ += window_.back()->memoryBytes();
     while (window_.size() > static_cast<std::size_t>(config_.window)) {
         window_bytes_ -= window_.front()->memoryBytes();
@@ -126,12 +129,56 @@ void MeshMap::run(const maps_detail::RemeshJob& job) {
 
 void MeshMap::fuse(const TriangleMesh& local, const maps_detail::WindowSnapshot& scans) {
     TriangleMesh window = local;
+    // On the tiles' grid first, so that the fuser's duplicate test sees what the tiles hold.
+    for (auto& v : window.vertices) v = maps_detail::MeshTiles::snapped(v);
     window.vertex_attributes["view_distance"] = maps_detail::viewDistances(window.vertices, scans);
+    if (window.empty()) return;
+    // The fuser changes the global mesh only within its reach of the window: it gets the tiles
+    // there, and the rest stays where it is (in memory or spilled).
+    Eigen::Vector3d lo = window.vertices.front(), hi = lo;
+    for (const auto& v : window.vertices) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    const double reach = fuser_->reach() + 1e-3;
+    lo.array() -= reach;
+    hi.array() += reach;
     std::lock_guard<std::mutex> lock(global_mutex_);
-    fuser_->fuse(global_, window);
-    const Sizes sizes = sizesOf(global_);
-    std::lock_guard<std::mutex> sizes_lock(mutex_);
-    global_sizes_ = sizes;
+    TriangleMesh near = global_.take(lo, hi);
+    fuser_->fuse(near, window);
+    global_.put(near);
+    const auto& g = config_.global_mesh;
+    if (g.final_distance > 0.0) {
+        std::vector<Eigen::Vector3d> origins;
+        for (const auto& s : scans) origins.push_back(s->origin);
+        global_.finalizeFarFrom(origins, g.final_distance, g.max_error);
+    }
+    publishGlobalSizes();
+}
+
+void MeshMap::publishGlobalSizes() {
+    const maps_detail::MeshTiles::Sizes tiles = global_.sizes();
+    std::lock_guard<std::mutex> lock(mutex_);
+    global_tiles_ = tiles;
+    global_sizes_ = {tiles.vertices, tiles.triangles, tiles.memory_geometry,
+                     tiles.memory_attributes};
+}
+
+void MeshMap::setOutputFolder(const std::string& folder) {
+    if (!config_.global_mesh.spill || config_.global_mesh.final_distance <= 0.0) return;
+    std::lock_guard<std::mutex> lock(global_mutex_);
+    global_.spillTo(folder + "/mesh_tiles");
+}
+
+bool MeshMap::writeMesh(const std::string& path) const {
+    {
+        std::lock_guard<std::mutex> lock(global_mutex_);
+        if (global_.sizes().triangles > 0) {
+            global_.writePly(path);
+            return true;
+        }
+    }
+    return Map::writeMesh(path);
 }
 
 RegistrationTarget MeshMap::target() const {
@@ -175,6 +222,12 @@ std::vector<std::pair<std::string, double>> MeshMap::statistics() const {
             {"local_triangles", static_cast<double>(local_sizes_.triangles)},
             {"global_vertices", static_cast<double>(global_sizes_.vertices)},
             {"global_triangles", static_cast<double>(global_sizes_.triangles)},
+            {"global_tiles", static_cast<double>(global_tiles_.tiles)},
+            {"global_tiles_final", static_cast<double>(global_tiles_.final_tiles)},
+            {"global_tiles_spilled", static_cast<double>(global_tiles_.spilled_tiles)},
+            {"global_mesh_bytes",
+             static_cast<double>(global_tiles_.memory_geometry + global_tiles_.memory_attributes +
+                                 global_tiles_.spilled_bytes)},
             {"mesh_update_s", mesh_update_s_}};
 }
 
@@ -188,12 +241,19 @@ void MeshMap::finish() {
         submit(fuse_rest);
     }
     if (worker_) worker_->wait();
+    // The drive is over: every tile is final (decimated, spilled) before mesh.ply is written.
+    const auto& g = config_.global_mesh;
+    if (g.final_distance > 0.0) {
+        std::lock_guard<std::mutex> lock(global_mutex_);
+        global_.finalizeFarFrom({}, 0.0, g.max_error);
+        publishGlobalSizes();
+    }
 }
 
 std::optional<TriangleMesh> MeshMap::mesh() const {
     {
         std::lock_guard<std::mutex> lock(global_mutex_);
-        if (!global_.empty()) return global_;
+        if (global_.sizes().triangles > 0) return global_.joined();
     }
     const auto local = localMesh();
     if (local) return *local;

@@ -116,11 +116,11 @@ double fractionWithin5cm(const TriangleMesh& mesh, const TriangleMesh& reference
 // meshing).
 void BM_PoissonWindow(benchmark::State& state) {
     const CityWindow& w = cityWindow();
+    const double voxel = 0.01 * static_cast<double>(state.range(4));
     maps_detail::WindowSnapshot snapshot;
     for (std::size_t k = 0; k < 30; ++k) {
-        snapshot.push_back(maps_detail::WindowScan::from(w.scans[k], w.poses[k], true));
+        snapshot.push_back(maps_detail::WindowScan::from(w.scans[k], w.poses[k], true, voxel));
     }
-    const double voxel = 0.01 * static_cast<double>(state.range(4));
     PoissonMesher::Config c;
     c.backend = state.range(0) == 1 ? "pcl" : "open3d";
     c.density = state.range(0) == 0 ? "octree" : "support";
@@ -251,7 +251,8 @@ void BM_MeshWindowFuse(benchmark::State& state) {
         for (std::size_t half = 0; half < 2; ++half) {
             maps_detail::WindowSnapshot snapshot;
             for (std::size_t k = 30 * half; k < 30 * half + 30; ++k) {
-                snapshot.push_back(maps_detail::WindowScan::from(w.scans[k], w.poses[k], true));
+                snapshot.push_back(
+                    maps_detail::WindowScan::from(w.scans[k], w.poses[k], true, 0.0));
             }
             TriangleMesh m = mesher.reconstruct(maps_detail::windowCloud(snapshot, 0.0));
             pruner.prune(m);

@@ -33,18 +33,30 @@ void checkLength(const std::string& path, const std::string& what, std::size_t n
 }
 
 void writeHeader(std::ostream& out, const PlyVertices& v, const std::vector<Eigen::Vector3i>* f) {
-    out << "ply\nformat binary_little_endian 1.0\ncomment written by lidarmesh\n"
-        << "element vertex " << v.positions.size() << '\n'
-        << "property double x\nproperty double y\nproperty double z\n";
-    if (v.normals) out << "property float nx\nproperty float ny\nproperty float nz\n";
+    std::vector<std::string> names;
     if (v.attributes) {
-        for (const auto& [name, values] : *v.attributes) out << "property float " << name << '\n';
+        for (const auto& [name, values] : *v.attributes) names.push_back(name);
     }
-    if (f) out << "element face " << f->size() << "\nproperty list uchar int vertex_indices\n";
-    out << "end_header\n";
+    writePlyHeader(out, v.positions.size(), v.normals != nullptr, names,
+                   f ? std::optional<std::size_t>(f->size()) : std::nullopt);
 }
 
 }  // namespace
+
+void writePlyHeader(std::ostream& out, std::size_t vertices, bool normals,
+                    const std::vector<std::string>& attributes, std::optional<std::size_t> faces) {
+    out << "ply\nformat binary_little_endian 1.0\ncomment written by lidarmesh\n"
+        << "element vertex " << vertices << '\n'
+        << "property double x\nproperty double y\nproperty double z\n";
+    if (normals) out << "property float nx\nproperty float ny\nproperty float nz\n";
+    for (const auto& name : attributes) out << "property float " << name << '\n';
+    if (faces) out << "element face " << *faces << "\nproperty list uchar int vertex_indices\n";
+    out << "end_header\n";
+}
+
+void checkPlyAttributeName(const std::string& path, const std::string& name) {
+    checkAttributeName(path, name);
+}
 
 void writeBinaryPly(const std::string& path, const PlyVertices& v,
                     const std::vector<Eigen::Vector3i>* triangles) {

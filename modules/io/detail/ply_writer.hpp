@@ -9,6 +9,8 @@
 // attributes are float32, which is their precision anyway.
 
 #include <map>
+#include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,14 @@ struct PlyVertices {
     const std::vector<Eigen::Vector3d>* normals = nullptr;                   // or one per vertex
     const std::map<std::string, std::vector<double>>* attributes = nullptr;  // each one per vertex
 };
+
+// The header of that PLY: `vertices` vertices with nx ny nz if `normals`, one float property
+// per name in `attributes`, and a face element of `faces` triangles if given.
+void writePlyHeader(std::ostream& out, std::size_t vertices, bool normals,
+                    const std::vector<std::string>& attributes, std::optional<std::size_t> faces);
+
+// DataError naming the file if `name` cannot be a PLY vertex property name.
+void checkPlyAttributeName(const std::string& path, const std::string& name);
 
 // Writes `path` atomically; `triangles` null writes no face element. DataError naming the
 // file for mismatched array lengths, attribute names that are not PLY property names, or a

@@ -390,6 +390,17 @@ TriangleMesh TsdfVolume::extractMesh(double min_weight,
     return mesh;
 }
 
+void TsdfVolume::removeBlocks(const std::vector<BlockKey>& keys) {
+    using Leaf = openvdb::FloatGrid::TreeType::LeafNodeType;
+    const auto background = static_cast<float>(params_.truncation);
+    for (const BlockKey key : keys) {
+        const Eigen::Vector3i b = blockCoord(key) * kBlockSize;
+        const openvdb::Coord origin(b.x(), b.y(), b.z());
+        delete grids_->distance->tree().stealNode<Leaf>(origin, background, false);
+        delete grids_->weight->tree().stealNode<Leaf>(origin, 0.0F, false);
+    }
+}
+
 void TsdfVolume::prune(double min_weight) {
     auto distance = grids_->distance->getAccessor();
     std::vector<openvdb::Coord> drop;

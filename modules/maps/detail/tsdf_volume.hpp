@@ -81,6 +81,10 @@ public:
     TriangleMesh extractMesh(double min_weight,
                              const std::optional<Eigen::AlignedBox3d>& region = std::nullopt) const;
 
+    // Removes these blocks' samples altogether (a map forgetting what the sensor left far
+    // behind); keys without samples are ignored.
+    void removeBlocks(const std::vector<BlockKey>& keys);
+
     // Removes the samples whose weight is below min_weight (VDBFusion's Prune).
     void prune(double min_weight);
 

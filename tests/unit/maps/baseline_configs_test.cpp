@@ -104,11 +104,13 @@ TEST_CASE("baselines: each map runs in the pipeline and writes its memory series
         REQUIRE(summary.errors);
         CHECK(summary.errors->ate_rmse < 0.05);
         CHECK(std::filesystem::exists(dir / "run" / spec.second));
-        // memory.csv: frame, map_bytes (then the map's parts, which add up to it).
+        // memory.csv: frame, map_bytes, the map's parts (which add up to it), process_rss.
         std::ifstream csv(dir / "run" / "memory.csv");
         std::string line;
         std::getline(csv, line);
         CHECK(line.rfind("frame,map_bytes", 0) == 0);
+        CHECK(line.size() > 12);
+        CHECK(line.substr(line.size() - 12) == ",process_rss");
         std::vector<double> bytes;
         while (std::getline(csv, line)) {
             std::stringstream row(line);
@@ -118,9 +120,11 @@ TEST_CASE("baselines: each map runs in the pipeline and writes its memory series
             REQUIRE(v.size() >= 2);
             CHECK(v[0] == double(bytes.size()));
             CHECK(v[1] > 0.0);
-            if (v.size() > 2) {
+            REQUIRE(v.size() >= 3);
+            CHECK(v.back() > v[1]);  // the process holds at least its map
+            if (v.size() > 3) {
                 double parts = 0.0;
-                for (std::size_t k = 2; k < v.size(); ++k) parts += v[k];
+                for (std::size_t k = 2; k + 1 < v.size(); ++k) parts += v[k];
                 CHECK(parts == v[1]);
             }
             bytes.push_back(v[1]);

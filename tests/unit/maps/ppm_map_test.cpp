@@ -152,7 +152,7 @@ TEST_CASE("ppm map: lidarmesh run writes the plane-fit curve and the local meshe
     // Memory by part: the mesh as PUMA counts it, its attributes, the target.
     const auto memory = lines(res / "memory.csv");
     REQUIRE(memory.size() == 9);
-    CHECK(memory[0] == "frame,map_bytes,mesh,mesh_attributes,target");
+    CHECK(memory[0] == "frame,map_bytes,mesh,mesh_attributes,target,process_rss");
     // Every 3rd local mesh (the PPM offers a new one each frame): frames 0, 3, 6.
     for (const char* f : {"local_mesh_000000.ply", "local_mesh_000003.ply", "local_mesh_000006.ply"})
         CHECK(fs::exists(res / "local_meshes" / f));

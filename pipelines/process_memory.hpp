@@ -1,0 +1,14 @@
+#pragma once
+// The run's own memory as the operating system counts it, beside what the map says it holds
+// (memory.csv): what a user sizing a machine for a long drive needs.
+
+#include <cstddef>
+
+namespace lidarmesh {
+
+// Resident set size now (Linux /proc/self/statm), in bytes; 0 where unavailable.
+std::size_t currentRssBytes();
+// The largest resident set size so far (getrusage ru_maxrss), in bytes.
+std::size_t peakRssBytes();
+
+}  // namespace lidarmesh
