@@ -97,8 +97,9 @@ BlockMeshMap::BlockMeshMap(const Config& config)
 }
 
 BlockMeshMap::~BlockMeshMap() {
-    // The update in flight works on the members: let it end first.
+    // The update and the tile work in flight work on the members: let them end first.
     if (running_.valid()) running_.wait();
+    if (tile_work_.valid()) tile_work_.wait();
 }
 
 void BlockMeshMap::integrate(const Scan& scan, const SE3& pose) {
@@ -206,10 +207,30 @@ void BlockMeshMap::evictFarBlocks(double distance) {
         const auto it = blocks_.find(key);
         if (it != blocks_.end()) meshes.emplace_back(key, &it->second);
     }
-    if (!meshes.empty()) {
-        // Welded on their shared edges, then to the tiles around them by position (a vertex
-        // on an edge two blocks share is computed from the same samples: bit-identical).
-        TriangleMesh evicted = weld(std::move(meshes));
+    // Welded on their shared edges; joined to the tiles by position in the background.
+    TriangleMesh evicted = meshes.empty() ? TriangleMesh() : weld(std::move(meshes));
+    for (const BlockKey key : keys) {
+        empty_signs_.erase(key);
+        if (blocks_.erase(key) == 0) continue;
+        const auto it = chunk_blocks_.find(chunkOf(key));
+        if (it != chunk_blocks_.end() && --it->second == 0) chunk_blocks_.erase(it);
+    }
+    volume_->removeBlocks(keys);
+    evicted_ += keys.size();
+    std::vector<Eigen::Vector3d> sensor;
+    if (distance >= 0.0) sensor.push_back(origin_);
+    // One batch at a time, in order: the tiles do not depend on the timing.
+    waitForTiles();
+    tile_work_ =
+        std::async(std::launch::async, [this, mesh = std::move(evicted), sensor]() mutable {
+            addToTiles(std::move(mesh), sensor);
+        });
+}
+
+void BlockMeshMap::addToTiles(TriangleMesh evicted, const std::vector<Eigen::Vector3d>& sensor) {
+    if (!evicted.empty()) {
+        // To the tiles around them by position: a vertex on an edge two blocks share is
+        // computed from the same samples, so it is bit-identical in both.
         evicted.vertex_normals.clear();
         evicted.triangle_normals.clear();
         for (auto& v : evicted.vertices) v = maps_detail::MeshTiles::snapped(v);
@@ -222,20 +243,15 @@ void BlockMeshMap::evictFarBlocks(double distance) {
         near.append(evicted);
         tiles_.put(weldVertices(near));
     }
-    for (const BlockKey key : keys) {
-        empty_signs_.erase(key);
-        if (blocks_.erase(key) == 0) continue;
-        const auto it = chunk_blocks_.find(chunkOf(key));
-        if (it != chunk_blocks_.end() && --it->second == 0) chunk_blocks_.erase(it);
-    }
-    volume_->removeBlocks(keys);
-    evicted_ += keys.size();
     const GlobalMeshConfig& g = config_.global_mesh;
-    if (g.final_distance > 0.0) {
-        const std::vector<Eigen::Vector3d> sensor =
-            distance < 0.0 ? std::vector<Eigen::Vector3d>{} : std::vector<Eigen::Vector3d>{origin_};
-        tiles_.finalizeFarFrom(sensor, g.final_distance, g.max_error);
-    }
+    if (g.final_distance > 0.0) tiles_.finalizeFarFrom(sensor, g.final_distance, g.max_error);
+    const maps_detail::MeshTiles::Sizes sizes = tiles_.sizes();
+    std::lock_guard<std::mutex> lock(tiles_mutex_);
+    tile_sizes_ = sizes;
+}
+
+void BlockMeshMap::waitForTiles() const {
+    if (tile_work_.valid()) tile_work_.get();
 }
 
 void BlockMeshMap::remesh(const std::vector<BlockKey>& keys_in) {
@@ -361,7 +377,10 @@ void BlockMeshMap::report(const SceneSlot& slot) {
     std::size_t meshes = 0;
     for (const auto& [key, block] : blocks_) meshes += block.memoryBytes();
     r.evicted = evicted_;
-    r.tiles = tiles_.sizes();
+    {
+        std::lock_guard<std::mutex> lock(tiles_mutex_);
+        r.tiles = tile_sizes_;
+    }
     r.memory = {{"tsdf_grid", volume_->distanceBytes()},
                 {"weight_grid", volume_->weightBytes()},
                 {"block_meshes", meshes},
@@ -412,6 +431,7 @@ void BlockMeshMap::evictAll() {
     // The drive is over: every block joins the tiles, and every tile is final.
     if (config_.evict_distance <= 0.0) return;
     evictFarBlocks(-1.0);
+    waitForTiles();
     report(*slots_[front_]);
     report_.memory = next_report_.memory;
     report_.evicted = next_report_.evicted;
@@ -495,6 +515,7 @@ std::optional<TriangleMesh> BlockMeshMap::mesh() const {
     for (const auto& [key, block] : blocks_) all.emplace_back(key, &block);
     TriangleMesh welded = weld(std::move(all));
     if (config_.evict_distance > 0.0) {
+        waitForTiles();
         // The evicted tiles and the blocks still in the TSDF, welded where they meet.
         for (auto& v : welded.vertices) v = maps_detail::MeshTiles::snapped(v);
         TriangleMesh joined = tiles_.joined();
@@ -515,6 +536,7 @@ std::optional<TriangleMesh> BlockMeshMap::mesh() const {
 bool BlockMeshMap::writeMesh(const std::string& path) const {
     if (running_.valid()) running_.wait();
     if (config_.evict_distance > 0.0 && blocks_.empty()) {
+        waitForTiles();
         if (tiles_.sizes().triangles == 0) return false;
         tiles_.writePly(path);
         return true;

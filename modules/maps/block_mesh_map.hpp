@@ -67,7 +67,9 @@
 // pending, their meshes join the global mesh tiles (maps/detail/mesh_tiles.hpp, welded to
 // what is already there), and their TSDF samples are dropped. Tiles farther than
 // global_mesh.final_distance are then final: decimated within global_mesh.max_error and, with
-// spill and an output folder, written to <out>/mesh_tiles/. A drive that comes back within
+// spill and an output folder, written to <out>/mesh_tiles/. The tile work (welding,
+// decimation, writing) runs in a background thread, one batch after another, so the scan
+// that triggers it does not wait for it. A drive that comes back within
 // evict_distance of an evicted block starts that block afresh: its surface is meshed again
 // beside the evicted one.
 //
@@ -81,6 +83,7 @@
 #include <future>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <unordered_map>
 
 #include <tbb/task_arena.h>
@@ -211,6 +214,11 @@ private:
     // out of the TSDF into the tiles; then finalises the tiles beyond final_distance.
     void evictFarBlocks(double distance);
     void evictAll();  // finish(): with evict_distance > 0, every block, every tile final
+    // The evicted blocks' mesh into the tiles, then tiles far from `sensor` (all, if empty)
+    // finalised; runs in the background (tile_work_), one batch after the other.
+    void addToTiles(TriangleMesh evicted, const std::vector<Eigen::Vector3d>& sensor);
+    // Waits for the tile work in flight; rethrows its error.
+    void waitForTiles() const;
     // Waits for the update in flight (async), making its scene the target; rethrows its error.
     void join();
     maps_detail::BlockKey chunkOf(maps_detail::BlockKey block) const;
@@ -242,7 +250,10 @@ private:
     std::future<void> running_;
     UpdateReport next_report_;
     UpdateReport report_;           // of the target
-    maps_detail::MeshTiles tiles_;  // evicted blocks' meshes
+    maps_detail::MeshTiles tiles_;  // evicted blocks' meshes, changed by tile_work_ only
+    mutable std::future<void> tile_work_;
+    mutable std::mutex tiles_mutex_;
+    maps_detail::MeshTiles::Sizes tile_sizes_;  // guarded by tiles_mutex_
     std::size_t evicted_ = 0;
     std::uint64_t integrated_ = 0;
 };
