@@ -7,6 +7,11 @@ to the run folder's name.
 
     scripts/plot_memory.py results/puma results/tsdf results/surfel --out memory.png --log
     scripts/plot_memory.py results/puma --parts --out puma_memory.png   # and its parts
+    scripts/plot_memory.py results/puma results/rt --km --rss --out per_km.png
+
+--km puts the distance driven on the x axis (from the run's poses.txt, the poses the map was
+built at), so drives of different lengths compare per km; --rss adds the process's resident
+set (memory.csv's process_rss), what a machine must hold.
 """
 import argparse
 import csv
@@ -42,6 +47,25 @@ def read_memory(path):
     return columns
 
 
+def path_km(run):
+    """Distance driven after each frame [km], from the run folder's poses.txt (KITTI rows)."""
+    poses = os.path.join(run, "poses.txt") if os.path.isdir(run) else os.path.join(
+        os.path.dirname(run), "poses.txt")
+    if not os.path.isfile(poses):
+        fail(f"{poses}: no poses to measure the path with (--km needs a run folder)")
+    km, last = [], None
+    with open(poses) as f:
+        for number, line in enumerate(f, 1):
+            values = line.split()
+            if len(values) != 12:
+                fail(f"{poses}:{number}: {len(values)} values; a KITTI pose row has 12")
+            xyz = (float(values[3]), float(values[7]), float(values[11]))
+            step = 0.0 if last is None else sum((a - b) ** 2 for a, b in zip(xyz, last)) ** 0.5
+            km.append((km[-1] if km else 0.0) + step / 1e3)
+            last = xyz
+    return km
+
+
 def default_label(path):
     path = os.path.abspath(path)
     return os.path.basename(path if os.path.isdir(path) else os.path.dirname(path))
@@ -56,6 +80,9 @@ def main():
     parser.add_argument("--log", action="store_true", help="logarithmic memory axis")
     parser.add_argument("--parts", action="store_true",
                         help="also draw each part of the map (memory.csv's other columns)")
+    parser.add_argument("--km", action="store_true", help="distance driven on the x axis")
+    parser.add_argument("--rss", action="store_true",
+                        help="also draw the process's resident set (process_rss)")
     parser.add_argument("--title", help="figure title")
     parser.add_argument("--out", required=True, metavar="PNG", help="output image")
     args = parser.parse_args()
@@ -63,20 +90,32 @@ def main():
         fail(f"{len(args.label)} --label for {len(args.runs)} runs; give one label per run")
 
     runs = [(read_memory(memory_file(run)),
-             args.label[i] if args.label else default_label(memory_file(run)))
+             args.label[i] if args.label else default_label(memory_file(run)), run)
             for i, run in enumerate(args.runs)]
 
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 4.8), dpi=120)
-    for columns, label in runs:
-        line, = ax.plot(columns["frame"], [b / 1e6 for b in columns["map_bytes"]], lw=2,
-                        label=f"{label} ({columns['map_bytes'][-1] / 1e6:.1f} MB at the end)")
+    for columns, label, run in runs:
+        x = columns["frame"]
+        if args.km:
+            km = path_km(run)
+            if len(km) < len(x):
+                fail(f"{run}: {len(km)} poses for {len(x)} frames of memory.csv")
+            x = [km[int(f) - int(columns["frame"][0])] for f in columns["frame"]]
+        end = columns["map_bytes"][-1] / 1e6
+        per_km = f", {end / x[-1]:.0f} MB/km" if args.km and x[-1] > 0 else ""
+        line, = ax.plot(x, [b / 1e6 for b in columns["map_bytes"]], lw=2,
+                        label=f"{label} ({end:.1f} MB at the end{per_km})")
         if args.parts:
-            parts = [n for n in columns if n not in ("frame", "map_bytes", "map")]
+            parts = [n for n in columns if n not in ("frame", "map_bytes", "map", "process_rss")]
             for part, style in zip(parts, ["--", ":", "-.", (0, (5, 1, 1, 1)), (0, (1, 3))] * 9):
                 if any(columns[part]):
-                    ax.plot(columns["frame"], [b / 1e6 for b in columns[part]], ls=style, lw=1.2,
+                    ax.plot(x, [b / 1e6 for b in columns[part]], ls=style, lw=1.2,
                             color=line.get_color(), label=f"{label}: {part}")
+        if args.rss and "process_rss" in columns:
+            ax.plot(x, [b / 1e6 for b in columns["process_rss"]], ls=(0, (1, 1)), lw=1.5,
+                    color=line.get_color(),
+                    label=f"{label}: process ({max(columns['process_rss']) / 1e6:.0f} MB peak)")
     if args.log:
         from matplotlib.ticker import FuncFormatter
         ax.set_yscale("log", nonpositive="mask")  # a 0 B frame is not drawn
@@ -85,7 +124,7 @@ def main():
             lambda v, _: f"{v:g}" if f"{v:.0e}"[0] in "235" else ""))
     else:
         ax.set_ylim(bottom=0)
-    ax.set_xlabel("frame")
+    ax.set_xlabel("distance driven [km]" if args.km else "frame")
     ax.set_ylabel("map memory [MB]")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(loc="best", fontsize=8)

@@ -6,10 +6,14 @@
 # 20 points, no range crop): the "points" of the figure.
 #
 #   lidarmesh experiment configs/experiments/fig4.yaml --workers 1
-#   -> results/fig4/curves/memory.map_bytes.csv    bytes of each map as stored, per frame
-#      results/fig4/curves/memory.global_mesh.csv  the mesh alone, as PUMA counts it
-#                                                  (vertices x 3 x float64 + triangles x 3 x int32)
-#      results/fig4/table.md                       the last frame's bytes (rows: map)
+#   -> results/fig4/curves/memory.map_bytes.csv    bytes of each map in memory, per frame
+#      results/fig4/curves/memory.global_mesh.csv  the mesh map's global mesh tiles in memory
+#      results/fig4/curves/map_stats.global_mesh_bytes.csv
+#                                                  its whole global mesh, compact (12 bytes a
+#                                                  vertex and a triangle), in memory and spilled
+#      results/fig4/curves/memory.process_rss.csv  the process's resident set
+#      results/fig4/table.md                       the last frame's bytes, the global mesh per
+#                                                  km once decimated, the peak resident set
 #
 # 300 frames each (about 300 m). Measured run time on this 2-core machine (shared with other
 # work), --workers 1, at 3fd0b24: 12.8 minutes, of which the mesh map 4.0 (city) and 5.5
@@ -28,6 +32,6 @@ variants:
   - {name: surfel, base: ../baselines/surfel.yaml, overrides: {poses.source: ground_truth}}
   - {name: points, base: ../baselines/icp_frame_to_map.yaml,
      overrides: {poses.source: ground_truth, map.max_range: 0.0}}
-metrics: [map_bytes, map_bytes_max, mesh_bytes, frame_ms]
+metrics: [map_bytes, map_bytes_max, mesh_bytes, global_mesh_mb_per_km, peak_rss_bytes, frame_ms]
 layout: {rows: variant, columns: dataset}
-curves: [memory.map_bytes, memory.global_mesh]
+curves: [memory.map_bytes, memory.global_mesh, map_stats.global_mesh_bytes, memory.process_rss]

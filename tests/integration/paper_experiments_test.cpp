@@ -265,6 +265,15 @@ TEST_CASE("the papers' experiments in CI size tabulate as the papers do, twice a
             CHECK(mesh.value(9, seq + "/mesh") > 0.0);
             CHECK(std::isnan(mesh.value(9, seq + "/points")));  // a point map has no mesh
             CHECK(mesh.value(9, seq + "/mesh") == t.at("mesh_bytes", "mesh", seq));
+            // The whole global mesh per km once the drive is over, for the mesh map only; the
+            // process holds at least its map.
+            CHECK(t.at("global_mesh_mb_per_km", "mesh", seq) > 0.0);
+            CHECK(std::isnan(t.at("global_mesh_mb_per_km", "points", seq)));
+            for (const std::string map : {"mesh", "tsdf", "surfel", "points"}) {
+                CHECK(t.at("peak_rss_bytes", map, seq) > t.at("map_bytes_max", map, seq));
+            }
+            const Curve rss = Curve::read(dir / "curves" / "memory.process_rss.csv");
+            CHECK(rss.value(9, seq + "/points") > c.value(9, seq + "/points"));
         }
     }
 

@@ -15,6 +15,6 @@ variants:
   - {name: surfel, base: pipelines/surfel.yaml, overrides: {poses.source: ground_truth}}
   - {name: points, base: pipelines/icp_frame_to_map.yaml,
      overrides: {poses.source: ground_truth, map.max_range: 0.0}}
-metrics: [map_bytes, map_bytes_max, mesh_bytes, frame_ms]
+metrics: [map_bytes, map_bytes_max, mesh_bytes, global_mesh_mb_per_km, peak_rss_bytes, frame_ms]
 layout: {rows: variant, columns: dataset}
-curves: [memory.map_bytes, memory.global_mesh]
+curves: [memory.map_bytes, memory.global_mesh, map_stats.global_mesh_bytes, memory.process_rss]
