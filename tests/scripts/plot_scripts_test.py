@@ -178,6 +178,8 @@ def main():
          [j("mesh_errors.png")]),
         ("plot_experiment.py", [j("exp"), "--lidarmesh", lm],
          [j("exp", "plots", "city_trajectory.png"), j("exp", "plots", "city_memory.png")]),
+        ("plot_memory.py", [j("f2m"), j("ppm"), "--km", "--rss", "--parts", "--out",
+                            j("memory_km.png")], [j("memory_km.png")]),
     ]
     # Bad input: exit 1, naming the file: (script, arguments, what the message must name).
     errors = [
