@@ -76,7 +76,8 @@ RunSummary runSequence(const RunOptions& options) {
     const PipelineConfig config = PipelineConfig::load(options.config_file);
     OdometryPipeline pipeline(config);
 
-    const auto source = openScanSource(options.data, options.sequence, options.poses_file);
+    const auto source =
+        openScanSource(options.data, options.sequence, options.poses_file, options.topic);
     const std::size_t end = options.frames.end.value_or(source->size());
     if (options.frames.first >= source->size() || end > source->size()) {
         throw ConfigError("--frames " + std::to_string(options.frames.first) + ":" +
@@ -164,6 +165,7 @@ RunSummary runSequence(const RunOptions& options) {
     info["data"] = source->description();
     info["data_path"] = options.data;
     info["sequence"] = options.sequence;
+    if (!options.topic.empty()) info["topic"] = options.topic;
     info["frames"] = {options.frames.first, end};
     info["num_frames"] = summary.frames;
     info["wall_time_s"] = summary.wall_seconds;

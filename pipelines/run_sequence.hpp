@@ -21,7 +21,8 @@ struct RunOptions {
     std::string config_file;
     std::string data;
     std::string sequence;
-    std::string poses_file;  // ground truth for a folder of scans
+    std::string topic;       // the PointCloud2 topic of a ROS bag
+    std::string poses_file;  // ground truth for a folder of scans or a bag
     FrameRange frames;
     std::string out_dir = "results/run";
     // > 0: write every K-th local mesh (each new registration target mesh) to

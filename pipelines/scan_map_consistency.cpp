@@ -7,7 +7,7 @@
 namespace lidarmesh {
 
 ConsistencyMetrics evaluateScanMapConsistency(const ScanMapConsistencyOptions& o) {
-    const auto source = openScanSource(o.data, o.sequence);
+    const auto source = openScanSource(o.data, o.sequence, "", o.topic);
     const std::size_t end = o.frames.end.value_or(source->size());
     if (o.frames.first >= source->size() || end > source->size()) {
         throw ConfigError("--frames " + std::to_string(o.frames.first) + ":" + std::to_string(end) +

@@ -12,6 +12,7 @@ namespace lidarmesh {
 
 struct ScanMapConsistencyOptions {
     std::string data, sequence;
+    std::string topic;  // the PointCloud2 topic of a ROS bag
     // LiDAR-frame poses of the frames, one per frame of `frames` (a run's poses.txt, KITTI 3x4
     // or TUM); empty: the data's own ground truth.
     std::string poses;

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages lidarmesh needs to build, test and plot (slurm-wlm and munge:
-# the one-node cluster of scripts/slurm_local.sh that the `slurm` test runs experiments on).
+# the one-node cluster of scripts/slurm_local.sh that the `slurm` test runs experiments on;
+# librosbag-storage-dev, libsensor-msgs-dev and libroscpp-core-dev: reading and writing ROS 1
+# bags of sensor_msgs/PointCloud2, modules/io/bag_*).
 # Idempotent: when every package is present it returns in about a second without calling apt.
 # Run as root (or with sudo available).
 set -euo pipefail
@@ -12,6 +14,7 @@ PACKAGES=(
   libembree-dev libopen3d-dev libopenvdb-dev
   libcli11-dev catch2 libbenchmark-dev
   libmeshoptimizer-dev
+  librosbag-storage-dev libsensor-msgs-dev libroscpp-core-dev
   python3-matplotlib python3-numpy python3-scipy
   python3-dev pybind11-dev
   slurm-wlm munge

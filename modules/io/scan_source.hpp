@@ -21,7 +21,7 @@ struct Frame {
 };
 
 class ScanSource {
-  public:
+public:
     virtual ~ScanSource() = default;
 
     virtual std::size_t size() const = 0;  // number of frames
@@ -36,14 +36,17 @@ class ScanSource {
 };
 
 // Detects the layout of `path`:
+//   PATH.bag                     a ROS 1 bag; `topic` (its PointCloud2 topic) is required
 //   PATH/sequences/NN/velodyne   KITTI odometry root; `sequence` (e.g. "00") is required
 //   PATH/velodyne                one KITTI sequence folder
 //   otherwise                    a folder of .bin / .ply / .pcd scans (FolderSource)
-// `poses_file` (optional) gives ground truth: LiDAR-frame KITTI or TUM poses for a folder,
-// camera-frame KITTI poses for a KITTI layout (replacing poses/NN.txt). DataError if `path` is
-// not a folder or holds no scans.
+// `poses_file` (optional) gives ground truth: LiDAR-frame KITTI or TUM poses for a folder or a
+// bag, camera-frame KITTI poses for a KITTI layout (replacing poses/NN.txt). DataError if
+// `path` is neither a folder nor a bag, or holds no scans; ConfigError for a `topic` with
+// anything but a bag.
 std::unique_ptr<ScanSource> openScanSource(const std::string& path,
                                            const std::string& sequence = "",
-                                           const std::string& poses_file = "");
+                                           const std::string& poses_file = "",
+                                           const std::string& topic = "");
 
 }  // namespace lidarmesh

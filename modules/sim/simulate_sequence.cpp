@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
-#include "sim/kitti_output.hpp"
 #include "sim/observed_surface.hpp"
+#include "sim/sequence_output.hpp"
 #include "sim/simulator.hpp"
 
 namespace lidarmesh::sim {
@@ -17,10 +17,12 @@ double secondsSince(Clock::time_point start) {
 }  // namespace
 
 SimulationSummary simulateSequence(const SimulationConfig& config, const std::string& out_dir,
-                                   const FrameCallback& on_frame) {
+                                   const FrameCallback& on_frame, const OutputOptions& output) {
     const auto start = Clock::now();
+    const OutputOptions options = output.resolved(config);
     const Simulator sim(config);
-    const KittiOutput out(out_dir, sim.sensorPose(0.0).inverse());
+    const auto out_ptr = makeSequenceOutput(options, out_dir, sim.sensorPose(0.0).inverse());
+    SequenceOutput& out = *out_ptr;
     const GroundTruthConfig& gt = config.ground_truth;
     ObservedSurface observed(gt.cell);
 
@@ -49,7 +51,7 @@ SimulationSummary simulateSequence(const SimulationConfig& config, const std::st
     out.writeWorld(sim.world().static_mesh);
     if (gt.enabled) {
         const double range = gt.max_range > 0.0 ? std::min(gt.max_range, sim.sensor().maxRange())
-                                                 : sim.sensor().maxRange();
+                                                : sim.sensor().maxRange();
         const GroundTruthCloud cloud =
             observed.sample(sim.world().static_mesh, sim.staticScene(), gt.spacing, range);
         out.writeGroundTruth(cloud);

@@ -1,6 +1,7 @@
 #pragma once
 // `lidarmesh simulate` as a library call: simulates a sequence and writes it in the KITTI
-// odometry layout, so every KITTI reader takes it as it is:
+// odometry layout, so every KITTI reader takes it as it is (or, with OutputOptions::format
+// "bag", the scans as DIR/drive.bag and the poses as DIR/poses.txt: see bag_output.hpp):
 //
 //   DIR/sequences/00/velodyne/NNNNNN.bin   scans (float32 x y z reflectance), sensor frame
 //   DIR/sequences/00/timestamps/NNNNNN.bin per-point times (with motion distortion)
@@ -18,6 +19,7 @@
 #include <functional>
 #include <string>
 
+#include "sim/sequence_output.hpp"
 #include "sim/simulation_config.hpp"
 
 namespace lidarmesh::sim {
@@ -37,6 +39,7 @@ struct SimulationSummary {
 using FrameCallback = std::function<void(std::size_t, std::size_t)>;
 
 SimulationSummary simulateSequence(const SimulationConfig& config, const std::string& out_dir,
-                                   const FrameCallback& on_frame = {});
+                                   const FrameCallback& on_frame = {},
+                                   const OutputOptions& output = {});
 
 }  // namespace lidarmesh::sim

@@ -55,11 +55,13 @@ void addEvaluateConsistency(CLI::App* evaluate, Action& action) {
         "map the poses build from the scans (Razlaw et al., ECMR 2015)");
     auto o = std::make_shared<ConsistencyCliOptions>();
     ConsistencyConfig& c = o->run.config;
-    cmd->add_option("-d,--data", o->run.data,
-                    "KITTI root or sequence folder, or a folder of .bin/.ply/.pcd scans")
+    cmd->add_option(
+           "-d,--data", o->run.data,
+           "KITTI root or sequence folder, a folder of .bin/.ply/.pcd scans, or a ROS 1 bag")
         ->required()
-        ->check(CLI::ExistingDirectory);
+        ->check(CLI::ExistingPath);
     cmd->add_option("-s,--sequence", o->run.sequence, "KITTI sequence, e.g. 00");
+    cmd->add_option("-t,--topic", o->run.topic, "the PointCloud2 topic of a ROS bag");
     cmd->add_option("-p,--poses", o->run.poses,
                     "LiDAR-frame poses, one per frame (a run's poses.txt; KITTI 3x4 or TUM); "
                     "default: the data's ground truth")

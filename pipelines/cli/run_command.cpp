@@ -17,13 +17,17 @@ void addRunCommand(CLI::App& app, Action& action) {
         ->required()
         ->check(CLI::ExistingFile);
     cmd->add_option("-d,--data", options->data,
-                    "KITTI root (with sequences/NN), a KITTI sequence folder, or a folder of "
-                    ".bin/.ply/.pcd scans")
+                    "KITTI root (with sequences/NN), a KITTI sequence folder, a folder of "
+                    ".bin/.ply/.pcd scans, or a ROS 1 bag (.bag, with --topic)")
         ->required()
         ->check(CLI::ExistingPath);
     cmd->add_option("-s,--sequence", options->sequence, "KITTI sequence, e.g. 00");
+    cmd->add_option("-t,--topic", options->topic,
+                    "the sensor_msgs/PointCloud2 topic of a ROS bag, e.g. /points (without it, "
+                    "the error lists the bag's point cloud topics)");
     cmd->add_option("--poses", options->poses_file,
-                    "ground-truth poses for a folder of scans (KITTI 3x4 or TUM)");
+                    "ground-truth poses for a folder of scans or a bag (LiDAR frame, KITTI 3x4 "
+                    "or TUM)");
     cmd->add_option("-f,--frames", *frames, "frame range A:B (B exclusive), e.g. 0:100");
     cmd->add_option("-o,--out", options->out_dir, "output folder")->capture_default_str();
     cmd->add_flag("--save-local-meshes", options->save_local_meshes,

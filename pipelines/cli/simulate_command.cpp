@@ -1,4 +1,5 @@
-// lidarmesh simulate: a simulated sequence with exact ground truth, in the KITTI layout.
+// lidarmesh simulate: a simulated sequence with exact ground truth, in the KITTI layout or as a
+// ROS 1 bag.
 
 #include <cstdio>
 #include <memory>
@@ -32,6 +33,7 @@ struct SimulateOptions {
     bool motion_distortion = false;
     bool dynamic = false;
     bool no_ground_truth = false;
+    sim::OutputOptions output;
 };
 
 template <class T>
@@ -87,7 +89,8 @@ void addSimulateCommand(CLI::App& app, Action& action) {
     auto* cmd = app.add_subcommand(
         "simulate", "Simulate a sequence (city, rural road or wall) with exact ground truth");
     auto o = std::make_shared<SimulateOptions>();
-    cmd->add_option("-o,--out", o->out_dir, "output folder (KITTI layout)")->required();
+    cmd->add_option("-o,--out", o->out_dir, "output folder (KITTI layout, or drive.bag)")
+        ->required();
     cmd->add_option("-c,--config", o->config_file,
                     "simulation YAML (configs/sim/*.yaml, or a simulation.yaml); flags override it")
         ->check(CLI::ExistingFile);
@@ -116,18 +119,33 @@ void addSimulateCommand(CLI::App& app, Action& action) {
                 "keep ground truth seen from within this range, metres (default: the sensor's)")
         ->check(CLI::Range(0.0, 1000.0));
     cmd->add_flag("--no-ground-truth", o->no_ground_truth, "skip ground_truth.ply (faster)");
+    cmd->add_option("--format", o->output.format,
+                    "kitti (the KITTI odometry layout) | bag (a ROS 1 bag, DIR/drive.bag, and "
+                    "its ground truth DIR/poses.txt)")
+        ->check(CLI::IsMember({"kitti", "bag"}))
+        ->capture_default_str();
+    cmd->add_option("--bag-layout", o->output.bag_layout,
+                    "the bag's PointCloud2 fields: velodyne | ouster | hesai | livox | xyzi "
+                    "(default: velodyne with --motion-distortion, else xyzi)")
+        ->check(CLI::IsMember({"velodyne", "ouster", "hesai", "livox", "xyzi"}));
+    cmd->add_option("--bag-topic", o->output.bag_topic, "the bag's point cloud topic")
+        ->capture_default_str();
     cmd->footer(
         "Writes into --out: sequences/00/velodyne/NNNNNN.bin (+ timestamps/, pixels/ sidecars), "
         "sequences/00/calib.txt (identity Tr), sequences/00/times.txt, poses/00.txt (first pose "
         "identity), world.ply, ground_truth.ply and simulation.yaml (the configuration, to run "
-        "again with --config).\n"
+        "again with --config). With --format bag: drive.bag (sensor_msgs/PointCloud2 on "
+        "--bag-topic, frame id lidar) and poses.txt (LiDAR frame) instead of sequences/ and "
+        "poses/; run it with --data DIR/drive.bag --topic /points --poses DIR/poses.txt.\n"
         "Exit codes: 0 ok, 2 usage or configuration error, 1 data or runtime error.");
     cmd->callback([&action, o] {
         action = [o] {
             const sim::SimulationConfig config = resolveConfig(*o);
             Progress progress("simulate", static_cast<std::size_t>(config.frames));
+            const sim::OutputOptions output = o->output.resolved(config);
             const sim::SimulationSummary s = sim::simulateSequence(
-                config, o->out_dir, [&](std::size_t done, std::size_t) { progress.update(done); });
+                config, o->out_dir, [&](std::size_t done, std::size_t) { progress.update(done); },
+                output);
             progress.finish();
             std::printf("simulated %zu frames (%s, %s) into %s\n", s.frames, config.world.c_str(),
                         config.sensor.c_str(), o->out_dir.c_str());
@@ -137,6 +155,11 @@ void addSimulateCommand(CLI::App& app, Action& action) {
             if (s.moving_objects) std::printf(", %zu moving cars", s.moving_objects);
             std::printf("\n  path %.1f m; ground truth %zu points; %.1f s in all\n", s.path_length,
                         s.ground_truth_points, s.seconds);
+            if (output.format == "bag") {
+                std::printf("  %s/drive.bag: topic %s, %s layout; ground truth %s/poses.txt\n",
+                            o->out_dir.c_str(), output.bag_topic.c_str(), output.bag_layout.c_str(),
+                            o->out_dir.c_str());
+            }
             return 0;
         };
     });

@@ -1,0 +1,153 @@
+#include "io/detail/bag_records.hpp"
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "io/detail/files.hpp"
+
+namespace lidarmesh::io_detail {
+
+namespace {
+
+constexpr char kMagic[] = "#ROSBAG V2.0\n";
+constexpr std::uint8_t kOpMessage = 0x02, kOpBagHeader = 0x03, kOpChunk = 0x05,
+                       kOpConnection = 0x07;
+
+class RecordReader {
+public:
+    explicit RecordReader(const std::string& path) : in_(path, std::ios::binary) {}
+
+    bool good() const { return static_cast<bool>(in_); }
+    std::uint64_t position() { return static_cast<std::uint64_t>(in_.tellg()); }
+
+    bool read(void* out, std::size_t n) {
+        in_.read(static_cast<char*>(out), static_cast<std::streamsize>(n));
+        return static_cast<std::size_t>(in_.gcount()) == n;
+    }
+    bool readU32(std::uint32_t& v) { return read(&v, sizeof v); }
+    bool skip(std::uint64_t n, std::uint64_t file_size) {
+        const std::uint64_t to = position() + n;
+        if (to > file_size) return false;
+        in_.seekg(static_cast<std::streamoff>(to));
+        return static_cast<bool>(in_);
+    }
+
+private:
+    std::ifstream in_;
+};
+
+using Fields = std::map<std::string, std::string>;
+
+Fields parseHeader(const std::string& bytes) {
+    Fields fields;
+    std::size_t at = 0;
+    while (at + 4 <= bytes.size()) {
+        std::uint32_t len = 0;
+        std::memcpy(&len, bytes.data() + at, 4);
+        at += 4;
+        if (len > bytes.size() - at) break;
+        const std::string field = bytes.substr(at, len);
+        at += len;
+        const auto eq = field.find('=');
+        if (eq != std::string::npos) fields[field.substr(0, eq)] = field.substr(eq + 1);
+    }
+    return fields;
+}
+
+template <class T>
+T fieldValue(const Fields& fields, const char* name) {
+    T v{};
+    const auto it = fields.find(name);
+    if (it != fields.end() && it->second.size() == sizeof(T)) {
+        std::memcpy(&v, it->second.data(), sizeof(T));
+    }
+    return v;
+}
+
+std::uint8_t opOf(const Fields& fields) { return fieldValue<std::uint8_t>(fields, "op"); }
+
+}  // namespace
+
+BagRecordWalk walkBagRecords(const std::string& path) {
+    BagRecordWalk walk;
+    std::error_code ec;
+    walk.file_size = std::filesystem::file_size(path, ec);
+    RecordReader in(path);
+    char magic[sizeof kMagic - 1];
+    if (ec || !in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0) {
+        return walk;
+    }
+    walk.is_bag = true;
+    std::map<std::uint32_t, std::string> topics;  // connection id -> topic
+    std::uint64_t chunk_end = 0;                  // end of the uncompressed chunk we are in
+    while (true) {
+        if (walk.index_pos > 0 && in.position() >= walk.index_pos && chunk_end == 0) return walk;
+        if (in.position() == walk.file_size) break;  // ended between records, before the index
+        std::uint32_t header_len = 0;
+        if (!in.readU32(header_len) || header_len > walk.file_size) break;
+        std::string header(header_len, '\0');
+        if (!in.read(header.data(), header_len)) break;
+        const Fields fields = parseHeader(header);
+        const std::uint8_t op = opOf(fields);
+        if (op == kOpMessage) {
+            const auto it = topics.find(fieldValue<std::uint32_t>(fields, "conn"));
+            walk.cut_topic = it == topics.end() ? "" : it->second;
+        } else {
+            walk.cut_topic.clear();
+        }
+        std::uint32_t data_len = 0;
+        if (!in.readU32(data_len)) break;
+        if (op == kOpChunk && fields.count("compression") && fields.at("compression") == "none") {
+            chunk_end = in.position() + data_len;  // its records follow, read them one by one
+            continue;
+        }
+        if (op == kOpChunk) walk.cut_in_compressed_chunk = true;
+        if (op == kOpConnection) {
+            topics[fieldValue<std::uint32_t>(fields, "conn")] =
+                fields.count("topic") ? fields.at("topic") : "";
+        }
+        if (op == kOpBagHeader) walk.index_pos = fieldValue<std::uint64_t>(fields, "index_pos");
+        if (!in.skip(data_len, walk.file_size)) break;
+        walk.cut_in_compressed_chunk = false;
+        if (op == kOpMessage) ++walk.complete[walk.cut_topic];
+        walk.cut_topic.clear();
+        if (chunk_end > 0 && in.position() >= chunk_end) chunk_end = 0;
+    }
+    walk.truncated = true;
+    return walk;
+}
+
+std::string describeTruncation(const BagRecordWalk& walk, const std::string& topic) {
+    std::string text = "truncated ROS 1 bag: it ends at byte " + withThousands(walk.file_size);
+    const auto count = [&](const std::string& t) {
+        const auto it = walk.complete.find(t);
+        return it == walk.complete.end() ? std::size_t{0} : it->second;
+    };
+    if (!walk.cut_topic.empty()) {
+        text += ", inside message " + std::to_string(count(walk.cut_topic)) + " of topic " +
+                walk.cut_topic;
+    } else if (walk.cut_in_compressed_chunk) {
+        text += ", inside a compressed chunk";
+    } else {
+        text += ", before the bag's index";
+    }
+    if (!topic.empty()) {
+        const std::size_t n = count(topic);
+        text +=
+            "; topic " + topic + ": " +
+            (n == 0 ? "no complete message" : "messages 0-" + std::to_string(n - 1) + " complete") +
+            ", message " + std::to_string(n) + " missing";
+    } else if (!walk.complete.empty()) {
+        std::string list;
+        for (const auto& [t, n] : walk.complete) {
+            list += (list.empty() ? "" : ", ") + t + " (" + std::to_string(n) + ")";
+        }
+        text += "; complete messages: " + list;
+    }
+    return text +
+           ". Its index is lost with its end; `rosbag reindex` rebuilds it from the "
+           "complete messages";
+}
+
+}  // namespace lidarmesh::io_detail
