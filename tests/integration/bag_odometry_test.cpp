@@ -1,6 +1,7 @@
 // A ROS bag of a simulated drive runs exactly as the KITTI folder of the same scans: for each
 // driver layout, the bag written from the KITTI scans gives bit-identical poses with per-point
 // deskewing (preprocess.deskew: times), and an xyzi bag those of deskew: azimuth.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>

@@ -1,6 +1,7 @@
 // `simulate --format bag` and `run --data drive.bag --topic`, as a new user tries the bag path:
 // the bag runs to the poses of the KITTI folder of the same simulation, a missing or wrong
 // topic exits 2 listing the point cloud topics, a bad bag exits 1 with one line.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>

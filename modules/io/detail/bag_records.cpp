@@ -80,41 +80,43 @@ BagRecordWalk walkBagRecords(const std::string& path) {
     }
     walk.is_bag = true;
     std::map<std::uint32_t, std::string> topics;  // connection id -> topic
-    std::uint64_t chunk_end = 0;                  // end of the uncompressed chunk we are in
+    bool clean_end = false;                       // the file ends between two records
     while (true) {
-        if (walk.index_pos > 0 && in.position() >= walk.index_pos && chunk_end == 0) return walk;
-        if (in.position() == walk.file_size) break;  // ended between records, before the index
+        walk.end_in_index = walk.index_pos > 0 && in.position() >= walk.index_pos;
+        if (in.position() == walk.file_size) {
+            clean_end = true;
+            break;
+        }
         std::uint32_t header_len = 0;
         if (!in.readU32(header_len) || header_len > walk.file_size) break;
         std::string header(header_len, '\0');
         if (!in.read(header.data(), header_len)) break;
         const Fields fields = parseHeader(header);
         const std::uint8_t op = opOf(fields);
+        walk.cut_topic.clear();
         if (op == kOpMessage) {
             const auto it = topics.find(fieldValue<std::uint32_t>(fields, "conn"));
             walk.cut_topic = it == topics.end() ? "" : it->second;
-        } else {
-            walk.cut_topic.clear();
         }
         std::uint32_t data_len = 0;
         if (!in.readU32(data_len)) break;
         if (op == kOpChunk && fields.count("compression") && fields.at("compression") == "none") {
-            chunk_end = in.position() + data_len;  // its records follow, read them one by one
-            continue;
+            continue;  // its records follow: read them one by one
         }
-        if (op == kOpChunk) walk.cut_in_compressed_chunk = true;
         if (op == kOpConnection) {
             topics[fieldValue<std::uint32_t>(fields, "conn")] =
                 fields.count("topic") ? fields.at("topic") : "";
         }
         if (op == kOpBagHeader) walk.index_pos = fieldValue<std::uint64_t>(fields, "index_pos");
+        walk.cut_in_compressed_chunk = op == kOpChunk;
         if (!in.skip(data_len, walk.file_size)) break;
         walk.cut_in_compressed_chunk = false;
         if (op == kOpMessage) ++walk.complete[walk.cut_topic];
         walk.cut_topic.clear();
-        if (chunk_end > 0 && in.position() >= chunk_end) chunk_end = 0;
     }
-    walk.truncated = true;
+    // A bag is complete when it ends after its index; a recording that stopped before writing
+    // the index has index_pos 0.
+    walk.truncated = !clean_end || walk.index_pos == 0 || walk.index_pos >= walk.file_size;
     return walk;
 }
 
@@ -129,6 +131,8 @@ std::string describeTruncation(const BagRecordWalk& walk, const std::string& top
                 walk.cut_topic;
     } else if (walk.cut_in_compressed_chunk) {
         text += ", inside a compressed chunk";
+    } else if (walk.end_in_index) {
+        text += ", inside the bag's index (every message is whole)";
     } else {
         text += ", before the bag's index";
     }

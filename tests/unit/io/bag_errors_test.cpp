@@ -149,7 +149,7 @@ TEST_CASE("io: a truncated bag names the topic and the message it cut", "[io][ba
     const std::string index = cut("index.bag", size - 100);
     REQUIRE_DATA_ERROR(
         openScanSource(index, "", "", "/points"),
-        Contains("before the bag's index") && Contains("messages 0-5 complete, message 6 missing"));
+        Contains("inside the bag's index") && Contains("messages 0-5 complete, message 6 missing"));
     // Not a bag at all.
     test::writeText(dir / "notes.bag", "not a bag\n");
     REQUIRE_DATA_ERROR(BagSource((dir / "notes.bag").string(), "/points"),
