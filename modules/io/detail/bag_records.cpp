@@ -138,10 +138,11 @@ std::string describeTruncation(const BagRecordWalk& walk, const std::string& top
     }
     if (!topic.empty()) {
         const std::size_t n = count(topic);
-        text +=
-            "; topic " + topic + ": " +
-            (n == 0 ? "no complete message" : "messages 0-" + std::to_string(n - 1) + " complete") +
-            ", message " + std::to_string(n) + " missing";
+        text += "; topic " + topic + ": " +
+                (n == 0   ? std::string("no complete message")
+                 : n == 1 ? std::string("message 0 complete")
+                          : "messages 0-" + std::to_string(n - 1) + " complete") +
+                (walk.cut_topic == topic ? "" : ", later ones lost if there were any");
     } else if (!walk.complete.empty()) {
         std::string list;
         for (const auto& [t, n] : walk.complete) {

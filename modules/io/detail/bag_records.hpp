@@ -18,6 +18,7 @@ struct BagRecordWalk {
     std::map<std::string, std::size_t> complete;  // messages read whole, per topic
     std::string cut_topic;                        // the topic of the message the end cut, if known
     bool cut_in_compressed_chunk = false;         // the cut is inside a bz2 / lz4 chunk
+    bool end_in_index = false;                    // the file ends inside the index
 };
 
 // Never throws for a malformed file: it stops where the records stop making sense.

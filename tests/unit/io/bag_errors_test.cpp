@@ -138,18 +138,22 @@ TEST_CASE("io: a truncated bag names the topic and the message it cut", "[io][ba
         fs::resize_file(to, bytes);
         return to.string();
     };
-    // Cut in the middle of the data: 2 clouds a frame (one on each topic) for frames 0 and 1.
+    // Cut in the middle: the bag holds /points 0, /os/points 0, /points 1, /os/points 1, ...
+    // (64 kB each), and half of it ends in the fourth.
     const std::string half = cut("half.bag", size / 2);
     REQUIRE_DATA_ERROR(BagSource(half, "/points"),
                        Contains(half) && Contains("truncated ROS 1 bag") &&
-                           Contains("inside message 3 of topic /points") &&
-                           Contains("topic /points: messages 0-2 complete, message 3 missing") &&
+                           Contains("inside message 1 of topic /os/points") &&
+                           Contains("topic /points: messages 0-1 complete") &&
                            Contains("rosbag reindex"));
+    const std::string third = cut("third.bag", size / 3);
+    REQUIRE_DATA_ERROR(BagSource(third, "/points"),
+                       Contains("inside message 1 of topic /points") &&
+                           Contains("topic /points: message 0 complete"));
     // Only the index is lost: every message is whole.
     const std::string index = cut("index.bag", size - 100);
-    REQUIRE_DATA_ERROR(
-        openScanSource(index, "", "", "/points"),
-        Contains("inside the bag's index") && Contains("messages 0-5 complete, message 6 missing"));
+    REQUIRE_DATA_ERROR(openScanSource(index, "", "", "/points"),
+                       Contains("inside the bag's index") && Contains("messages 0-5 complete"));
     // Not a bag at all.
     test::writeText(dir / "notes.bag", "not a bag\n");
     REQUIRE_DATA_ERROR(BagSource((dir / "notes.bag").string(), "/points"),
