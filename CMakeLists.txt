@@ -13,6 +13,9 @@ endif()
 option(LIDARMESH_BUILD_TESTS "Build the test suite" ON)
 option(LIDARMESH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(LIDARMESH_BUILD_PYTHON "Build the Python module (pybind11)" ON)
+# The clang sanitizer tree of scripts/fuzz.sh and `scripts/test.sh --sanitize address,undefined`
+# (scripts/sanitize_tree.sh): tests/fuzz as libFuzzer binaries too (target lidarmesh_fuzz).
+option(LIDARMESH_FUZZ "Build tests/fuzz as libFuzzer targets (clang, see scripts/fuzz.sh)" OFF)
 
 # The libraries stay static but are position independent: the Python module links them into
 # a shared object, and stage plugins (shared objects) run against the executable's copy.
@@ -66,6 +69,15 @@ function(lidarmesh_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
 endfunction()
 
+# With LIDARMESH_FUZZ, the libraries that hold the parsers of user files (core, io, pipeline)
+# get libFuzzer's coverage instrumentation, so the fuzz targets are guided by their branches;
+# the rest of the tree only carries the sanitizers.
+function(lidarmesh_fuzz_instrument target)
+  if(LIDARMESH_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
+
 # core/version.hpp: LIDARMESH_VERSION for the code, the CLI's --version and run.json.
 configure_file(modules/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/core/version.hpp
   @ONLY)
@@ -80,5 +92,7 @@ include(pipelines/install/install.cmake)
 
 if(LIDARMESH_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
+  add_subdirectory(tests)  # with tests/fuzz, replaying its corpus and regressions
+elseif(LIDARMESH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

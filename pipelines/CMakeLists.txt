@@ -10,6 +10,7 @@ target_compile_definitions(lidarmesh_pipeline PRIVATE
   LIDARMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(lidarmesh_pipeline PRIVATE -fno-semantic-interposition)
 lidarmesh_warnings(lidarmesh_pipeline)
+lidarmesh_fuzz_instrument(lidarmesh_pipeline)
 
 # The CLI, with the Google Benchmark suite (pipelines/bench/*.cpp) behind `lidarmesh bench`.
 find_package(benchmark REQUIRED)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages lidarmesh needs to build, test and plot (slurm-wlm and munge:
-# the one-node cluster of scripts/slurm_local.sh that the `slurm` test runs experiments on).
+# the one-node cluster of scripts/slurm_local.sh that the `slurm` test runs experiments on;
+# clang and libfuzzer-14-dev: the fuzz targets of scripts/fuzz.sh).
 # Idempotent: when every package is present it returns in about a second without calling apt.
 # Run as root (or with sudo available).
 set -euo pipefail
@@ -15,6 +16,7 @@ PACKAGES=(
   python3-matplotlib python3-numpy python3-scipy
   python3-dev pybind11-dev
   slurm-wlm munge
+  clang libfuzzer-14-dev
 )
 
 missing=()

@@ -16,7 +16,12 @@ target_compile_definitions(lidarmesh_tests PRIVATE
   LIDARMESH_CLI="$<TARGET_FILE:lidarmesh>")
 lidarmesh_warnings(lidarmesh_tests)
 add_dependencies(lidarmesh_tests lidarmesh)
-catch_discover_tests(lidarmesh_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# Label catch2: what `scripts/test.sh --sanitize` runs (ctest -L catch2).
+catch_discover_tests(lidarmesh_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES LABELS catch2)
+
+# The fuzz targets' seeds and regression inputs, replayed (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
 
 # The plotting scripts (scripts/*.py, Debian's python3-matplotlib, -numpy, -scipy) on the
 # outputs of a tiny simulated run: each writes a valid, non-blank PNG; bad input exits 1

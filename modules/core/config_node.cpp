@@ -1,7 +1,9 @@
 #include "core/config_node.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -13,6 +15,30 @@ int lineOf(const YAML::Node& node, int fallback) {
     const YAML::Mark mark = node.Mark();
     return mark.line >= 0 ? mark.line + 1 : fallback;
 }
+
+// yaml-cpp shares an aliased node (*name) with its anchor (&name); whatever walks or copies the
+// tree (overlay, Clone, the emitter) expands it, so a few lines of nested aliases ("billion
+// laughs") would become billions of nodes. A configuration is a few hundred nodes. Counts the
+// nodes of the expanded tree, stopping past `limit`.
+std::size_t expandedSize(const YAML::Node& root, std::size_t limit) {
+    std::size_t count = 0;
+    std::vector<YAML::Node> stack{root};
+    while (!stack.empty() && count <= limit) {
+        const YAML::Node node = stack.back();
+        stack.pop_back();
+        ++count;
+        if (node.IsSequence()) {
+            for (const auto& child : node) stack.push_back(child);
+        } else if (node.IsMap()) {
+            for (const auto& kv : node) {
+                stack.push_back(kv.first);
+                stack.push_back(kv.second);
+            }
+        }
+    }
+    return count;
+}
+constexpr std::size_t kMaxNodes = 100000;
 }  // namespace
 
 ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path, int line)
@@ -22,6 +48,11 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& file) {
     try {
         YAML::Node root = YAML::Load(text);
         if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+        if (expandedSize(root, kMaxNodes) > kMaxNodes) {
+            throw ConfigError(file + ": more than " + std::to_string(kMaxNodes) +
+                              " YAML nodes once its aliases (*name) are expanded; a configuration "
+                              "is a few hundred (nested aliases?)");
+        }
         return ConfigNode(root, file, "", lineOf(root, 1));
     } catch (const YAML::Exception& e) {
         throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) +
@@ -30,6 +61,11 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& file) {
 }
 
 ConfigNode ConfigNode::load(const std::string& file) {
+    // A folder opens and reads as empty text, a device (/dev/zero) never ends.
+    std::error_code ec;
+    if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec)) {
+        throw ConfigError(file + ": not a regular file; expected a YAML configuration file");
+    }
     std::ifstream in(file);
     if (!in) throw ConfigError(file + ": cannot open the configuration file");
     std::stringstream text;

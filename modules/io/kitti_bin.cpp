@@ -15,8 +15,12 @@ constexpr const char* kLayout = "x, y, z, reflectance float32";
 }  // namespace
 
 Scan readKittiBin(const std::string& path) {
+    return parseKittiBin(io_detail::readFileBytes(path), path);
+}
+
+Scan parseKittiBin(const std::string& bytes, const std::string& path) {
     const std::vector<float> values =
-        io_detail::readRawArray<float>(path, kFloatsPerPoint, kLayout);
+        io_detail::parseRawArray<float>(bytes, path, kFloatsPerPoint, kLayout);
     const std::size_t n = values.size() / kFloatsPerPoint;
     Scan scan;
     scan.points.reserve(n);

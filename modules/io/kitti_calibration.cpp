@@ -1,6 +1,6 @@
 // KITTI odometry calibration (devkit_odometry readme): calib.txt holds "P0:".."P3:" camera
 // projections and "Tr:", the 3x4 row-major transform from the velodyne to the left camera.
-#include <fstream>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "io/detail/text_rows.hpp"
@@ -9,8 +9,11 @@
 namespace lidarmesh {
 
 SE3 readKittiCalibration(const std::string& calib_txt) {
-    std::ifstream in(calib_txt);
-    if (!in) throw DataError(calib_txt + ": file not found or not readable");
+    return parseKittiCalibration(io_detail::readTextFile(calib_txt), calib_txt);
+}
+
+SE3 parseKittiCalibration(const std::string& text, const std::string& calib_txt) {
+    std::istringstream in(text);
     std::string line, keys, bad;
     std::vector<double> values;
     for (int number = 1; std::getline(in, line); ++number) {

@@ -1,7 +1,7 @@
 // KITTI odometry pose files: one 3x4 row-major [R | t] per line (the devkit's poses/NN.txt).
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
-#include "io/detail/text_rows.hpp"
+#include "io/detail/pose_rows.hpp"
 #include "io/trajectory_io.hpp"
 
 namespace lidarmesh {
@@ -11,8 +11,17 @@ constexpr std::size_t kKittiColumns = 12;
 }
 
 Trajectory readKittiPoses(const std::string& path) {
+    return parseKittiPoses(io_detail::readTextFile(path), path);
+}
+
+Trajectory parseKittiPoses(const std::string& text, const std::string& path) {
+    return io_detail::kittiPosesFromRows(io_detail::parseNumberRows(text, path), path);
+}
+
+Trajectory io_detail::kittiPosesFromRows(const std::vector<io_detail::NumberRow>& rows,
+                                         const std::string& path) {
     Trajectory trajectory;
-    for (const auto& row : io_detail::readNumberRows(path)) {
+    for (const auto& row : rows) {
         if (row.values.size() != kKittiColumns) {
             throw DataError(path + ":" + std::to_string(row.line) + ": " +
                             std::to_string(row.values.size()) +

@@ -29,13 +29,15 @@ namespace lidarmesh {
 // The "Tr:" line of a KITTI calib.txt (12 numbers, 3x4 row-major, velodyne -> left camera).
 // DataError naming the file if it is missing, has no Tr line, or Tr has the wrong count.
 SE3 readKittiCalibration(const std::string& calib_txt);
+// The same for the text of a calib.txt; `calib_txt` names it in messages.
+SE3 parseKittiCalibration(const std::string& text, const std::string& calib_txt);
 
 // Ground truth from the left-camera frame to the LiDAR frame: T_lidar_i = Tr^-1 T_cam_i Tr,
 // so that the first LiDAR pose is the identity when the first camera pose is.
 Trajectory cameraToLidar(const Trajectory& camera_poses, const SE3& Tr);
 
 class KittiSequence : public ScanSource {
-  public:
+public:
     // `root` is a KITTI root (with sequences/) or one sequence folder (with velodyne/; its poses
     // are then looked for at ../../poses/NN.txt, then poses.txt beside velodyne/). `sequence`
     // is required for a root; for a sequence folder it defaults to the folder's name.
@@ -50,7 +52,7 @@ class KittiSequence : public ScanSource {
 
     const std::string& sequenceDir() const { return dir_; }
 
-  private:
+private:
     void loadStamps();
     void loadGroundTruth(const std::string& poses_file);
     void loadImageSize();

@@ -1,9 +1,13 @@
 #include "io/mesh_io.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
+#include "io/detail/files.hpp"
 #include "io/detail/ply_reader.hpp"
 #include "io/detail/ply_vertices.hpp"
 #include "io/detail/ply_writer.hpp"
+#include "io/detail/text_rows.hpp"
 
 namespace lidarmesh {
 
@@ -31,13 +35,16 @@ std::vector<Eigen::Vector3i> readFaces(const std::string& path, const io_detail:
             throw DataError(path + ": face " + std::to_string(i) + " has " +
                             std::to_string(corners) + " vertices; a face needs at least 3");
         }
-        // Checked here, before the cast to int, which would be undefined for a huge value.
+        // Checked here, before the cast to int, which would be undefined for a huge value or
+        // NaN (an ASCII "nan", a float list type); written so that NaN fails the test.
         for (std::size_t k = 0; k < corners; ++k) {
             const double index = list->values[begin + k];
-            if (index < 0.0 || index >= static_cast<double>(vertices)) {
+            if (!(index >= 0.0 && index < static_cast<double>(vertices)) ||
+                index != std::floor(index)) {
                 throw DataError(path + ": face " + std::to_string(i) + " references vertex " +
-                                std::to_string(static_cast<long long>(index)) +
-                                ", valid indices are 0.." + std::to_string(vertices - 1));
+                                io_detail::formatExact(index) + "; valid indices are integers " +
+                                (vertices == 0 ? std::string("(none: there are no vertices)")
+                                               : "0.." + std::to_string(vertices - 1)));
             }
         }
         const auto at = [&](std::size_t k) { return static_cast<int>(list->values[begin + k]); };
@@ -58,7 +65,11 @@ void writePly(const std::string& path, const TriangleMesh& mesh) {
 }
 
 TriangleMesh readPly(const std::string& path) {
-    const io_detail::PlyData ply = io_detail::readPlyData(path);
+    return parsePly(io_detail::readFileBytes(path), path);
+}
+
+TriangleMesh parsePly(const std::string& bytes, const std::string& path) {
+    const io_detail::PlyData ply = io_detail::parsePlyData(bytes, path);
     const io_detail::PlyElement& vertex = io_detail::vertexElement(path, ply);
     TriangleMesh mesh;
     mesh.vertices = io_detail::plyPositions(vertex);

@@ -19,5 +19,7 @@ void writePly(const std::string& path, const TriangleMesh& mesh);
 // vertex_index) with more than three corners are split into a fan. Attributes written by
 // writePly read back exactly as their float32 values. DataError for a bad or truncated file.
 TriangleMesh readPly(const std::string& path);
+// The same for the bytes of a PLY file (what readPly reads); `path` names it in messages.
+TriangleMesh parsePly(const std::string& bytes, const std::string& path);
 
 }  // namespace lidarmesh

@@ -13,11 +13,17 @@ namespace lidarmesh {
 // KITTI Velodyne .bin: float32 x y z reflectance per point, little-endian, no header.
 // Fills points and intensities.
 Scan readKittiBin(const std::string& path);
+// The same for the bytes of such a file (what readKittiBin reads); `path` names it in messages.
+Scan parseKittiBin(const std::string& bytes, const std::string& path);
 // Writes points and intensities (0 where the scan has none), atomically.
 void writeKittiBin(const std::string& path, const Scan& scan);
 
 // By extension: .bin (KITTI), .ply (vertex x y z, and nx ny nz / intensity when present) or
 // .pcd (x y z, and normal_x normal_y normal_z / intensity when present, read with PCL).
 Scan readScanFile(const std::string& path);
+
+// A .ply scan from the bytes of the file (what readScanFile reads for .ply), with the same
+// checks; `path` names it in messages.
+Scan parsePlyScan(const std::string& bytes, const std::string& path);
 
 }  // namespace lidarmesh

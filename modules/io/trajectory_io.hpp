@@ -13,14 +13,18 @@ namespace lidarmesh {
 
 // DataError "path:line: ..." for a line that is not 12 numbers; no stamps are read.
 Trajectory readKittiPoses(const std::string& path);
+// The same for the text of such a file; `path` names it in messages (likewise below).
+Trajectory parseKittiPoses(const std::string& text, const std::string& path);
 void writeKittiPoses(const std::string& path, const Trajectory& trajectory);
 
 // Reads stamps too. The quaternion is normalised; a zero quaternion is a DataError.
 Trajectory readTumPoses(const std::string& path);
+Trajectory parseTumPoses(const std::string& text, const std::string& path);
 // Without stamps, frame i is stamped i * 0.1 s (KITTI's 10 Hz, as KittiSequence assumes).
 void writeTumPoses(const std::string& path, const Trajectory& trajectory);
 
 // KITTI or TUM by the column count of the first pose line; any other count is a DataError.
 Trajectory readPoses(const std::string& path);
+Trajectory parsePoses(const std::string& text, const std::string& path);
 
 }  // namespace lidarmesh

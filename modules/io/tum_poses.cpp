@@ -6,7 +6,7 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
-#include "io/detail/text_rows.hpp"
+#include "io/detail/pose_rows.hpp"
 #include "io/trajectory_io.hpp"
 
 namespace lidarmesh {
@@ -17,8 +17,17 @@ constexpr double kDefaultFramePeriod = 0.1;
 }  // namespace
 
 Trajectory readTumPoses(const std::string& path) {
+    return parseTumPoses(io_detail::readTextFile(path), path);
+}
+
+Trajectory parseTumPoses(const std::string& text, const std::string& path) {
+    return io_detail::tumPosesFromRows(io_detail::parseNumberRows(text, path), path);
+}
+
+Trajectory io_detail::tumPosesFromRows(const std::vector<io_detail::NumberRow>& rows,
+                                       const std::string& path) {
     Trajectory trajectory;
-    for (const auto& row : io_detail::readNumberRows(path)) {
+    for (const auto& row : rows) {
         const auto& v = row.values;
         const std::string where = path + ":" + std::to_string(row.line) + ": ";
         if (v.size() != kTumColumns) {

@@ -45,7 +45,12 @@ std::string extensionOf(const std::string& path) {
 template <class T>
 std::vector<T> readRawArray(const std::string& path, std::size_t per_record,
                             const std::string& layout) {
-    const std::string bytes = readFileBytes(path);
+    return parseRawArray<T>(readFileBytes(path), path, per_record, layout);
+}
+
+template <class T>
+std::vector<T> parseRawArray(const std::string& bytes, const std::string& path,
+                             std::size_t per_record, const std::string& layout) {
     const std::size_t record = per_record * sizeof(T);
     if (bytes.size() % record != 0) {
         throw DataError(path + ": " + withThousands(bytes.size()) + " bytes is not a multiple of " +
@@ -60,6 +65,10 @@ std::vector<T> readRawArray(const std::string& path, std::size_t per_record,
 template std::vector<float> readRawArray(const std::string&, std::size_t, const std::string&);
 template std::vector<std::int32_t> readRawArray(const std::string&, std::size_t,
                                                 const std::string&);
+template std::vector<float> parseRawArray(const std::string&, const std::string&, std::size_t,
+                                          const std::string&);
+template std::vector<std::int32_t> parseRawArray(const std::string&, const std::string&,
+                                                 std::size_t, const std::string&);
 
 void createDirectories(const std::string& dir) {
     std::error_code ec;

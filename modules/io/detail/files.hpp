@@ -25,6 +25,10 @@ std::string extensionOf(const std::string& path);
 template <class T>
 std::vector<T> readRawArray(const std::string& path, std::size_t per_record,
                             const std::string& layout);
+// The same for the bytes of a file; `path` names it in messages.
+template <class T>
+std::vector<T> parseRawArray(const std::string& bytes, const std::string& path,
+                             std::size_t per_record, const std::string& layout);
 
 // std::filesystem operations for writers, as DataError naming the path on failure.
 void createDirectories(const std::string& dir);

@@ -84,9 +84,38 @@ std::size_t checkPcdHeader(const std::string& path) {
                     "SIZE, TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS, DATA)");
 }
 
-std::optional<FieldReader> field(const pcl::PCLPointCloud2& cloud, const std::string& name) {
+std::size_t sizeOf(std::uint8_t datatype) {
+    switch (datatype) {
+        case pcl::PCLPointField::INT8:
+        case pcl::PCLPointField::UINT8:
+            return 1;
+        case pcl::PCLPointField::INT16:
+        case pcl::PCLPointField::UINT16:
+            return 2;
+        case pcl::PCLPointField::INT32:
+        case pcl::PCLPointField::UINT32:
+        case pcl::PCLPointField::FLOAT32:
+            return 4;
+        case pcl::PCLPointField::FLOAT64:
+            return 8;
+        default:
+            return 0;
+    }
+}
+
+// The field, checked to be a known type that lies inside a point (PCL passes a SIZE / TYPE
+// pair it does not know, e.g. "SIZE 1 TYPE F", as an unknown datatype).
+std::optional<FieldReader> field(const std::string& path, const pcl::PCLPointCloud2& cloud,
+                                 const std::string& name) {
     for (const auto& f : cloud.fields) {
-        if (f.name == name) return FieldReader(cloud, f);
+        if (f.name != name) continue;
+        const std::size_t size = sizeOf(f.datatype);
+        if (size == 0 || f.count < 1 || std::size_t{f.offset} + size > cloud.point_step) {
+            throw DataError(path + ": the PCD field '" + name +
+                            "' has an invalid SIZE / TYPE / COUNT; valid: SIZE 1, 2 or 4 with "
+                            "TYPE I or U, SIZE 4 or 8 with TYPE F, COUNT >= 1");
+        }
+        return FieldReader(cloud, f);
     }
     return std::nullopt;
 }
@@ -109,11 +138,12 @@ Scan readPcdScan(const std::string& path) {
                         std::to_string(cloud.width) + " x " + std::to_string(cloud.height) +
                         " points");
     }
-    const auto x = field(cloud, "x"), y = field(cloud, "y"), z = field(cloud, "z");
+    const auto x = field(path, cloud, "x"), y = field(path, cloud, "y"),
+               z = field(path, cloud, "z");
     if (!x || !y || !z) throw DataError(path + ": the PCD file has no x, y, z fields");
-    const auto nx = field(cloud, "normal_x"), ny = field(cloud, "normal_y"),
-               nz = field(cloud, "normal_z");
-    const auto intensity = field(cloud, "intensity");
+    const auto nx = field(path, cloud, "normal_x"), ny = field(path, cloud, "normal_y"),
+               nz = field(path, cloud, "normal_z");
+    const auto intensity = field(path, cloud, "intensity");
 
     Scan scan;
     const std::size_t n = static_cast<std::size_t>(cloud.width) * cloud.height;

@@ -42,7 +42,7 @@ double decode(PlyType type, const char* bytes) {
 }
 
 class BinaryCursor {
-  public:
+public:
     BinaryCursor(const std::string& bytes, std::size_t at, bool swap)
         : bytes_(bytes), at_(at), swap_(swap) {}
     // False at the end of the data.
@@ -56,15 +56,18 @@ class BinaryCursor {
         value = decode(type, buf);
         return true;
     }
+    std::size_t remaining() const { return bytes_.size() - at_; }
+    // The fewest bytes a value of `type` takes.
+    static std::size_t minBytes(PlyType type) { return plySizeOf(type); }
 
-  private:
+private:
     const std::string& bytes_;
     std::size_t at_;
     bool swap_;
 };
 
 class AsciiCursor {
-  public:
+public:
     AsciiCursor(const std::string& path, const std::string& bytes, std::size_t at, int line)
         : path_(path), bytes_(bytes), at_(at), line_(line) {}
     // False at the end of the data; a token that is not a number is a DataError.
@@ -86,8 +89,11 @@ class AsciiCursor {
         at_ = end;
         return true;
     }
+    std::size_t remaining() const { return bytes_.size() - at_; }
+    // The fewest bytes a value takes: one character and a separator.
+    static std::size_t minBytes(PlyType) { return 2; }
 
-  private:
+private:
     const std::string& path_;
     const std::string& bytes_;
     std::size_t at_;
@@ -140,16 +146,23 @@ void readElement(const std::string& path, Cursor& cursor, PlyElement& element) {
 }
 
 template <class Cursor>
-void readBody(const std::string& path, std::size_t body_bytes, Cursor& cursor,
-              std::vector<PlyElement>& elements) {
+void readBody(const std::string& path, Cursor& cursor, std::vector<PlyElement>& elements) {
     for (PlyElement& element : elements) {
         if (element.properties.empty()) continue;
-        // Every item takes at least one byte, so a larger count can only be a bad header; this
-        // check also keeps the reserve() in readElement bounded by the file size.
-        if (element.count > body_bytes) {
+        // Every item takes at least its scalars and list counts (ASCII: a character and a
+        // separator each), so a larger count than the rest of the file holds can only be a bad
+        // header; this also keeps the reserve() in readElement bounded by the file size.
+        std::size_t item_bytes = 0;
+        for (const PlyProperty& p : element.properties) {
+            item_bytes += Cursor::minBytes(p.is_list ? p.count_type : p.type);
+        }
+        // + 1: the last ASCII value needs no separator.
+        const std::size_t room = (cursor.remaining() + 1) / item_bytes;
+        if (element.count > room) {
             fail(path, "the header declares " + withThousands(element.count) + " '" + element.name +
-                           "' items but only " + withThousands(body_bytes) +
-                           " bytes follow it; the file is truncated");
+                           "' items but the " + withThousands(cursor.remaining()) +
+                           " bytes left hold at most " + withThousands(room) +
+                           "; the file is truncated or its header is wrong");
         }
         readElement(path, cursor, element);
     }
@@ -164,18 +177,18 @@ const PlyElement* PlyData::find(const std::string& name) const {
     return nullptr;
 }
 
-PlyData readPlyData(const std::string& path) {
-    const std::string bytes = readFileBytes(path);
+PlyData readPlyData(const std::string& path) { return parsePlyData(readFileBytes(path), path); }
+
+PlyData parsePlyData(const std::string& bytes, const std::string& path) {
     PlyHeader header = parsePlyHeader(path, bytes);
-    const std::size_t body_bytes = bytes.size() - header.body_offset;
     if (header.format == PlyFormat::Ascii) {
         const auto header_lines =
             std::count(bytes.begin(), bytes.begin() + header.body_offset, '\n');
         AsciiCursor cursor(path, bytes, header.body_offset, static_cast<int>(header_lines) + 1);
-        readBody(path, body_bytes, cursor, header.elements);
+        readBody(path, cursor, header.elements);
     } else {
         BinaryCursor cursor(bytes, header.body_offset, header.format == PlyFormat::BinaryBigEndian);
-        readBody(path, body_bytes, cursor, header.elements);
+        readBody(path, cursor, header.elements);
     }
     return PlyData{std::move(header.elements)};
 }

@@ -44,5 +44,7 @@ struct PlyData {
 // Reads a whole PLY file. A bad header, an unknown type or format, or a body that ends early
 // is a DataError naming the file and what was expected.
 PlyData readPlyData(const std::string& path);
+// The same for the bytes of a PLY file; `path` names it in messages.
+PlyData parsePlyData(const std::string& bytes, const std::string& path);
 
 }  // namespace lidarmesh::io_detail

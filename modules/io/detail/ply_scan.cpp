@@ -7,8 +7,8 @@ namespace lidarmesh::io_detail {
 // PLY scans go through our own parser rather than PCL's: it keeps float64 coordinates (PCL's
 // PointXYZ is float32), reads the files writePointCloudPly writes, and is the one the mesh
 // reader uses, so there is one PLY reader to trust.
-Scan readPlyScan(const std::string& path) {
-    const PlyData ply = readPlyData(path);
+Scan plyScan(const std::string& bytes, const std::string& path) {
+    const PlyData ply = parsePlyData(bytes, path);
     const PlyElement& vertex = vertexElement(path, ply);
     Scan scan;
     scan.points = plyPositions(vertex);

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <fstream>
+#include <sstream>
 
 #include "core/error.hpp"
 
@@ -33,9 +34,20 @@ bool parseNumbers(std::string_view text, std::vector<double>& out, std::string& 
     }
 }
 
-std::vector<NumberRow> readNumberRows(const std::string& path) {
-    std::ifstream in(path);
+std::string readTextFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
     if (!in) throw DataError(path + ": file not found or not readable");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::vector<NumberRow> readNumberRows(const std::string& path) {
+    return parseNumberRows(readTextFile(path), path);
+}
+
+std::vector<NumberRow> parseNumberRows(const std::string& text, const std::string& path) {
+    std::istringstream in(text);
     std::vector<NumberRow> rows;
     std::string line, bad;
     for (int number = 1; std::getline(in, line); ++number) {

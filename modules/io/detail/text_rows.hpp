@@ -17,6 +17,11 @@ struct NumberRow {
 // Every non-blank line that does not start with '#'. A token that is not a number is a
 // DataError "path:line: 'abc' is not a number".
 std::vector<NumberRow> readNumberRows(const std::string& path);
+// The same for the text of such a file; `path` names it in messages.
+std::vector<NumberRow> parseNumberRows(const std::string& text, const std::string& path);
+
+// The whole text of a file; DataError "path: file not found or not readable".
+std::string readTextFile(const std::string& path);
 
 // Parses the numbers of one line; false at the first token that is not a number, which is
 // returned in `bad`.

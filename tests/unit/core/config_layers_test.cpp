@@ -133,3 +133,26 @@ TEST_CASE(
     CHECK(ref["map"]["mesher"]["max_distance"].as<double>() == 0.0);
     CHECK(ref["map"]["fuser"]["merge"].as<std::string>() == "none");
 }
+
+TEST_CASE("a base that is a folder, or YAML whose aliases expand without end, is a ConfigError",
+          "[config][layers][fuzz]") {
+    const auto dir = test::scratchDir("config_layers_limits");
+    write(dir / "folder.yaml", "base: .\nmap: {type: points}\n");
+    REQUIRE_THROWS_AS(loadLayered((dir / "folder.yaml").string(), noCheck), ConfigError);
+    REQUIRE_THROWS_WITH(loadLayered((dir / "folder.yaml").string(), noCheck),
+                        Catch::Contains("not a regular file"));
+
+    // Nine levels of ten aliases each: 10^9 nodes once expanded (overlay clones them).
+    std::string text = "base: b.yaml\nx0: &x0 [a, a, a, a, a, a, a, a, a, a]\n";
+    for (int i = 1; i < 9; ++i) {
+        text += "x" + std::to_string(i) + ": &x" + std::to_string(i) + " [";
+        for (int k = 0; k < 10; ++k) text += (k ? ", *x" : "*x") + std::to_string(i - 1);
+        text += "]\n";
+    }
+    write(dir / "laughs.yaml", text);
+    write(dir / "b.yaml", "map: {type: points}\n");
+    REQUIRE_THROWS_AS(loadLayered((dir / "laughs.yaml").string(), noCheck), ConfigError);
+    REQUIRE_THROWS_WITH(
+        loadLayered((dir / "laughs.yaml").string(), noCheck),
+        Catch::Contains("laughs.yaml: more than 100000 YAML nodes") && Catch::Contains("aliases"));
+}

@@ -1,0 +1,71 @@
+// The readers' byte entry points (what the fuzz targets of tests/fuzz call) read what the file
+// readers read, and the inputs the fuzzing and its review turned up are typed errors that name
+// the file and what would be valid.
+#include <filesystem>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "io/detail/files.hpp"
+#include "io/kitti_sequence.hpp"
+#include "io/mesh_io.hpp"
+#include "io/scan_file.hpp"
+#include "io/trajectory_io.hpp"
+#include "support/test_data.hpp"
+#include "unit/io/io_test_support.hpp"
+
+namespace fs = std::filesystem;
+using namespace lidarmesh;
+using Catch::Contains;
+
+namespace {
+
+const fs::path kCorpus = fs::path(LIDARMESH_SOURCE_DIR) / "tests/fuzz/corpus";
+const fs::path kRegressions = fs::path(LIDARMESH_SOURCE_DIR) / "tests/fuzz/regressions";
+
+std::string bytesOf(const fs::path& p) { return io_detail::readFileBytes(p.string()); }
+
+}  // namespace
+
+TEST_CASE("io: the byte entry points read what the file readers read", "[io][fuzz]") {
+    const fs::path bin = kCorpus / "kitti_bin/three_points.bin";
+    CHECK(parseKittiBin(bytesOf(bin), bin.string()).points == readKittiBin(bin.string()).points);
+
+    for (const char* name : {"ascii_mesh.ply", "binary_mesh.ply"}) {
+        const fs::path ply = kCorpus / "ply" / name;
+        const TriangleMesh a = parsePly(bytesOf(ply), ply.string());
+        const TriangleMesh b = readPly(ply.string());
+        CHECK(a.vertices == b.vertices);
+        CHECK(a.triangles == b.triangles);
+        CHECK(a.vertex_attributes == b.vertex_attributes);
+        CHECK(parsePlyScan(bytesOf(ply), ply.string()).points == readScanFile(ply.string()).points);
+    }
+    CHECK(readPly((kCorpus / "ply/ascii_mesh.ply").string()).triangles.size() ==
+          3);  // a quad is two
+
+    const fs::path kitti = kCorpus / "poses/kitti.txt", tum = kCorpus / "poses/tum.txt";
+    CHECK(parsePoses(bytesOf(kitti), "k").size() == readPoses(kitti.string()).size());
+    CHECK(parseTumPoses(bytesOf(tum), "t").stamps == readTumPoses(tum.string()).stamps);
+
+    const fs::path calib = kCorpus / "kitti_calib/kitti_odometry.txt";
+    CHECK(parseKittiCalibration(bytesOf(calib), "c").matrix() ==
+          readKittiCalibration(calib.string()).matrix());
+}
+
+TEST_CASE("io: a PLY face index that is NaN or not an integer is refused, naming the face",
+          "[io][errors][fuzz]") {
+    const fs::path nan = kRegressions / "ply/nan_face_index.ply";
+    REQUIRE_DATA_ERROR(readPly(nan.string()), Contains(nan.string()) &&
+                                                  Contains("face 0 references vertex nan") &&
+                                                  Contains("valid indices are integers 0..2"));
+    const fs::path half = kRegressions / "ply/fractional_face_index.ply";
+    REQUIRE_DATA_ERROR(readPly(half.string()), Contains("face 0 references vertex 1.5"));
+}
+
+TEST_CASE("io: a PLY count the rest of the file cannot hold is refused before any allocation",
+          "[io][errors][fuzz]") {
+    const fs::path ply = kRegressions / "ply/count_beyond_bytes.ply";
+    REQUIRE_DATA_ERROR(readPly(ply.string()),
+                       Contains(ply.string()) && Contains("declares 4,000 'vertex' items") &&
+                           Contains("hold at most 2") && Contains("header is wrong"));
+}
