@@ -58,7 +58,8 @@ std::vector<T> parseRawArray(const std::string& bytes, const std::string& path,
                         "); the file is truncated or not in this format");
     }
     std::vector<T> values(bytes.size() / sizeof(T));
-    std::memcpy(values.data(), bytes.data(), bytes.size());
+    // An empty file: no copy (memcpy from or to the null data() of empty buffers is undefined).
+    if (!values.empty()) std::memcpy(values.data(), bytes.data(), bytes.size());
     return values;
 }
 

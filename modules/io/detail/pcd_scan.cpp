@@ -1,17 +1,21 @@
 // PCD scans through PCL. Read as the untyped pcl::PCLPointCloud2 rather than a
 // pcl::PointCloud<PointXYZI>, so that any field type (float32 or float64 coordinates, integer
 // intensities) and any subset of the optional fields is read without a conversion warning.
+#include <algorithm>
+#include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 
 #include "core/error.hpp"
+#include "io/detail/files.hpp"
 #include "io/detail/scan_readers.hpp"
 
 namespace lidarmesh::io_detail {
@@ -58,30 +62,107 @@ private:
     const pcl::PCLPointField& field_;
 };
 
-// PCL 1.13 crashes instead of failing on a PCD header without FIELDS, e.g. an empty or
-// non-PCD file (PCL issue #5854, fixed in 1.14), so the header is checked here first. Returns
-// the number of points it declares.
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+    throw DataError(path + ": " + what);
+}
+
+// One non-negative integer below 2^32 (PCL keeps WIDTH, HEIGHT, POINTS, COUNT as uint32).
+std::optional<std::uint64_t> count(const std::string& word) {
+    std::uint64_t v = 0;
+    const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
+    if (ec != std::errc() || ptr != word.data() + word.size() || v > UINT32_MAX) {
+        return std::nullopt;
+    }
+    return v;
+}
+
+// PCL 1.13 crashes instead of failing on some malformed headers (no FIELDS, e.g. an empty or
+// non-PCD file: PCL issue #5854, fixed in 1.14; no WIDTH line), and allocates the points a
+// header declares before reading them, so the header is checked here first against the PCD
+// v0.7 format and the size of the file. Returns the number of points it declares.
 std::size_t checkPcdHeader(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw DataError(path + ": file not found or not readable");
-    bool has_fields = false;
-    long long points = -1;
-    std::string line;
-    while (std::getline(in, line)) {
-        std::istringstream words(line);
-        std::string key, first;
-        words >> key;
+    const std::string bytes = readFileBytes(path);
+    std::vector<std::string> fields, sizes, types, counts;
+    std::optional<std::uint64_t> width, height, points;
+    std::size_t pos = 0;
+    for (int number = 1; pos < bytes.size(); ++number) {
+        std::size_t end = bytes.find('\n', pos);
+        if (end == std::string::npos) end = bytes.size();
+        std::istringstream line(bytes.substr(pos, end - pos));
+        pos = end + 1;
+        std::string key, word;
+        line >> key;
         if (key.empty() || key[0] == '#') continue;
-        if (key == "FIELDS") has_fields = static_cast<bool>(words >> first);
-        if (key == "POINTS") words >> points;
-        if (key == "DATA") {
-            if (!has_fields) throw DataError(path + ": the PCD header has no FIELDS line");
-            return points < 0 ? 1 : static_cast<std::size_t>(points);  // PCL derives it
+        std::vector<std::string> words;
+        while (line >> word) words.push_back(word);
+        const std::string where = "PCD header line " + std::to_string(number) + ": ";
+        if (key == "FIELDS" || key == "COLUMNS") {
+            fields = words;
+        } else if (key == "SIZE") {
+            sizes = words;
+        } else if (key == "TYPE") {
+            types = words;
+        } else if (key == "COUNT") {
+            counts = words;
+        } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
+            const auto v = words.size() == 1 ? count(words[0]) : std::nullopt;
+            if (!v) fail(path, where + key + " expects one integer 0 .. 4294967295");
+            (key == "WIDTH" ? width : key == "HEIGHT" ? height : points) = v;
+        } else if (key == "DATA") {
+            const std::string format = words.empty() ? "" : words[0];
+            if (format != "ascii" && format != "binary" && format != "binary_compressed") {
+                fail(path,
+                     where + "DATA '" + format + "'; valid: ascii, binary, binary_compressed");
+            }
+            if (fields.empty()) fail(path, "the PCD header has no FIELDS line");
+            if (sizes.size() != fields.size() || types.size() != fields.size() ||
+                (!counts.empty() && counts.size() != fields.size())) {
+                fail(path, "the PCD header has " + std::to_string(fields.size()) + " FIELDS but " +
+                               std::to_string(sizes.size()) + " SIZE, " +
+                               std::to_string(types.size()) + " TYPE and " +
+                               std::to_string(counts.size()) +
+                               " COUNT entries; expected one each per field");
+            }
+            std::uint64_t values = 0, point_bytes = 0;
+            for (std::size_t i = 0; i < fields.size(); ++i) {
+                const std::string& t = types[i];
+                const std::string& z = sizes[i];
+                const bool ok = (t == "F" && (z == "4" || z == "8")) ||
+                                ((t == "I" || t == "U") && (z == "1" || z == "2" || z == "4"));
+                const auto n = counts.empty() ? std::optional<std::uint64_t>(1) : count(counts[i]);
+                if (!ok || !n || *n == 0 || *n > (1u << 20)) {
+                    fail(path, "PCD field '" + fields[i] + "': SIZE " + z + ", TYPE " + t +
+                                   ", COUNT " + (counts.empty() ? "1" : counts[i]) +
+                                   "; valid: TYPE F with SIZE 4 or 8, TYPE I or U with SIZE 1, "
+                                   "2 or 4, COUNT 1 .. 1048576");
+                }
+                values += *n;
+                point_bytes += *n * std::stoull(z);
+            }
+            if (!width) fail(path, "the PCD header has no WIDTH line");
+            const std::uint64_t n = *width * height.value_or(1);
+            if (points && *points != n) {
+                fail(path, "the PCD header's POINTS " + std::to_string(*points) +
+                               " is not WIDTH x HEIGHT = " + std::to_string(n));
+            }
+            // The fewest bytes the points take: ASCII, a character and a separator a value;
+            // binary, the point size; compressed, LZF expands a byte at most about 100 times.
+            const std::uint64_t left = bytes.size() - std::min(pos, bytes.size());
+            const std::uint64_t room = format == "ascii"    ? (left + 1) / (2 * values)
+                                       : format == "binary" ? left / point_bytes
+                                                            : (100 * left + 1024) / point_bytes;
+            if (n > room) {
+                fail(path, "the PCD header declares " + withThousands(n) + " points but the " +
+                               withThousands(left) + " bytes of " + format +
+                               " data after it hold at most " + withThousands(room) +
+                               "; the file is truncated or its header is wrong");
+            }
+            return n;
         }
     }
-    throw DataError(path +
-                    ": not a PCD file (no DATA line; a PCD header has VERSION, FIELDS, "
-                    "SIZE, TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS, DATA)");
+    fail(path,
+         "not a PCD file (no DATA line; a PCD header has VERSION, FIELDS, SIZE, TYPE, COUNT, "
+         "WIDTH, HEIGHT, VIEWPOINT, POINTS, DATA)");
 }
 
 std::size_t sizeOf(std::uint8_t datatype) {

@@ -69,3 +69,14 @@ TEST_CASE("io: a PLY count the rest of the file cannot hold is refused before an
                        Contains(ply.string()) && Contains("declares 4,000 'vertex' items") &&
                            Contains("hold at most 2") && Contains("header is wrong"));
 }
+
+TEST_CASE("io: an empty .bin and a PCD header PCL would crash on are typed errors",
+          "[io][errors][fuzz]") {
+    const fs::path bin = kRegressions / "kitti_bin/empty_file.bin";
+    REQUIRE_DATA_ERROR(readScanFile(bin.string()),
+                       Contains(bin.string()) && Contains("empty scan (0 points)"));
+    // Found by fuzz_pcd: a garbled WIDTH line made PCL 1.13 read through a null pointer.
+    const fs::path pcd = kRegressions / "pcd/no_width_line.pcd";
+    REQUIRE_DATA_ERROR(readScanFile(pcd.string()),
+                       Contains(pcd.string()) && Contains("the PCD header has no WIDTH line"));
+}

@@ -1,0 +1,1 @@
+# every key at its default

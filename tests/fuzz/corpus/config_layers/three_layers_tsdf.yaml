@@ -1,0 +1,26 @@
+base: b.yaml
+registration: {association: {type: nearest_neighbor}}
+%%
+base: c.yaml
+normals: {width: 500, height: 16}
+map: {type: tsdf, voxel_size: 0.2, remesh_every: 2}
+%%
+preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.0}
+normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0}
+registration:
+  association: {type: ray_cast, max_distance: 1.0}
+  metric: {type: point_to_plane}
+  kernel: {type: huber, scale: 0.5}
+  solver: {max_iterations: 30, convergence: 1.0e-5}
+bootstrap: {scans: 0, association: {type: point_map, max_distance: 1.0}}
+tracking: {min_correspondences: 1000, max_jump: 0.4}
+map:
+  type: tsdf
+  voxel_size: 0.1
+  truncation: 3.0
+  weighting: constant
+  space_carving: false
+  min_weight: 0.5
+  prune_every: 0
+  remesh_every: 5
+  target_range: 50.0

@@ -1,0 +1,2 @@
+base: .
+map: {type: points}
