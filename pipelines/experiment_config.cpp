@@ -105,17 +105,28 @@ std::string scalar(const ConfigNode& node) {
     return node.yaml().Scalar();
 }
 
-// Names become folder names and table rows.
+// Names become folder names and table rows; a file system takes 255 bytes a name.
+constexpr std::size_t kMaxName = 100;
 std::string checkedName(const ConfigNode& node, std::set<std::string>& seen) {
     const std::string name = scalar(node);
     const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
     });
-    if (!ok || name == "data" || name[0] == '.') {
-        node.fail("'" + name + "': a name is letters, digits, '_', '-', '.' (and not 'data')");
+    if (!ok || name == "data" || name[0] == '.' || name.size() > kMaxName) {
+        node.fail("'" + name.substr(0, kMaxName) +
+                  "': a name is at most 100 letters, digits, '_', '-', '.' (and not 'data')");
     }
     if (!seen.insert(name).second) node.fail("'" + name + "' is used twice");
     return name;
+}
+
+// fs::exists without its filesystem_error: a path the file system refuses (a name too long)
+// gives `error` and false.
+bool pathExists(const std::string& path, std::string& error) {
+    std::error_code ec;
+    const bool exists = fs::exists(path, ec);
+    error = ec ? ec.message() : "";
+    return exists;
 }
 
 std::string relativeTo(const std::string& file, const std::string& path) {
@@ -266,7 +277,11 @@ ExperimentConfig ExperimentConfig::load(const std::string& file) {
 
     auto basePipeline = [&](const ConfigNode& node) {
         const std::string path = relativeTo(file, scalar(node));
-        if (!fs::exists(path)) node.fail("base pipeline '" + path + "' does not exist");
+        std::string error;
+        if (!pathExists(path, error)) {
+            node.fail("base pipeline '" + path + "' " +
+                      (error.empty() ? "does not exist" : "cannot be read: " + error));
+        }
         return path;
     };
     if (root["base"].defined()) c.base = basePipeline(root["base"]);
@@ -332,6 +347,13 @@ ExperimentConfig ExperimentConfig::load(const std::string& file) {
                                : gname.empty() ? n.name
                                                : n.name + "-" + gname;
             if (name.empty()) name = "base";
+            if (name.size() > 2 * kMaxName) {
+                root["grid"].fail("variant '" + name.substr(0, 40) + "...' has a name of " +
+                                  std::to_string(name.size()) +
+                                  " characters (it names a folder); at most " +
+                                  std::to_string(2 * kMaxName) +
+                                  ": shorten the grid values or name the variants");
+            }
             if (!seen.insert(name).second) {
                 root["grid"].fail("two variants are both named '" + name + "'");
             }
@@ -376,13 +398,15 @@ ExperimentConfig ExperimentConfig::load(const std::string& file) {
     }
     // Missing data only after the whole file is known to be well-formed.
     for (const auto& d : c.datasets) {
-        if (!d.simulated && !fs::exists(d.kitti)) {
-            throw DataError(d.kitti_where + ": dataset '" + d.name + "': '" + d.kitti +
-                            "' does not exist");
+        std::string error;
+        if (!d.simulated && !pathExists(d.kitti, error)) {
+            throw DataError(d.kitti_where + ": dataset '" + d.name + "': '" + d.kitti + "' " +
+                            (error.empty() ? "does not exist" : "cannot be read: " + error));
         }
-        if (!d.ground_truth.empty() && !fs::exists(d.ground_truth)) {
+        if (!d.ground_truth.empty() && !pathExists(d.ground_truth, error)) {
             throw DataError(d.ground_truth_where + ": dataset '" + d.name + "': '" +
-                            d.ground_truth + "' does not exist");
+                            d.ground_truth + "' " +
+                            (error.empty() ? "does not exist" : "cannot be read: " + error));
         }
     }
     return c;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz in a clang tree and runs each for SECONDS:
 #   scripts/fuzz.sh [SECONDS] [TARGET...]      # default 60 s, every target
-# Environment: FUZZ_BUILD (default build-asan), FUZZ_JOBS (targets run at once, default 1).
+# Environment: FUZZ_BUILD (default build-asan), FUZZ_JOBS (targets run at once, default 1),
+# FUZZ_TIMEOUT (seconds an input may take, default 5).
 #
 # The tree is the AddressSanitizer + UBSan tree of `scripts/test.sh --sanitize
 # address,undefined` (scripts/sanitize_tree.sh): the parsers' libraries carry libFuzzer's
@@ -41,8 +42,11 @@ run_one() {
   local dict=()
   [ -f "$here/tests/fuzz/$t.dict" ] && dict=(-dict="$here/tests/fuzz/$t.dict")
   local rc=0
-  # -timeout: an input slower than 5 s is a hang; -rss_limit_mb: 2 GB (malloc_limit follows).
-  "$bin" "${dirs[@]}" "${dict[@]}" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 \
+  # -timeout: an input slower than 5 s is a hang (wall time: on a loaded machine replay a
+  # timeout-* artifact alone before calling it one, or raise FUZZ_TIMEOUT); -rss_limit_mb: 2 GB
+  # (malloc_limit follows).
+  "$bin" "${dirs[@]}" "${dict[@]}" -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-5}" \
+    -rss_limit_mb=2048 \
     -artifact_prefix="$art" -print_final_stats=1 >"$log" 2>&1 || rc=$?
   echo "$rc" >"$log.rc"
 }
@@ -61,13 +65,13 @@ for t in "${targets[@]}"; do
   log="$build/logs/$t.log"
   rc="$(cat "$log.rc")"
   # The last status line, e.g. "#123456 DONE cov: 812 ft: 3021 corp: ...".
-  last="$(grep -E '^#[0-9]+' "$log" | tail -1)"
+  last="$(grep -aE '^#[0-9]+' "$log" | tail -1 || true)"
   execs="$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+)/\1/p' "$log" | tail -1)"
   cov="$(sed -nE 's/.* cov: ([0-9]+).*/\1/p' <<<"$last")"
   ft="$(sed -nE 's/.* ft: ([0-9]+).*/\1/p' <<<"$last")"
   result=ok
   if [ "$rc" != 0 ]; then
-    result="FAILED (exit $rc): $(grep -m1 -E 'ERROR: |SUMMARY: |runtime error' "$log" || true) see $log"
+    result="FAILED (exit $rc): $(grep -am1 -E 'ERROR: |SUMMARY: |runtime error' "$log" || true) see $log"
     status=1
   fi
   printf '%-20s %8s %12s %8s %8s  %s\n' "$t" "$seconds" "${execs:-?}" "${cov:-?}" "${ft:-?}" "$result"

@@ -29,9 +29,12 @@ ConfigNode loadLayer(const std::string& file, std::string& base_path) {
     if (!base.yaml().IsScalar()) base.fail("expected the path of a base configuration file");
     const std::filesystem::path p(base.yaml().Scalar());
     base_path = (p.is_absolute() ? p : std::filesystem::path(file).parent_path() / p).string();
-    if (!std::filesystem::exists(base_path)) {
-        base.fail("base configuration '" + base_path + "' does not exist");
-    }
+    // The error_code form: a name the file system refuses (too long, say) is an error here,
+    // not an exception of the standard library.
+    std::error_code ec;
+    const bool exists = std::filesystem::exists(base_path, ec);
+    if (ec) base.fail("base configuration '" + base_path + "' cannot be read: " + ec.message());
+    if (!exists) base.fail("base configuration '" + base_path + "' does not exist");
     return node;
 }
 
