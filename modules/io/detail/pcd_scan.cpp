@@ -77,13 +77,15 @@ std::optional<std::uint64_t> count(const std::string& word) {
 }
 
 // PCL 1.13 crashes instead of failing on some malformed headers (no FIELDS, e.g. an empty or
-// non-PCD file: PCL issue #5854, fixed in 1.14; no WIDTH line), and allocates the points a
+// non-PCD file: PCL issue #5854, fixed in 1.14; no VERSION line, which PCL reads as v0.6 and
+// then dereferences null; no WIDTH line), and allocates the points a
 // header declares before reading them, so the header is checked here first against the PCD
 // v0.7 format and the size of the file. Returns the number of points it declares.
 std::size_t checkPcdHeader(const std::string& path) {
     const std::string bytes = readFileBytes(path);
     std::vector<std::string> fields, sizes, types, counts;
     std::optional<std::uint64_t> width, height, points;
+    std::string version;
     std::size_t pos = 0;
     for (int number = 1; pos < bytes.size(); ++number) {
         std::size_t end = bytes.find('\n', pos);
@@ -96,7 +98,9 @@ std::size_t checkPcdHeader(const std::string& path) {
         std::vector<std::string> words;
         while (line >> word) words.push_back(word);
         const std::string where = "PCD header line " + std::to_string(number) + ": ";
-        if (key == "FIELDS" || key == "COLUMNS") {
+        if (key == "VERSION") {
+            version = words.empty() ? "" : words[0];
+        } else if (key == "FIELDS" || key == "COLUMNS") {
             fields = words;
         } else if (key == "SIZE") {
             sizes = words;
@@ -113,6 +117,12 @@ std::size_t checkPcdHeader(const std::string& path) {
             if (format != "ascii" && format != "binary" && format != "binary_compressed") {
                 fail(path,
                      where + "DATA '" + format + "'; valid: ascii, binary, binary_compressed");
+            }
+            if (version != "0.7" && version != ".7") {
+                fail(path, version.empty() ? "the PCD header has no VERSION line; expected "
+                                             "'VERSION 0.7' (PCD v0.7, the format PCL writes)"
+                                           : "PCD VERSION '" + version +
+                                                 "'; valid: 0.7 (PCD v0.7, the format PCL writes)");
             }
             if (fields.empty()) fail(path, "the PCD header has no FIELDS line");
             if (sizes.size() != fields.size() || types.size() != fields.size() ||

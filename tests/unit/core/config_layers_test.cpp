@@ -156,3 +156,14 @@ TEST_CASE("a base that is a folder, or YAML whose aliases expand without end, is
         loadLayered((dir / "laughs.yaml").string(), noCheck),
         Catch::Contains("laughs.yaml: more than 100000 YAML nodes") && Catch::Contains("aliases"));
 }
+
+TEST_CASE("a base whose name the file system refuses is a ConfigError naming the key",
+          "[config][layers][fuzz]") {
+    // Found by fuzz_config_layers: std::filesystem::exists threw filesystem_error (ENAMETOOLONG).
+    const auto dir = test::scratchDir("config_layers_long_base");
+    write(dir / "a.yaml", "base: " + std::string(300, 'b') + ".yaml\n");
+    REQUIRE_THROWS_AS(loadLayered((dir / "a.yaml").string(), noCheck), ConfigError);
+    REQUIRE_THROWS_WITH(loadLayered((dir / "a.yaml").string(), noCheck),
+                        Catch::Contains("a.yaml:1: key 'base'") &&
+                            Catch::Contains("cannot be read: File name too long"));
+}

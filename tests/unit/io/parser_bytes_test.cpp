@@ -72,11 +72,28 @@ TEST_CASE("io: a PLY count the rest of the file cannot hold is refused before an
 
 TEST_CASE("io: an empty .bin and a PCD header PCL would crash on are typed errors",
           "[io][errors][fuzz]") {
+    const fs::path kScratch = test::scratchDir("io_parser_bytes");
     const fs::path bin = kRegressions / "kitti_bin/empty_file.bin";
     REQUIRE_DATA_ERROR(readScanFile(bin.string()),
                        Contains(bin.string()) && Contains("empty scan (0 points)"));
-    // Found by fuzz_pcd: a garbled WIDTH line made PCL 1.13 read through a null pointer.
-    const fs::path pcd = kRegressions / "pcd/no_width_line.pcd";
-    REQUIRE_DATA_ERROR(readScanFile(pcd.string()),
-                       Contains(pcd.string()) && Contains("the PCD header has no WIDTH line"));
+    // Found by fuzz_pcd: without a VERSION line PCL 1.13 reads the file as PCD v0.6 and reads
+    // through a null pointer.
+    for (const char* name : {"no_version_line_ascii.pcd", "no_version_line_binary.pcd"}) {
+        const fs::path pcd = kRegressions / "pcd" / name;
+        REQUIRE_DATA_ERROR(readScanFile(pcd.string()),
+                           Contains(pcd.string()) &&
+                               Contains("the PCD header has no VERSION line") &&
+                               Contains("expected 'VERSION 0.7'"));
+    }
+    test::writeText(kScratch / "no_width.pcd",
+                    "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nHEIGHT "
+                    "1\nDATA ascii\n1 2 3\n");
+    REQUIRE_DATA_ERROR(readScanFile((kScratch / "no_width.pcd").string()),
+                       Contains("the PCD header has no WIDTH line"));
+    test::writeText(
+        kScratch / "many_points.pcd",
+        "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4000000000\nDATA binary\n");
+    REQUIRE_DATA_ERROR(readScanFile((kScratch / "many_points.pcd").string()),
+                       Contains("declares 4,000,000,000 points but the 0 bytes of binary data") &&
+                           Contains("hold at most 0"));
 }

@@ -110,5 +110,6 @@ TEST_CASE("io: a PCD with only NaN points or a bad header is refused", "[io][pcd
                     "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\n"
                     "HEIGHT 1\nPOINTS 3\nDATA ascii\n1 2 3\n4 5 6\n");
     REQUIRE_DATA_ERROR(readScanFile((dir / "short.pcd").string()),
-                       Catch::Contains("short.pcd") && Catch::Contains("PCL cannot read"));
+                       Catch::Contains("short.pcd") && Catch::Contains("declares 3 points") &&
+                           Catch::Contains("truncated"));
 }
