@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets of tests/fuzz in a clang tree and runs each for SECONDS:
 #   scripts/fuzz.sh [SECONDS] [TARGET...]      # default 60 s, every target
 # Environment: FUZZ_BUILD (default build-asan), FUZZ_JOBS (targets run at once, default 1),
-# FUZZ_TIMEOUT (seconds an input may take, default 5).
+# FUZZ_TIMEOUT (seconds an input may take, default 5), FUZZ_NO_BUILD (run what is built).
 #
 # The tree is the AddressSanitizer + UBSan tree of `scripts/test.sh --sanitize
 # address,undefined` (scripts/sanitize_tree.sh): the parsers' libraries carry libFuzzer's
@@ -30,7 +30,8 @@ fi
 # shellcheck source=scripts/sanitize_tree.sh
 source "$here/scripts/sanitize_tree.sh"
 [ -f "$build/CMakeCache.txt" ] || configure_asan_tree "$here" "$build"
-cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
+# FUZZ_NO_BUILD=1: run the targets as they are built (e.g. while the tree rebuilds).
+[ -n "${FUZZ_NO_BUILD:-}" ] || cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
 
 run_one() {
   local t="$1" bin="$build/tests/fuzz/fuzz_$1"
