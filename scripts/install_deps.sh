@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages lidarmesh needs to build, test and plot (slurm-wlm and munge:
 # the one-node cluster of scripts/slurm_local.sh that the `slurm` test runs experiments on;
 # librosbag-storage-dev, libsensor-msgs-dev and libroscpp-core-dev: reading and writing ROS 1
-# bags of sensor_msgs/PointCloud2, modules/io/bag_*).
+# bags of sensor_msgs/PointCloud2, modules/io/bag_*;
+# clang and libfuzzer-14-dev: the fuzz targets of scripts/fuzz.sh).
 # Idempotent: when every package is present it returns in about a second without calling apt.
 # Run as root (or with sudo available).
 set -euo pipefail
@@ -18,6 +19,7 @@ PACKAGES=(
   python3-matplotlib python3-numpy python3-scipy
   python3-dev pybind11-dev
   slurm-wlm munge
+  clang libfuzzer-14-dev
 )
 
 missing=()

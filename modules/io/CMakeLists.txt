@@ -36,3 +36,4 @@ foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridg
 endforeach()
 target_include_directories(lidarmesh_io SYSTEM PUBLIC ${ros_include_dirs})
 target_link_libraries(lidarmesh_io PUBLIC ${ros_libraries})
+lidarmesh_fuzz_instrument(lidarmesh_io)
