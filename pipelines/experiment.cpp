@@ -34,8 +34,18 @@ pid_t launch(const std::string& executable, const ExperimentPlan& plan, const Ex
     const std::string log = (run.dir / "log.txt").string();
     posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    // The run dies with this process (see cli/run_command.cpp): an experiment killed with
+    // kill -9 leaves no run behind to race its restart.
+    std::vector<std::string> env_strings{"LIDARMESH_PARENT_PID=" + std::to_string(getpid())};
+    for (char** e = environ; *e != nullptr; ++e) {
+        if (std::string(*e).rfind("LIDARMESH_PARENT_PID=", 0) != 0) env_strings.push_back(*e);
+    }
+    std::vector<char*> envp;
+    for (auto& e : env_strings) envp.push_back(e.data());
+    envp.push_back(nullptr);
     pid_t pid = 0;
-    const int rc = posix_spawn(&pid, executable.c_str(), &actions, nullptr, argv.data(), environ);
+    const int rc =
+        posix_spawn(&pid, executable.c_str(), &actions, nullptr, argv.data(), envp.data());
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) throw DataError(executable + ": cannot start it for " + run.dir.string());
     return pid;

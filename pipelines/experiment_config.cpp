@@ -247,10 +247,24 @@ std::string TableLayout::tables() const {
     return "";
 }
 
+namespace {
+// checkpoint: {every: K} - `lidarmesh run --checkpoint-every K` for every run.
+struct CheckpointSettings : Config<CheckpointSettings> {
+    int every = 0;
+    template <class V>
+    void fields(V& v) {
+        v("every", every, "each run writes a checkpoint every K frames, 0 = none");
+    }
+    void validate(const ConfigNode& node) const {
+        require(every >= 0, node, "every", ">= 0 (0: no checkpoints)", every);
+    }
+};
+}  // namespace
+
 ExperimentConfig ExperimentConfig::load(const std::string& file) {
     const ConfigNode root = ConfigNode::load(file);
     checkKeys(root, {"description", "datasets", "base", "variants", "grid", "metrics",
-                     "map_metrics", "consistency", "layout", "curves", "slurm"});
+                     "map_metrics", "consistency", "layout", "curves", "slurm", "checkpoint"});
     ExperimentConfig c;
     c.file = file;
     c.name = fs::path(file).stem().string();
@@ -365,6 +379,9 @@ ExperimentConfig ExperimentConfig::load(const std::string& file) {
         c.map_metrics = MapMetricsConfig::fromYaml(root["map_metrics"]);
     }
     if (root["slurm"].defined()) c.slurm = SlurmSettings::fromYaml(root["slurm"]);
+    if (root["checkpoint"].defined()) {
+        c.checkpoint_every = CheckpointSettings::fromYaml(root["checkpoint"]).every;
+    }
     if (root["layout"].defined()) c.layout = readLayout(root["layout"]);
     const ConfigNode curves = root["curves"];
     if (curves.defined()) {

@@ -18,6 +18,8 @@
 //   layout: {rows: variant, columns: dataset}  # optional: the paper's tables (table.md, ...)
 //   curves: [memory.map_bytes]     # optional: per-frame columns of the runs' CSV files
 //   slurm: {partition: cpu, cpus_per_run: 4}  # optional: --backend slurm (slurm_settings.hpp)
+//   checkpoint: {every: 50}        # optional: each run checkpoints every K frames, and a run
+//                                  # left unfinished continues from its checkpoint (--resume)
 //
 // With both `variants` and `grid`, every variant is combined with every grid point.
 
@@ -91,6 +93,7 @@ struct ExperimentConfig {
     TableLayout layout;
     std::vector<CurveSpec> curves;
     SlurmSettings slurm;
+    int checkpoint_every = 0;  // checkpoint: {every: K}; 0 = runs write no checkpoints
 
     bool needsMapMetrics() const;
     bool needsConsistency() const;  // mean_map_entropy or mean_plane_variance_m2 asked for

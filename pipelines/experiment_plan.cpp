@@ -112,6 +112,7 @@ ExperimentPlan planExperiment(const std::string& file, const std::string& out_ro
             run.variant = v;
             run.dir = plan.dir / config.datasets[d].name / config.variants[v].name;
             run.done = fs::exists(run.dir / "run.json") && !force;
+            run.resume = !run.done && !force && fs::exists(run.dir / "checkpoint" / "state.bin");
             if (run.done && readText(run.dir / "pipeline.yaml") != plan.pipelines[v]) {
                 std::printf(
                     "warning: %s ran with another pipeline than the experiment now "
@@ -144,6 +145,11 @@ std::vector<std::string> runCommand(const std::string& executable, const Experim
         args.push_back("-f");
         args.push_back(data.frames);
     }
+    if (plan.config.checkpoint_every > 0) {
+        args.push_back("--checkpoint-every");
+        args.push_back(std::to_string(plan.config.checkpoint_every));
+    }
+    if (run.resume) args.push_back("--resume");
     return args;
 }
 

@@ -24,6 +24,7 @@ struct ExperimentRun {
     std::size_t dataset = 0, variant = 0;
     std::filesystem::path dir;  // OUT/NAME/<dataset>/<variant>
     bool done = false;          // run.json exists (and not --force)
+    bool resume = false;        // not done, and its checkpoint exists (and not --force)
 
     std::string label(const ExperimentConfig& config) const;  // <dataset>/<variant>
 };
@@ -52,7 +53,8 @@ void prepareRunFolder(const ExperimentPlan& plan, const ExperimentRun& run);
 // results record beside their figures).
 std::string emitYaml(const YAML::Node& node);
 
-// argv of the run: `executable run -c DIR/pipeline.yaml -d DATA -s SEQ -o DIR [-f FRAMES]`.
+// argv of the run: `executable run -c DIR/pipeline.yaml -d DATA -s SEQ -o DIR [-f FRAMES]
+// [--checkpoint-every K] [--resume]` (--resume when an unfinished run left a checkpoint).
 // Its output goes to DIR/log.txt.
 std::vector<std::string> runCommand(const std::string& executable, const ExperimentPlan& plan,
                                     const ExperimentRun& run);

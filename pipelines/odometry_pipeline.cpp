@@ -166,12 +166,12 @@ RegistrationResult OdometryPipeline::registerFrameToFrame(const Scan& source, co
                         {*frame_to_frame_, *metric_, *kernel_}, config_.solver);
 }
 
-Scan OdometryPipeline::deskewed(const Scan& scan, const SE3& motion) const {
+Scan OdometryPipeline::deskewed(const Scan& scan, const SE3& motion, std::size_t previous) const {
     const PreprocessConfig& c = config_.preprocess;
-    if (c.deskew == "none" || poses_.size() < 2) return scan;
+    if (c.deskew == "none" || previous < 2) return scan;
     const bool times = c.deskew == "times";
     if (times && !scan.hasTimes()) {
-        throw DataError("frame " + std::to_string(poses_.size()) +
+        throw DataError("frame " + std::to_string(previous) +
                         ": preprocess.deskew is 'times' but the scan has no per-point times; "
                         "use 'azimuth' (times from the point directions)");
     }
@@ -180,28 +180,37 @@ Scan OdometryPipeline::deskewed(const Scan& scan, const SE3& motion) const {
     return deskew(scan, fractions, motion, c.deskew_reference);
 }
 
+OdometryPipeline::Prepared OdometryPipeline::prepare(const Scan& input, std::size_t previous,
+                                                     FrameTimings& timings) {
+    Prepared out;
+    std::optional<Scan> vertex_map;  // what registration uses instead of `scan`, if anything
+    const SE3 motion =
+        previous > 1 ? poses_[previous - 2].inverse() * poses_[previous - 1] : SE3::identity();
+    {
+        ScopedTimer t(timings, "preprocess");
+        out.scan = cropRange(input, config_.preprocess.min_range, config_.preprocess.max_range);
+        out.scan = deskewed(out.scan, motion, previous);
+    }
+    {
+        ScopedTimer t(timings, "normals");
+        vertex_map = normals_->computeWithSource(out.scan);
+    }
+    {
+        ScopedTimer t(timings, "preprocess");
+        out.source = voxelDownsample(vertex_map ? *vertex_map : out.scan, config_.preprocess.voxel);
+    }
+    return out;
+}
+
 FrameResult OdometryPipeline::processFrame(const Scan& input,
                                            const std::optional<SE3>& ground_truth) {
     FrameResult out;
-    Scan scan;
-    Scan source;
-    std::optional<Scan> vertex_map;  // what registration uses instead of `scan`, if anything
     // Constant-velocity model: the last motion, repeated (identity until two poses exist).
     const SE3 motion =
         poses_.size() > 1 ? poses_[poses_.size() - 2].inverse() * poses_.back() : SE3::identity();
-    {
-        ScopedTimer t(out.timings, "preprocess");
-        scan = cropRange(input, config_.preprocess.min_range, config_.preprocess.max_range);
-        scan = deskewed(scan, motion);
-    }
-    {
-        ScopedTimer t(out.timings, "normals");
-        vertex_map = normals_->computeWithSource(scan);
-    }
-    {
-        ScopedTimer t(out.timings, "preprocess");
-        source = voxelDownsample(vertex_map ? *vertex_map : scan, config_.preprocess.voxel);
-    }
+    const Prepared prepared = prepare(input, poses_.size(), out.timings);
+    const Scan& scan = prepared.scan;
+    const Scan& source = prepared.source;
     {
         ScopedTimer t(out.timings, "registration");
         if (config_.poses.groundTruth()) {

@@ -25,6 +25,9 @@
 
 namespace lidarmesh {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 // How a frame's pose was obtained (GroundTruth: given, with poses.source: ground_truth).
 enum class TrackStatus { First, Tracked, Bootstrap, Fallback, Lost, GroundTruth };
 const char* toString(TrackStatus status);
@@ -56,10 +59,28 @@ public:
     Map& map() { return *map_; }
     const std::vector<SE3>& poses() const { return poses_; }
 
+    // Checkpoints (odometry_checkpoint.cpp): everything the next frame depends on - the poses
+    // (the constant-velocity model and the bootstrap count are read from them), the adaptive
+    // gate, and the map and bootstrap map, each saved whole if it can be.
+    void saveState(CheckpointWriter& out) const;
+    // Into a pipeline of the same configuration that has processed no frame. A map that was
+    // not saved must then be rebuilt: replayFrame(k, scan k) for every saved pose k, in order.
+    void loadState(CheckpointReader& in);
+    bool needsReplay() const { return replay_map_ || replay_bootstrap_map_; }
+    // Integrates scan k (as read) at its saved pose into the maps that were not saved, with
+    // the same preprocessing processFrame gave it.
+    void replayFrame(std::size_t k, const Scan& input);
+
 private:
+    struct Prepared {
+        Scan scan;    // cropped, deskewed, with normals: what the bootstrap map integrates
+        Scan source;  // what registers (and, with map_points: source, what is mapped)
+    };
+    // Preprocessing and normals of a scan that comes after `previous` poses.
+    Prepared prepare(const Scan& input, std::size_t previous, FrameTimings& timings);
     RegistrationResult registerFrameToFrame(const Scan& source, const SE3& initial);
     // The scan motion-compensated as preprocess.deskew says, under `motion` per sweep.
-    Scan deskewed(const Scan& scan, const SE3& motion) const;
+    Scan deskewed(const Scan& scan, const SE3& motion, std::size_t previous) const;
     bool lost(const RegistrationResult& r, const SE3& prediction) const;
 
     PipelineConfig config_;
@@ -73,6 +94,7 @@ private:
     std::unique_ptr<Map> map_;
     std::vector<SE3> poses_;
     std::unique_ptr<Map> previous_;  // bootstrap.map: for frame-to-frame (or -map) ICP
+    bool replay_map_ = false, replay_bootstrap_map_ = false;  // loaded without these maps
 };
 
 }  // namespace lidarmesh

@@ -17,6 +17,7 @@
 #include "io/trajectory_io.hpp"
 #include "pipelines/odometry_pipeline.hpp"
 #include "pipelines/progress.hpp"
+#include "pipelines/run_checkpoint.hpp"
 #include "pipelines/run_writer.hpp"
 
 namespace lidarmesh {
@@ -61,6 +62,16 @@ public:
         ++saved_;
     }
     std::size_t saved() const { return saved_; }
+    void save(CheckpointWriter& out) const {
+        out.u64(version_);
+        out.u64(seen_);
+        out.u64(saved_);
+    }
+    void load(CheckpointReader& in) {
+        version_ = in.u64();
+        seen_ = in.u64();
+        saved_ = in.u64();
+    }
 
 private:
     std::string dir_;
@@ -100,6 +111,35 @@ RunSummary runSequence(const RunOptions& options) {
         }
     }
 
+    // What a checkpoint must share with this run for --resume.
+    YAML::Emitter resolved_text;
+    resolved_text << pipeline.resolvedConfig();
+    const std::vector<ResumeKey> resume_keys{
+        {"the resolved configuration", resolved_text.c_str()},
+        {"the git revision", gitRevision() + (gitDirty() ? " (with uncommitted changes)" : "")},
+        {"the data", source->description() + ", " + std::to_string(source->size()) + " frames"},
+        {"the ground-truth poses file (--poses)", options.poses_file},
+        {"the frame range (--frames)",
+         std::to_string(options.frames.first) + ":" + std::to_string(end)},
+        {"--save-local-meshes", std::to_string(options.save_local_meshes)}};
+    if (options.resume && !std::filesystem::exists(checkpointFile(options.out_dir))) {
+        const bool complete = std::filesystem::exists(options.out_dir + "/run.json");
+        throw ConfigError(
+            options.out_dir + ": --resume: no checkpoint to resume from (" +
+            checkpointFile(options.out_dir) + ")" +
+            (complete ? "; the run there is complete (run.json)"
+                      : "; a run writes one every --checkpoint-every K frames; run without "
+                        "--resume to start over"));
+    }
+
+    // The checkpoint is checked before anything in the folder is touched.
+    std::optional<CheckpointReader> checkpoint;
+    if (options.resume) {
+        checkpoint.emplace(readCheckpoint(options.out_dir));
+        checkpoint->section("run");
+        checkResumeKeys(*checkpoint, resume_keys);
+    }
+
     // timings.csv: reading the frame, then the pipeline's stages (the whole frame's cost).
     std::vector<std::string> stages{"read"};
     for (const auto& stage : OdometryPipeline::stageNames()) stages.push_back(stage);
@@ -110,7 +150,69 @@ RunSummary runSequence(const RunOptions& options) {
     RunSummary summary;
     Trajectory estimate;
     LocalMeshSaver local_meshes(writer.path("local_meshes"), options.save_local_meshes);
-    for (std::size_t i = options.frames.first; i < end; ++i) {
+
+    // Checkpoints: what the run has done so far, written every checkpoint_every frames.
+    std::size_t next = options.frames.first;
+    double earlier_seconds = 0.0;  // wall time of the runs before this resume
+    std::vector<std::size_t> resumed_at;
+    double resume_seconds = 0.0, checkpoint_seconds = 0.0;
+    std::size_t checkpoints = 0, checkpoint_bytes = 0;
+    auto saveCheckpoint = [&](std::size_t next_frame) {
+        const auto t0 = std::chrono::steady_clock::now();
+        CheckpointWriter out;
+        out.section("run");
+        saveResumeKeys(out, resume_keys);
+        out.u64(next_frame);
+        for (const std::size_t v : {summary.frames, summary.lost_frames, summary.non_finite_dropped,
+                                    summary.scans_with_non_finite, summary.non_finite_max}) {
+            out.u64(v);
+        }
+        out.f64(earlier_seconds +
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        out.podVector(resumed_at);
+        local_meshes.save(out);
+        writer.save(out);
+        pipeline.saveState(out);
+        writeCheckpoint(options.out_dir, out);
+        checkpoint_bytes = out.size();
+        ++checkpoints;
+        checkpoint_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    if (checkpoint) {
+        CheckpointReader& in = *checkpoint;
+        next = in.u64();
+        if (next <= options.frames.first || next >= end) in.fail("a next frame outside the range");
+        for (std::size_t* v : {&summary.frames, &summary.lost_frames, &summary.non_finite_dropped,
+                               &summary.scans_with_non_finite, &summary.non_finite_max}) {
+            *v = in.u64();
+        }
+        earlier_seconds = in.f64();
+        resumed_at = in.podVector<std::size_t>();
+        local_meshes.load(in);
+        writer.restore(in);
+        pipeline.loadState(in);
+        if (!in.atEnd()) in.fail("bytes after the last section");
+        if (pipeline.poses().size() != next - options.frames.first ||
+            summary.frames != next - options.frames.first) {
+            in.fail("poses for another number of frames than the next frame says");
+        }
+        if (pipeline.needsReplay()) {
+            // Maps that cannot save themselves: the same scans again, at their saved poses.
+            for (std::size_t i = options.frames.first; i < next; ++i) {
+                pipeline.replayFrame(i - options.frames.first, source->read(i).scan);
+            }
+        }
+        estimate.poses = pipeline.poses();
+        resumed_at.push_back(next);
+        resume_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (options.progress) progress.update(summary.frames);
+    } else {
+        // A checkpoint of an earlier run in this folder must not be resumed into this one.
+        std::filesystem::remove_all(checkpointDir(options.out_dir));
+    }
+    for (std::size_t i = next; i < end; ++i) {
         FrameTimings timings;
         Frame frame;
         {
@@ -146,10 +248,15 @@ RunSummary runSequence(const RunOptions& options) {
         }
         ++summary.frames;
         if (options.progress) progress.update(summary.frames);
+        if (options.checkpoint_every > 0 && i + 1 < end &&
+            summary.frames % static_cast<std::size_t>(options.checkpoint_every) == 0) {
+            saveCheckpoint(i + 1);
+        }
     }
     pipeline.map().finish();
     progress.finish();
     summary.wall_seconds =
+        earlier_seconds +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     if (const auto mesh = pipeline.map().mesh()) writePly(writer.path("mesh.ply"), *mesh);
@@ -192,7 +299,14 @@ RunSummary runSequence(const RunOptions& options) {
             {"rpe_t_max_m", e.rpe_t_max},           {"rpe_r_max_deg", e.rpe_r_max},
             {"path_length_m", e.path_length}};
     }
+    if (options.checkpoint_every > 0 || options.resume) {
+        // Timing and size only: no result depends on them.
+        info["checkpoint"] = {{"every", options.checkpoint_every}, {"written", checkpoints},
+                              {"last_bytes", checkpoint_bytes},    {"write_s", checkpoint_seconds},
+                              {"resumed_at_frames", resumed_at},   {"resume_s", resume_seconds}};
+    }
     writer.finish(info);
+    std::filesystem::remove_all(checkpointDir(options.out_dir));
     return summary;
 }
 

@@ -27,6 +27,11 @@ struct RunOptions {
     // > 0: write every K-th local mesh (each new registration target mesh) to
     // out_dir/local_meshes/local_mesh_<frame>.ply; 0 = none.
     int save_local_meshes = 0;
+    // > 0: write a checkpoint every K frames (run_checkpoint.hpp); 0 = none.
+    int checkpoint_every = 0;
+    // Continue from out_dir/checkpoint/state.bin; ConfigError if there is none, or if the
+    // configuration, data, frames or revision differ from the checkpoint's.
+    bool resume = false;
     bool progress = true;  // a progress line on an interactive terminal
     std::string command_line;
 };

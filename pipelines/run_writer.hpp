@@ -27,6 +27,9 @@
 
 namespace lidarmesh {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 // The revision the binary was built from; "unknown" outside a git checkout.
 std::string gitRevision();
 bool gitDirty();
@@ -59,6 +62,10 @@ public:
     // Renames the per-frame files into place and writes run.json.
     void finish(nlohmann::json run_info);
     const std::string& dir() const { return dir_; }
+    // What the per-frame files hold so far, and their columns (a run's checkpoint); restore()
+    // puts them back as they were saved, to be continued by addFrame (run_checkpoint.cpp).
+    void save(CheckpointWriter& out);
+    void restore(CheckpointReader& in);
     std::string path(const std::string& name) const { return dir_ + "/" + name; }
 
 private:

@@ -44,6 +44,16 @@ add_test(NAME external_stage
     --cmake ${CMAKE_COMMAND})
 set_tests_properties(external_stage PROPERTIES LABELS "install;plugins" TIMEOUT 600)
 
+# `lidarmesh run --checkpoint-every K --resume` against kill -9 (scripts/resume_kill_test.py):
+# frame-to-map, realtime (tsdf_blocks) and a small PUMA, each SIGKILLed at three seeded random
+# frames and resumed, give the uninterrupted run's poses, map and metrics byte for byte; a kill
+# inside a checkpoint write keeps the previous one; an experiment killed mid-run reruns only
+# the unfinished run and writes the same tables.
+add_test(NAME resume_after_kill
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/resume_kill_test.py
+    --lidarmesh $<TARGET_FILE:lidarmesh> --work ${CMAKE_CURRENT_BINARY_DIR}/resume_after_kill)
+set_tests_properties(resume_after_kill PROPERTIES LABELS "resume;experiment;scripts" TIMEOUT 300)
+
 # `lidarmesh experiment --backend slurm` on a real one-node Slurm started and stopped by the
 # test (scripts/slurm_local.sh; Debian's slurm-wlm and munge, as root): the CI twin's tables
 # through Slurm are the local backend's bytes, a resubmission runs only the unfinished run, a

@@ -28,6 +28,9 @@
 
 namespace lidarmesh {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 class VoxelHashMap {
 public:
     static constexpr int kMaxPointsPerVoxel = 1000;
@@ -59,6 +62,12 @@ public:
     std::size_t memoryBytes() const;
     // Every point (and normal) in world coordinates, cell by cell.
     PointCloud toCloud() const;
+
+    // The whole state, cell order and capacities included, so that a loaded map answers,
+    // grows and reports memory exactly as the saved one would (voxel_hash_map_checkpoint.cpp).
+    // load() throws DataError if the checkpoint's voxel size or capacity differ.
+    void save(CheckpointWriter& out) const;
+    void load(CheckpointReader& in);
 
 private:
     static constexpr int kBrickBits = 3;  // 8^3 voxels a brick

@@ -17,6 +17,9 @@
 
 namespace lidarmesh {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 class VoxelTable {
 public:
     static constexpr std::uint32_t kNone = ~std::uint32_t{0};
@@ -46,6 +49,10 @@ public:
 
     std::size_t size() const { return size_; }
     std::size_t memoryBytes() const { return entries_.capacity() * sizeof(Entry); }
+
+    // The entries as they lie (voxel_hash_map_checkpoint.cpp).
+    void save(CheckpointWriter& out) const;
+    void load(CheckpointReader& in);
 
 private:
     struct Entry {

@@ -2,6 +2,7 @@
 // map: {type: last_scan} - only the previous scan: frame-to-frame ICP, the weakest baseline of
 // PUMA's Table II. With voxel_size > 0 the scan is voxel-averaged first.
 
+#include "core/checkpoint_archive.hpp"
 #include "core/scan_filters.hpp"
 #include "maps/map.hpp"
 
@@ -36,6 +37,22 @@ public:
     std::size_t memoryBytes() const override {
         const auto cloud = worldCloud();
         return (cloud->points.size() + cloud->normals.size()) * sizeof(Eigen::Vector3d);
+    }
+
+    // The scan and its pose; the world cloud is made again when asked.
+    bool checkpointable() const override { return true; }
+    void save(CheckpointWriter& out) const override {
+        out.section("map.last_scan");
+        out.u64(version_);
+        out.se3(pose_);
+        out.scan(scan_);
+    }
+    void load(CheckpointReader& in) override {
+        in.section("map.last_scan");
+        version_ = in.u64();
+        pose_ = in.se3();
+        scan_ = in.scan();
+        cloud_.reset();
     }
 
 private:

@@ -18,6 +18,9 @@
 
 namespace lidarmesh {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 class Map {
 public:
     virtual ~Map() = default;
@@ -42,6 +45,16 @@ public:
     // The map as a mesh (written to mesh.ply) or as points (written to map.ply), if it is one.
     virtual std::optional<TriangleMesh> mesh() const { return std::nullopt; }
     virtual std::optional<PointCloud> cloud() const { return std::nullopt; }
+
+    // Checkpoints (lidarmesh run --checkpoint-every K, --resume). A map that returns true
+    // saves its whole state, and a map of the same configuration load()s it and continues
+    // exactly as the saved one would have (derived caches, e.g. search structures, rebuilt).
+    // The others are rebuilt on resume by integrating the same scans at their saved poses
+    // again (pipelines/run_checkpoint.hpp), which costs their integration of every frame
+    // before the checkpoint. load() throws DataError for a checkpoint it cannot read.
+    virtual bool checkpointable() const { return false; }
+    virtual void save(CheckpointWriter& /*out*/) const {}
+    virtual void load(CheckpointReader& /*in*/) {}
 };
 
 Registry<Map>& mapRegistry();

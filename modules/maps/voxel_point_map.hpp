@@ -45,6 +45,9 @@ public:
     }
     std::size_t memoryBytes() const override { return voxels_->memoryBytes(); }
     std::optional<PointCloud> cloud() const override { return voxels_->toCloud(); }
+    bool checkpointable() const override { return true; }
+    void save(CheckpointWriter& out) const override;
+    void load(CheckpointReader& in) override;
 
 private:
     Config config_;

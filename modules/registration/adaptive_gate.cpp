@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/checkpoint_archive.hpp"
+
 namespace lidarmesh {
 
 double AdaptiveGate::gate() const {
@@ -19,6 +21,18 @@ void AdaptiveGate::update(const SE3& deviation) {
     if (error <= config_.min_motion) return;
     sum_squares_ += error * error;
     ++samples_;
+}
+
+void AdaptiveGate::save(CheckpointWriter& out) const {
+    out.section("adaptive_gate");
+    out.f64(sum_squares_);
+    out.u64(samples_);
+}
+
+void AdaptiveGate::load(CheckpointReader& in) {
+    in.section("adaptive_gate");
+    sum_squares_ = in.f64();
+    samples_ = in.u64();
 }
 
 }  // namespace lidarmesh

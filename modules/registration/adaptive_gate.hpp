@@ -17,6 +17,9 @@
 
 namespace lidarmesh {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 struct AdaptiveGateConfig : Config<AdaptiveGateConfig> {
     bool adaptive = false;
     double initial = 2.0;     // metres
@@ -51,6 +54,9 @@ public:
     void update(const SE3& deviation);
     // The displacement `deviation` causes on a point at max_range: |t| + 2 r sin(theta / 2).
     double modelError(const SE3& deviation) const;
+    // The deviations measured so far (a run's checkpoint).
+    void save(CheckpointWriter& out) const;
+    void load(CheckpointReader& in);
 
 private:
     AdaptiveGateConfig config_;

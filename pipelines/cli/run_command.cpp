@@ -1,12 +1,29 @@
 // lidarmesh run: odometry and mapping of one sequence with a YAML pipeline.
 
+#include <sys/prctl.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "cli/command.hpp"
 #include "pipelines/run_sequence.hpp"
 
 namespace lidarmesh::cli {
+
+namespace {
+// `lidarmesh experiment` (local backend) starts each run with LIDARMESH_PARENT_PID set to its
+// own pid: the run then dies with it, so that an experiment killed with kill -9 leaves no run
+// writing into a folder that its restart would run again.
+void exitWithParent() {
+    const char* parent = std::getenv("LIDARMESH_PARENT_PID");
+    if (parent == nullptr) return;
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != static_cast<pid_t>(std::atol(parent))) std::_Exit(1);  // already gone
+}
+}  // namespace
 
 void addRunCommand(CLI::App& app, Action& action) {
     auto* cmd =
@@ -28,13 +45,21 @@ void addRunCommand(CLI::App& app, Action& action) {
     cmd->add_option("-o,--out", options->out_dir, "output folder")->capture_default_str();
     cmd->add_flag("--save-local-meshes", options->save_local_meshes,
                   "also write the local meshes to local_meshes/ (=K: every K-th one)");
+    cmd->add_option("--checkpoint-every", options->checkpoint_every,
+                    "write a checkpoint every K frames into OUT/checkpoint/ (0: none)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_flag("--resume", options->resume,
+                  "continue the run in --out from its checkpoint (same config, data, frames)");
     cmd->footer(
         "Writes into --out: poses.txt (KITTI 3x4, LiDAR frame), config.yaml (resolved), "
         "timings.csv, memory.csv (map bytes by part), map_stats.csv (the map's per-frame figures, "
-        "if it has any), run.json, and mesh.ply or map.ply.\n"
+        "if it has any), run.json, and mesh.ply or map.ply. With --checkpoint-every K, also "
+        "checkpoint/ while it runs (removed at the end), from which --resume continues.\n"
         "Exit codes: 0 ok, 2 usage or configuration error, 1 data or runtime error.");
     cmd->callback([&action, options, frames] {
         action = [options, frames] {
+            exitWithParent();
             if (!frames->empty()) options->frames = FrameRange::parse(*frames);
             options->command_line = invocation();
             const RunSummary s = runSequence(*options);
