@@ -37,7 +37,8 @@ import time
 
 SOURCE = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 CONFIGS = os.path.join(SOURCE, "configs")
-FRAMES = 24
+FRAMES = 20
+MESH_FRAMES = 10  # the small PUMA runs on the first frames only: Poisson is its cost
 SEED = 18  # the kill frames below follow from it
 TIMING = {"registration_ms", "frame_ms", "mean_hz", "wall_time_s"}
 failures = []
@@ -109,9 +110,9 @@ def compare_runs(ref, out, label):
           f"{label}: the checkpoint folder is left after the run completed")
 
 
-def start_run(lidarmesh, config, data, out, every, resume, env=None):
+def start_run(lidarmesh, config, data, out, every, resume, env=None, frames=FRAMES):
     command = [lidarmesh, "run", "-c", config, "-d", data, "-s", "00", "-o", out,
-               "--checkpoint-every", str(every)]
+               "--checkpoint-every", str(every), "-f", f"0:{frames}"]
     if resume:
         command.append("--resume")
     return subprocess.Popen([str(c) for c in command], stdout=subprocess.PIPE,
@@ -130,20 +131,20 @@ def kill_at(process, out, frame):
     process.stdout.read()
 
 
-def killed_run(lidarmesh, config, data, out, every, kills, label):
+def killed_run(lidarmesh, config, data, out, every, kills, label, frames):
     """The run, SIGKILLed at each frame of `kills` and resumed, until it completes."""
     shutil.rmtree(out, ignore_errors=True)
     resumed = []
     for frame in kills:
         state = os.path.join(out, "checkpoint", "state.bin")
         resume = os.path.exists(state)
-        process = start_run(lidarmesh, config, data, out, every, resume)
+        process = start_run(lidarmesh, config, data, out, every, resume, frames=frames)
         kill_at(process, out, frame)
         print(f"  {label}: killed at frame {frame}" + (" (resumed)" if resume else ""),
               flush=True)
         resumed.append(resume)
     resume = os.path.exists(os.path.join(out, "checkpoint", "state.bin"))
-    process = start_run(lidarmesh, config, data, out, every, resume)
+    process = start_run(lidarmesh, config, data, out, every, resume, frames=frames)
     output = process.communicate()[0]
     check(process.returncode == 0, f"{label}: the last resume failed: {output}")
     return json.load(open(os.path.join(out, "run.json")))
@@ -155,7 +156,7 @@ def write_yaml(path, text):
     return path
 
 
-def run_cases(lidarmesh, work, data):
+def run_cases(lidarmesh, work, data, only):
     rng = random.Random(SEED)
     puma = open(os.path.join(CONFIGS, "puma.yaml")).read()
     small_puma = write_yaml(os.path.join(work, "puma_small.yaml"), f"""
@@ -167,32 +168,35 @@ registration:
   metric: {{type: point_to_plane}}
   kernel: {{type: huber, scale: 0.5}}
   solver: {{max_iterations: 30, convergence: 1.0e-5}}
-bootstrap: {{scans: 4, association: {{type: point_map, max_distance: 1.0}},
+bootstrap: {{scans: 3, association: {{type: point_map, max_distance: 1.0}},
             map: {{type: points, voxel_size: 0.5, max_points_per_voxel: 20, max_range: 100.0}}}}
 tracking: {{min_correspondences: 500, max_jump: 0.4}}
 map:
   type: mesh
-  window: 4
-  min_scans: 4
+  window: 3
+  min_scans: 3
   voxel: 0.3
   mesher: {{type: poisson, backend: pcl, density: support, depth: 8, threads: 1,
            max_distance: 1.0}}
   pruner: {{type: density_quantile, quantile: 0.1}}
-  fuser: {{type: mesh_window, every: 4, merge: nearest_view, distance: 0.1}}
+  fuser: {{type: mesh_window, every: 3, merge: nearest_view, distance: 0.1}}
 """)
     assert "type: mesh" in puma  # the small PUMA follows configs/puma.yaml's stages
     cases = [
-        ("frame_to_map", os.path.join(CONFIGS, "frame_to_map.yaml"), 5),
-        ("realtime", os.path.join(CONFIGS, "realtime.yaml"), 4),
-        ("puma_small", small_puma, 3),
+        ("frame_to_map", os.path.join(CONFIGS, "frame_to_map.yaml"), 5, FRAMES),
+        ("realtime", os.path.join(CONFIGS, "realtime.yaml"), 4, FRAMES),
+        ("puma_small", small_puma, 3, MESH_FRAMES),
     ]
-    for name, config, every in cases:
+    for name, config, every, frames in cases:
+        if only and name not in only:
+            continue
         start = time.monotonic()
         ref = os.path.join(work, name, "ref")
-        run([lidarmesh, "run", "-c", config, "-d", data, "-s", "00", "-o", ref])
-        kills = sorted(rng.sample(range(2, FRAMES - 1), 3))
+        run([lidarmesh, "run", "-c", config, "-d", data, "-s", "00", "-o", ref, "-f",
+             f"0:{frames}"])
+        kills = sorted(rng.sample(range(2, frames - 1), 3))
         info = killed_run(lidarmesh, config, data, os.path.join(work, name, "killed"), every,
-                          kills, name)
+                          kills, name, frames)
         compare_runs(ref, os.path.join(work, name, "killed"), name)
         resumed = info.get("checkpoint", {}).get("resumed_at_frames", [])
         print(f"{name}: killed at frames {kills}, resumed at {resumed}, checkpoint "
@@ -225,27 +229,27 @@ def checkpoint_write_kill(lidarmesh, work, data, config, ref):
     other = write_yaml(os.path.join(work, "frame_to_map_other.yaml"),
                        open(config).read().replace("voxel_size: 0.5", "voxel_size: 0.6"))
     code, output = run([lidarmesh, "run", "-c", other, "-d", data, "-s", "00", "-o", probe,
-                        "--resume"], expect=2)
+                        "-f", f"0:{FRAMES}", "--resume"], expect=2)
     check("the resolved configuration differs" in output and "voxel_size: 0.5" in output and
           "voxel_size: 0.6" in output and len(output.strip().splitlines()) == 1,
           f"another configuration: {output}")
     code, output = run([lidarmesh, "run", "-c", config, "-d", data, "-s", "00", "-o", probe,
-                        "-f", "0:20", "--resume"], expect=2)
-    check("frame range" in output and "0:24" in output and "0:20" in output,
+                        "-f", "0:15", "--resume"], expect=2)
+    check("frame range" in output and f"0:{FRAMES}" in output and "0:15" in output,
           f"another frame range: {output}")
     empty = os.path.join(work, "frame_to_map", "empty")
     code, output = run([lidarmesh, "run", "-c", config, "-d", data, "-s", "00", "-o", empty,
-                        "--resume"], expect=2)
+                        "-f", f"0:{FRAMES}", "--resume"], expect=2)
     check("no checkpoint" in output, f"no checkpoint: {output}")
     probe_state = os.path.join(probe, "checkpoint", "state.bin")
     with open(probe_state, "r+b") as f:
         f.truncate(os.path.getsize(probe_state) // 3)
     code, output = run([lidarmesh, "run", "-c", config, "-d", data, "-s", "00", "-o", probe,
-                        "--resume"], expect=1)
+                        "-f", f"0:{FRAMES}", "--resume"], expect=1)
     check("truncated" in output and "state.bin" in output, f"truncated checkpoint: {output}")
 
     # The first checkpoint resumes, to the uninterrupted run's results.
-    run([lidarmesh, "run", "-c", config, "-d", data, "-s", "00", "-o", out,
+    run([lidarmesh, "run", "-c", config, "-d", data, "-s", "00", "-o", out, "-f", f"0:{FRAMES}",
          "--checkpoint-every", "5", "--resume"])
     info = json.load(open(os.path.join(out, "run.json")))
     check(info["checkpoint"]["resumed_at_frames"] == [5],
@@ -282,8 +286,7 @@ datasets:
 base: {os.path.join(CONFIGS, "frame_to_map.yaml")}
 grid:
   registration.metric.type: [point_to_plane, plane_to_plane]
-metrics: [ate_rmse_m, rpe_t_mean_m, rpe_r_mean_deg, map_bytes, lost_frames, num_frames,
-          registration_ms]
+metrics: [ate_rmse_m, rpe_t_mean_m, rpe_r_mean_deg, map_bytes, lost_frames, num_frames]
 layout: {{rows: variant, columns: metric}}
 checkpoint: {{every: 4}}
 """)
@@ -340,8 +343,6 @@ checkpoint: {{every: 4}}
         elif n == "summary.json":
             a = json_without_timing(reference[n])
             b = json_without_timing(read(os.path.join(exp, n)))
-        elif "registration_ms" in "".join(a):
-            continue  # a table with the timing column; its numbers are in summary.csv
         check(a == b, f"experiment: {n} differs from the uninterrupted experiment's")
 
 
@@ -366,6 +367,7 @@ def main():
     parser.add_argument("--lidarmesh", required=True)
     parser.add_argument("--work", required=True)
     parser.add_argument("--skip-experiment", action="store_true")
+    parser.add_argument("--only", nargs="*", help="run cases: frame_to_map realtime puma_small")
     args = parser.parse_args()
     start = time.monotonic()
     work = os.path.abspath(args.work)
@@ -381,7 +383,7 @@ ground_truth: {{spacing: 0.5}}
 """)
     data = os.path.join(work, "data")
     run([args.lidarmesh, "simulate", "--config", sim, "--out", data])
-    for name, config, every, ref in run_cases(args.lidarmesh, work, data):
+    for name, config, every, ref in run_cases(args.lidarmesh, work, data, args.only):
         if name == "frame_to_map":
             checkpoint_write_kill(args.lidarmesh, work, data, config, ref)
     if not args.skip_experiment:
