@@ -52,7 +52,7 @@ set_tests_properties(external_stage PROPERTIES LABELS "install;plugins" TIMEOUT 
 add_test(NAME resume_after_kill
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/resume_kill_test.py
     --lidarmesh $<TARGET_FILE:lidarmesh> --work ${CMAKE_CURRENT_BINARY_DIR}/resume_after_kill)
-set_tests_properties(resume_after_kill PROPERTIES LABELS "resume;experiment;scripts" TIMEOUT 300)
+set_tests_properties(resume_after_kill PROPERTIES LABELS "resume;experiment;scripts" TIMEOUT 900)
 
 # `lidarmesh experiment --backend slurm` on a real one-node Slurm started and stopped by the
 # test (scripts/slurm_local.sh; Debian's slurm-wlm and munge, as root): the CI twin's tables

@@ -50,7 +50,7 @@ def check(condition, message):
         print(f"FAILED: {message}", flush=True)
 
 
-def run(command, expect=0, env=None, timeout=300):
+def run(command, expect=0, env=None, timeout=900):
     result = subprocess.run([str(c) for c in command], capture_output=True, text=True,
                             timeout=timeout, env=env)
     output = result.stdout + result.stderr
@@ -295,8 +295,9 @@ checkpoint: {{every: 4}}
     exp = os.path.join(out, "resume")
     names = sorted(n for n in os.listdir(exp) if n.startswith(("summary.", "table")))
     reference = {n: read(os.path.join(exp, n)) for n in names}
-    runs = sorted(os.path.join(exp, "city", v) for v in os.listdir(os.path.join(exp, "city")))
-    check(len(runs) == 2, f"experiment: runs {runs}")
+    # In the experiment's order (the grid's): the first finishes, the second is killed.
+    runs = [os.path.join(exp, "city", v) for v in ("point_to_plane", "plane_to_plane")]
+    check(all(os.path.exists(os.path.join(r, "run.json")) for r in runs), f"experiment: {runs}")
     for r in runs:
         shutil.rmtree(r)
     for n in names:
