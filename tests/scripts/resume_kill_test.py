@@ -9,8 +9,9 @@ the checkpoint), configs/realtime.yaml (map: tsdf_blocks, rebuilt on resume) and
 2. The same run with checkpoints, SIGKILLed at frames drawn with a seeded random generator
    (the child is killed once poses.txt.partial holds that many frames, i.e. during that
    frame), resumed after each kill with --resume, until it completes.
-3. poses.txt, poses_hex.txt, mesh.ply / map.ply, run.json's metrics, memory.csv and the
-   non-timing columns of timings.csv and map_stats.csv equal the reference's, byte for byte.
+3. poses.txt, poses_hex.txt, mesh.ply / map.ply, run.json's metrics and the columns of
+   timings.csv, map_stats.csv and memory.csv but the timings and process_rss equal the
+   reference's, byte for byte.
 
 For frame-to-map also: a run killed half-way through writing its second checkpoint
 (LIDARMESH_TEST_KILL_IN_CHECKPOINT=2, a real SIGKILL inside the write) resumes from the first;
@@ -82,18 +83,19 @@ def csv_without(path, drop):
 
 
 def timing_column(name):
-    return name in {"read", "preprocess", "normals", "registration", "map", "total"} or \
-        name.endswith("_ms") or name.endswith("_s")
+    """Columns that time the run, and the process's resident set: they differ run to run."""
+    return name in {"read", "preprocess", "normals", "registration", "map", "total",
+                    "process_rss"} or name.endswith("_ms") or name.endswith("_s")
 
 
 def compare_runs(ref, out, label):
     """Everything a run computes, byte for byte; the timing columns aside."""
-    for name in ("poses.txt", "poses_hex.txt", "memory.csv", "mesh.ply", "map.ply"):
+    for name in ("poses.txt", "poses_hex.txt", "mesh.ply", "map.ply"):
         a, b = os.path.join(ref, name), os.path.join(out, name)
         check(os.path.exists(a) == os.path.exists(b), f"{label}: {name} exists in one run only")
         if os.path.exists(a):
             check(read(a) == read(b), f"{label}: {name} differs from the uninterrupted run's")
-    for name in ("timings.csv", "map_stats.csv"):
+    for name in ("timings.csv", "map_stats.csv", "memory.csv"):
         a, b = os.path.join(ref, name), os.path.join(out, name)
         check(os.path.exists(a) == os.path.exists(b), f"{label}: {name} exists in one run only")
         if os.path.exists(a):
