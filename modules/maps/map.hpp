@@ -18,6 +18,9 @@
 
 namespace lidarmesh {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 class Map {
 public:
     virtual ~Map() = default;
@@ -50,6 +53,16 @@ public:
     // files there as it goes (the mesh map's final global mesh tiles, mesh_tiles/). Callers
     // without an output folder (benchmarks, Python) do not call it.
     virtual void setOutputFolder(const std::string& /*folder*/) {}
+
+    // Checkpoints (lidarmesh run --checkpoint-every K, --resume). A map that returns true
+    // saves its whole state, and a map of the same configuration load()s it and continues
+    // exactly as the saved one would have (derived caches, e.g. search structures, rebuilt).
+    // The others are rebuilt on resume by integrating the same scans at their saved poses
+    // again (pipelines/run_checkpoint.hpp), which costs their integration of every frame
+    // before the checkpoint. load() throws DataError for a checkpoint it cannot read.
+    virtual bool checkpointable() const { return false; }
+    virtual void save(CheckpointWriter& /*out*/) const {}
+    virtual void load(CheckpointReader& /*in*/) {}
 };
 
 Registry<Map>& mapRegistry();
