@@ -86,6 +86,7 @@ std::size_t checkPcdHeader(const std::string& path) {
     std::vector<std::string> fields, sizes, types, counts;
     std::optional<std::uint64_t> width, height, points;
     std::string version;
+    bool viewpoint = false;
     std::size_t pos = 0;
     for (int number = 1; pos < bytes.size(); ++number) {
         std::size_t end = bytes.find('\n', pos);
@@ -98,7 +99,9 @@ std::size_t checkPcdHeader(const std::string& path) {
         std::vector<std::string> words;
         while (line >> word) words.push_back(word);
         const std::string where = "PCD header line " + std::to_string(number) + ": ";
-        if (key == "VERSION") {
+        if (key == "VIEWPOINT") {
+            viewpoint = words.size() == 7;
+        } else if (key == "VERSION") {
             version = words.empty() ? "" : words[0];
         } else if (key == "FIELDS" || key == "COLUMNS") {
             fields = words;
@@ -166,6 +169,12 @@ std::size_t checkPcdHeader(const std::string& path) {
                                withThousands(left) + " bytes of " + format +
                                " data after it hold at most " + withThousands(room) +
                                "; the file is truncated or its header is wrong");
+            }
+            // PCL takes a header without it for PCD v0.6, and then dereferences null.
+            if (!viewpoint) {
+                fail(path,
+                     "the PCD header has no VIEWPOINT line of 7 numbers (tx ty tz qw qx qy qz, "
+                     "e.g. 'VIEWPOINT 0 0 0 1 0 0 0'), which PCD v0.7 requires");
             }
             return n;
         }
