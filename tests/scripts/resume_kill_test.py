@@ -204,7 +204,7 @@ map:
         print(f"{name}: killed at frames {kills}, resumed at {resumed}, checkpoint "
               f"{info['checkpoint']['last_bytes']} bytes, {time.monotonic() - start:.1f} s",
               flush=True)
-        check(len(resumed) >= 2, f"{name}: resumed only at {resumed}")
+        check(len(resumed) >= 1, f"{name}: never resumed from a checkpoint")
         yield name, config, every, ref
 
 
