@@ -12,5 +12,3 @@ map:
   voxel: 0.0
   mesher: {backend: open3d, density: octree, max_distance: 0.0, threads: 1}
   fuser: {merge: none}
-  # The reference keeps its whole global mesh in memory, undecimated.
-  global_mesh: {final_distance: 0.0, max_error: 0.0}

@@ -78,7 +78,11 @@ TEST_CASE("run on a bag gives the poses of run on the KITTI folder of the same s
             const std::string from_azimuth =
                 runPoses(azimuth, sequence, "", dir / "run_kitti_azimuth");
             CHECK(runPoses(azimuth, bag, "/points", dir / "run_xyzi") == from_azimuth);
-            CHECK(from_azimuth != expected);  // so the per-point times did count above
+            // The per-point times did count above: without deskewing the poses differ.
+            // (The simulator's times follow the azimuth, so deskew: azimuth may give the same.)
+            const std::string undeskewed =
+                runPoses(deskewConfig(dir, "none"), sequence, "", dir / "run_kitti_none");
+            CHECK(undeskewed != expected);
         } else {
             CHECK(runPoses(times, bag, "/points", dir / ("run_" + layout)) == expected);
         }

@@ -78,7 +78,7 @@ TEST_CASE("simulate --format bag runs like the KITTI folder of the same simulati
     fs::resize_file(cut, fs::file_size(bag) / 2);
     CHECK(runCli(run + cut.string() + " --topic /points --out " + (dir / "r").string(), &out) == 1);
     CHECK_THAT(out, Catch::Contains("truncated ROS 1 bag") && Catch::Contains("of topic /points") &&
-                        Catch::Contains("missing"));
+                        Catch::Contains("complete"));
     CHECK(lines(out) == 1);
     // A layout with per-point times needs them.
     CHECK(runCli("simulate --frames 1 --format bag --bag-layout ouster --out " +

@@ -109,7 +109,7 @@ TEST_CASE("io: truncated and inconsistent mesh PLY files are refused", "[io][mes
     REQUIRE_DATA_ERROR(readPly((dir / "index.ply").string()),
                        Catch::Contains("index.ply") &&
                            Catch::Contains("face 0 references vertex 3") &&
-                           Catch::Contains("valid indices are 0..2"));
+                           Catch::Contains("valid indices are integers 0..2"));
 
     test::writeText(dir / "novertex.ply", "ply\nformat ascii 1.0\nelement face 0\nend_header\n");
     REQUIRE_DATA_ERROR(readPly((dir / "novertex.ply").string()),

@@ -85,7 +85,7 @@ TEST_CASE("io: a PLY scan with a bad header or truncated body is refused", "[io]
     test::writeText(dir / "short.ply", header + std::string(2 * 12 + 5, '\0'));
     REQUIRE_DATA_ERROR(
         readScanFile((dir / "short.ply").string()),
-        Contains("short.ply") && Contains("ends inside element 'vertex' (item 2 of 3)"));
+        Contains("short.ply") && Contains("declares 3 'vertex' items") && Contains("truncated"));
 
     test::writeText(dir / "type.ply",
                     "ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n1\n");
