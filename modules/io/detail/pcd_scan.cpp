@@ -91,8 +91,18 @@ std::size_t checkPcdHeader(const std::string& path) {
     for (int number = 1; pos < bytes.size(); ++number) {
         std::size_t end = bytes.find('\n', pos);
         if (end == std::string::npos) end = bytes.size();
-        std::istringstream line(bytes.substr(pos, end - pos));
+        const std::string text = bytes.substr(pos, end - pos);
         pos = end + 1;
+        // PCL reads the header as C strings: a NUL or control byte makes it see other numbers
+        // than these checks would (a fuzzed VIEWPOINT with NULs made it dereference null).
+        for (const char c : text) {
+            const auto b = static_cast<unsigned char>(c);
+            if ((b < 0x20 && c != '\t' && c != '\r') || b >= 0x7f) {
+                fail(path, "PCD header line " + std::to_string(number) + " has byte " +
+                               std::to_string(b) + ", not printable ASCII; a PCD header is text");
+            }
+        }
+        std::istringstream line(text);
         std::string key, word;
         line >> key;
         if (key.empty() || key[0] == '#') continue;

@@ -77,13 +77,19 @@ TEST_CASE("io: an empty .bin and a PCD header PCL would crash on are typed error
     REQUIRE_DATA_ERROR(readScanFile(bin.string()),
                        Contains(bin.string()) && Contains("empty scan (0 points)"));
     // Found by fuzz_pcd: without a VERSION line PCL 1.13 reads the file as PCD v0.6 and reads
-    // through a null pointer.
-    for (const char* name : {"no_version_line_ascii.pcd", "no_version_line_binary.pcd"}) {
+    // through a null pointer (the ASCII one also has a non-ASCII header byte, refused first);
+    // NUL bytes in the header let PCL see other numbers than the checks do.
+    test::writeText(kScratch / "no_version.pcd",
+                    "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
+                    "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA ascii\n1 2 3\n");
+    REQUIRE_DATA_ERROR(
+        readScanFile((kScratch / "no_version.pcd").string()),
+        Contains("the PCD header has no VERSION line") && Contains("expected 'VERSION 0.7'"));
+    for (const char* name :
+         {"no_version_line_ascii.pcd", "no_version_line_binary.pcd", "header_with_nul_bytes.pcd"}) {
         const fs::path pcd = kRegressions / "pcd" / name;
         REQUIRE_DATA_ERROR(readScanFile(pcd.string()),
-                           Contains(pcd.string()) &&
-                               Contains("the PCD header has no VERSION line") &&
-                               Contains("expected 'VERSION 0.7'"));
+                           Contains(pcd.string()) && Contains("not printable ASCII"));
     }
     test::writeText(kScratch / "no_width.pcd",
                     "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nHEIGHT "
