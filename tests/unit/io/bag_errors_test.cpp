@@ -7,6 +7,7 @@
 
 #include <rosbag/bag.h>
 #include <sensor_msgs/Imu.h>
+#include <boost/make_shared.hpp>
 
 #include "io/bag_source.hpp"
 #include "io/bag_writer.hpp"
@@ -57,11 +58,15 @@ fs::path plainBag(const fs::path& path, int messages = 5) {
 TEST_CASE("io: a bag without --topic, or with a wrong one, lists its point cloud topics",
           "[io][bag][errors]") {
     const fs::path bag = plainBag(test::scratchDir("io_bag_topics") / "drive.bag");
-    const auto listed = Contains(bag.string()) && Contains("/points (5 messages)") &&
-                        Contains("/os/points (2 messages)");
-    REQUIRE_CONFIG_ERROR(openScanSource(bag.string()), Contains("--topic") && listed);
+    // (Catch2's combined matchers keep references: each REQUIRE builds its own.)
+    REQUIRE_CONFIG_ERROR(openScanSource(bag.string()), Contains(bag.string()) &&
+                                                           Contains("--topic") &&
+                                                           Contains("/points (5 messages)") &&
+                                                           Contains("/os/points (2 messages)"));
     REQUIRE_CONFIG_ERROR(BagSource(bag.string(), "/velodyne_points"),
-                         Contains("no topic '/velodyne_points'") && listed);
+                         Contains("no topic '/velodyne_points'") &&
+                             Contains("/points (5 messages)") &&
+                             Contains("/os/points (2 messages)"));
     CHECK(BagSource(bag.string(), "/os/points").size() == 2);
     // --topic with a folder is a usage error, not silently ignored.
     REQUIRE_CONFIG_ERROR(openScanSource(bag.parent_path().string(), "", "", "/points"),
@@ -76,9 +81,17 @@ TEST_CASE("io: another message type on the topic names the message", "[io][bag][
             const sensor_msgs::PointCloud2 msg = cloud(10, 10.0 + 0.1 * i);
             bag.write("/points", msg.header.stamp, msg);
         }
+        // A second publisher of another type on /points: its own connection, as rosbag record
+        // stores it (without a connection header rosbag files a message under the topic's
+        // first connection).
         sensor_msgs::Imu imu;
         imu.header.stamp = ros::Time(10.35);
-        bag.write("/points", imu.header.stamp, imu);
+        const auto publisher = boost::make_shared<ros::M_string>();
+        (*publisher)["type"] = ros::message_traits::datatype<sensor_msgs::Imu>();
+        (*publisher)["md5sum"] = ros::message_traits::md5sum<sensor_msgs::Imu>();
+        (*publisher)["message_definition"] = ros::message_traits::definition<sensor_msgs::Imu>();
+        (*publisher)["callerid"] = "/imu_driver";
+        bag.write("/points", imu.header.stamp, imu, publisher);
         bag.write("/imu", imu.header.stamp, imu);
     }
     REQUIRE_DATA_ERROR(BagSource(path.string(), "/points"),
