@@ -1,6 +1,7 @@
 // A ROS bag of a simulated drive runs exactly as the KITTI folder of the same scans: for each
 // driver layout, the bag written from the KITTI scans gives bit-identical poses with per-point
-// deskewing (preprocess.deskew: times), and an xyzi bag those of deskew: azimuth.
+// deskewing (preprocess.deskew: times), and an xyzi bag those of deskew: azimuth. About 6 s on
+// 2 idle cores (7 runs of 5 frames).
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -67,6 +68,9 @@ TEST_CASE("run on a bag gives the poses of run on the KITTI folder of the same s
     const fs::path times = deskewConfig(dir, "times");
     const std::string expected = runPoses(times, sequence, "", dir / "run_kitti");
     REQUIRE(std::count(expected.begin(), expected.end(), '\n') == kFrames);
+    // The per-point times count: without deskewing the poses differ. (Deskewing by azimuth
+    // gives the same poses as by time here: the simulated sweep turns at a constant rate.)
+    REQUIRE(runPoses(deskewConfig(dir, "none"), sequence, "", dir / "run_none") != expected);
     for (const std::string layout : {"velodyne", "ouster", "hesai", "livox", "xyzi"}) {
         INFO(layout);
         const fs::path bag = dir / (layout + ".bag");
@@ -78,7 +82,6 @@ TEST_CASE("run on a bag gives the poses of run on the KITTI folder of the same s
             const std::string from_azimuth =
                 runPoses(azimuth, sequence, "", dir / "run_kitti_azimuth");
             CHECK(runPoses(azimuth, bag, "/points", dir / "run_xyzi") == from_azimuth);
-            CHECK(from_azimuth != expected);  // so the per-point times did count above
         } else {
             CHECK(runPoses(times, bag, "/points", dir / ("run_" + layout)) == expected);
         }

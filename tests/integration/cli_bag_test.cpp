@@ -32,7 +32,8 @@ std::size_t lines(const std::string& text) {
 TEST_CASE("simulate --format bag runs like the KITTI folder of the same simulation",
           "[cli][bag][sim]") {
     const fs::path dir = scratchDir("cli_bag");
-    const std::string sim = "simulate --world city --frames 4 --seed 3 --motion-distortion --out ";
+    const std::string sim =
+        "simulate --world city --frames 4 --seed 3 --motion-distortion --no-ground-truth --out ";
     std::string out;
     REQUIRE(runCli(sim + (dir / "kitti").string(), &out) == 0);
     REQUIRE(runCli(sim + (dir / "bag").string() + " --format bag", &out) == 0);
@@ -41,7 +42,7 @@ TEST_CASE("simulate --format bag runs like the KITTI folder of the same simulati
     const fs::path bag = dir / "bag" / "drive.bag";
     REQUIRE(fs::exists(bag));
     CHECK(fs::exists(dir / "bag" / "poses.txt"));
-    CHECK(fs::exists(dir / "bag" / "ground_truth.ply"));
+    CHECK(fs::exists(dir / "bag" / "world.ply"));
     CHECK_FALSE(fs::exists(dir / "bag" / "sequences"));
 
     const fs::path config = dir / "deskew_times.yaml";
@@ -78,7 +79,7 @@ TEST_CASE("simulate --format bag runs like the KITTI folder of the same simulati
     fs::resize_file(cut, fs::file_size(bag) / 2);
     CHECK(runCli(run + cut.string() + " --topic /points --out " + (dir / "r").string(), &out) == 1);
     CHECK_THAT(out, Catch::Contains("truncated ROS 1 bag") && Catch::Contains("of topic /points") &&
-                        Catch::Contains("missing"));
+                        Catch::Contains("message 0 complete"));
     CHECK(lines(out) == 1);
     // A layout with per-point times needs them.
     CHECK(runCli("simulate --frames 1 --format bag --bag-layout ouster --out " +
