@@ -21,6 +21,7 @@ namespace {
 
 // Halvings of the target before a tile is kept as it was.
 constexpr int kMaxAttempts = 6;
+constexpr double kMinSplitTile = 1.0;  // metres: the smallest quarter a kept tile splits into
 
 struct PositionHash {
     std::size_t operator()(const Eigen::Vector3d& p) const {
@@ -141,9 +142,11 @@ struct TileResult {
     double error = 0.0;
     int attempts = 0;
     bool over_bound = false;  // every simplification exceeded the bound: kept as it was
+    std::size_t tiles = 1, tiles_kept = 0;  // the tile, or the quarters it was split into
 };
 
-TileResult decimateTile(const TriangleMesh& mesh, const std::vector<int>& tris, double max_error) {
+TileResult decimateSingleTile(const TriangleMesh& mesh, const std::vector<int>& tris,
+                              double max_error) {
     TileResult result;
     TriangleMesh local;
     std::unordered_map<int, int> local_of;
@@ -205,7 +208,46 @@ TileResult decimateTile(const TriangleMesh& mesh, const std::vector<int>& tris, 
         return result;
     }
     result.over_bound = true;
+    result.tiles_kept = 1;
     return result;
+}
+
+Eigen::Vector2d centroidXY(const TriangleMesh& mesh, int t) {
+    const auto& tri = mesh.triangles[t];
+    return ((mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0)
+        .head<2>();
+}
+
+// A tile no simplification could keep within the bound is split into its four quarters,
+// each decimated on its own (the cuts between them locked), down to kMinSplitTile: the fold
+// or speck that defeats the quadrics then keeps a square metre or two undecimated, not the
+// 64 m^2 of its tile (90-frame simulated city, realtime.yaml: 1 tile of 172 failed; split,
+// its quarters decimated to 869,587 triangles in all against 871,353 keeping it whole).
+TileResult decimateTile(const TriangleMesh& mesh, const std::vector<int>& tris, double max_error,
+                        const Eigen::Vector2d& corner, double size) {
+    TileResult result = decimateSingleTile(mesh, tris, max_error);
+    if (!result.over_bound || size * 0.5 < kMinSplitTile) return result;
+    const double half = size * 0.5;
+    std::array<std::vector<int>, 4> quarters;
+    for (const int t : tris) {
+        const Eigen::Vector2d c = centroidXY(mesh, t) - corner;
+        const int qx = c.x() >= half ? 1 : 0, qy = c.y() >= half ? 1 : 0;
+        quarters[2 * qy + qx].push_back(t);
+    }
+    TileResult split;
+    split.tiles = 0;
+    for (int q = 0; q < 4; ++q) {
+        if (quarters[q].empty()) continue;
+        const Eigen::Vector2d sub = corner + half * Eigen::Vector2d(q % 2, q / 2);
+        const TileResult part = decimateTile(mesh, quarters[q], max_error, sub, half);
+        split.triangles.insert(split.triangles.end(), part.triangles.begin(), part.triangles.end());
+        split.error = std::max(split.error, part.error);
+        split.attempts = std::max({split.attempts, part.attempts, result.attempts});
+        split.tiles += part.tiles;
+        split.tiles_kept += part.tiles_kept;
+    }
+    split.over_bound = split.tiles_kept > 0;
+    return split;
 }
 
 }  // namespace
@@ -225,26 +267,26 @@ TriangleMesh decimateMesh(const TriangleMesh& mesh, const MeshDecimationConfig& 
         // triangles as holes to lock.
         std::map<std::array<int, 2>, std::vector<int>> tiles;
         for (std::size_t i = 0; i < out.triangles.size(); ++i) {
-            const auto& t = out.triangles[i];
-            const Eigen::Vector3d c =
-                (out.vertices[t[0]] + out.vertices[t[1]] + out.vertices[t[2]]) /
-                (3.0 * config.tile);
+            const Eigen::Vector2d c = centroidXY(out, static_cast<int>(i)) / config.tile;
             tiles[{static_cast<int>(std::floor(c.x())), static_cast<int>(std::floor(c.y()))}]
                 .push_back(static_cast<int>(i));
         }
-        std::vector<const std::vector<int>*> lists;
-        for (const auto& [key, tris] : tiles) lists.push_back(&tris);
+        std::vector<std::pair<Eigen::Vector2d, const std::vector<int>*>> lists;
+        for (const auto& [key, tris] : tiles) {
+            lists.emplace_back(config.tile * Eigen::Vector2d(key[0], key[1]), &tris);
+        }
         std::vector<TileResult> results(lists.size());
         tbb::parallel_for(std::size_t{0}, lists.size(), [&](std::size_t i) {
-            results[i] = decimateTile(out, *lists[i], config.max_error);
+            results[i] =
+                decimateTile(out, *lists[i].second, config.max_error, lists[i].first, config.tile);
         });
         out.triangles.clear();
         for (const TileResult& t : results) {
             out.triangles.insert(out.triangles.end(), t.triangles.begin(), t.triangles.end());
             r.measured_error = std::max(r.measured_error, t.error);
             r.attempts = std::max(r.attempts, t.attempts);
-            r.tiles += 1;
-            r.tiles_kept += t.over_bound ? 1 : 0;
+            r.tiles += t.tiles;
+            r.tiles_kept += t.tiles_kept;
         }
         out.triangle_normals.clear();
         out.removeUnreferencedVertices();

@@ -17,7 +17,8 @@
 // `max_error`. This is done tile by tile (columns `tile` metres square, in parallel, each tile's
 // cut locked like a border), because on a mapped surface a few folds and specks, where the quadrics
 // underestimate, exceed any target (measured on a 10-scan TSDF mesh: 2.4-5 cm at targets from 1 cm
-// down to 0.2 mm): they keep their own tile undecimated (after 6 halvings), not the whole mesh.
+// down to 0.2 mm): after 6 halvings their tile is split into quarters, each decimated on its
+// own, down to 1 m, so a fold keeps a square metre or two undecimated, not the whole mesh.
 
 #include <cstddef>
 
@@ -47,7 +48,7 @@ struct MeshDecimationReport {
     std::size_t output_vertices = 0, output_triangles = 0;
     double measured_error = 0.0;  // symmetric Hausdorff distance on the samples [m]
     int attempts = 0;             // most simplifications a tile ran (0 with max_error 0)
-    std::size_t tiles = 0;        // tiles decimated one by one
+    std::size_t tiles = 0;        // tiles decimated one by one (a split tile: its quarters)
     std::size_t tiles_kept = 0;   // of those, kept as they were (no target met the bound)
 };
 
