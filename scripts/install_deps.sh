@@ -3,7 +3,8 @@
 # the one-node cluster of scripts/slurm_local.sh that the `slurm` test runs experiments on;
 # librosbag-storage-dev, libsensor-msgs-dev and libroscpp-core-dev: reading and writing ROS 1
 # bags of sensor_msgs/PointCloud2, modules/io/bag_*;
-# clang and libfuzzer-14-dev: the fuzz targets of scripts/fuzz.sh).
+# clang and libfuzzer-14-dev: the fuzz targets of scripts/fuzz.sh; libzstd-dev: final mesh tiles
+# compressed after meshoptimizer's codecs, modules/maps/detail/tile_codec).
 # Idempotent: when every package is present it returns in about a second without calling apt.
 # Run as root (or with sudo available).
 set -euo pipefail
@@ -14,7 +15,7 @@ PACKAGES=(
   libpcl-dev libflann-dev libnanoflann-dev
   libembree-dev libopen3d-dev libopenvdb-dev
   libcli11-dev catch2 libbenchmark-dev
-  libmeshoptimizer-dev
+  libmeshoptimizer-dev libzstd-dev
   librosbag-storage-dev libsensor-msgs-dev libroscpp-core-dev
   python3-matplotlib python3-numpy python3-scipy
   python3-dev pybind11-dev

@@ -42,6 +42,7 @@ double columnDistance(const Eigen::Vector3d& p, double x0, double y0, double siz
 }  // namespace
 
 std::size_t MeshTiles::Tile::compactBytes() const {
+    if (encoded_bytes > 0) return encoded_bytes;
     return vertex_count * (sizeof(Eigen::Vector3i) + attribute_count * sizeof(float)) +
            (vertex_count + 7) / 8 + triangle_count * 3 * sizeof(std::uint32_t);
 }
@@ -120,10 +121,13 @@ void MeshTiles::put(const TriangleMesh& mesh) {
     bool index_changed = false;
     for (const auto& [key, triangle_ids] : groups) {
         Tile& tile = tiles_[key];
-        if (tile.spilled) {
+        if (!tile.inMemory()) {
+            const bool was_spilled = tile.spilled;
             tile = load(key, tile);
-            std::filesystem::remove(fileOf(key));
-            index_changed = true;
+            if (was_spilled) {
+                std::filesystem::remove(fileOf(key));
+                index_changed = true;
+            }
         }
         tile.final = false;
         addToTile(tile, key, mesh, triangle_ids, units, cut, local, false);
@@ -253,13 +257,11 @@ TriangleMesh MeshTiles::take(const Eigen::Vector3d& lo, const Eigen::Vector3d& h
             ++it;
             continue;
         }
+        withContent(it->first, tile,
+                    [&](const Tile& content) { appendTo(mesh, it->first, content, welded, true); });
         if (tile.spilled) {
-            const Tile content = load(it->first, tile);
-            appendTo(mesh, it->first, content, welded, true);
             std::filesystem::remove(fileOf(it->first));
             index_changed = true;
-        } else {
-            appendTo(mesh, it->first, tile, welded, true);
         }
         it = tiles_.erase(it);
     }
@@ -278,27 +280,42 @@ void MeshTiles::finalizeFarFrom(const std::vector<Eigen::Vector3d>& positions, d
         for (const auto& p : positions) far = far && columnDistance(p, x0, y0, size_) > distance;
         if (!far) continue;
         tile.final = true;
+        // Coarse vertices (0.24 mm, tile_codec.hpp) take their share of the bound; a bound too
+        // small to share keeps the vertices exact.
+        const bool coarse = max_error >= 2.0 * kCoarseError;
         if (max_error > 0.0 && !tile.triangles.empty()) {
             // Cut vertices lie on the tile's open border, which the decimation keeps.
             TriangleMesh mesh;
             std::map<Units, int> welded;
             appendTo(mesh, key, tile, welded, true);
             MeshDecimationConfig decimation;
-            decimation.max_error = max_error;
+            decimation.max_error = coarse ? max_error - kCoarseError : max_error;
             Tile small = tileOf(key, decimateMesh(mesh, decimation), false);
             small.final = true;
             tile = std::move(small);
         }
+        tile.encoded = std::make_shared<const EncodedTile>(encodeTile(tile, coarse));
+        tile.encoded_bytes = tile.encoded->bytes();
         if (folder_) {
             spill(key, tile);
             spilled = true;
+        } else {
+            static_cast<TileGeometry&>(tile) = TileGeometry{};
+            for (const auto& [name, stream] : tile.encoded->attributes) tile.attributes[name];
         }
     }
     if (spilled) writeIndex();
 }
 
 MeshTiles::Tile MeshTiles::load(Key key, const Tile& tile) const {
-    if (!tile.spilled) return tile;
+    if (tile.inMemory()) return tile;
+    if (!tile.spilled) {
+        Tile content = tile;
+        static_cast<TileGeometry&>(content) = decodeTile(*tile.encoded);
+        content.encoded.reset();
+        content.encoded_bytes = 0;
+        return content;
+    }
     const TriangleMesh mesh = readPly(fileOf(key));
     Tile content = tileOf(key, mesh, true);  // as it was stored, vertex for vertex
     content.final = tile.final;
@@ -328,6 +345,7 @@ void MeshTiles::spill(Key key, Tile& tile) {
     stub.vertex_count = tile.vertex_count;
     stub.triangle_count = tile.triangle_count;
     stub.attribute_count = tile.attribute_count;
+    stub.encoded_bytes = tile.encoded_bytes;
     for (const auto& [name, column] : tile.attributes) stub.attributes[name];  // names only
     tile = std::move(stub);
 }
@@ -354,7 +372,7 @@ void MeshTiles::writeIndex() const {
 
 template <class F>
 void MeshTiles::withContent(Key key, const Tile& stored, F&& f) const {
-    if (!stored.spilled) {
+    if (stored.inMemory()) {
         f(stored);
         return;
     }
@@ -448,6 +466,12 @@ MeshTiles::Sizes MeshTiles::sizes() const {
         if (tile.spilled) {
             ++s.spilled_tiles;
             s.spilled_bytes += tile.compactBytes();
+            continue;
+        }
+        if (tile.encoded) {
+            const EncodedTile& e = *tile.encoded;
+            s.memory_geometry += e.vertices.size() + e.triangles.size();
+            s.memory_attributes += e.bytes() - e.vertices.size() - e.triangles.size();
             continue;
         }
         s.memory_geometry += tile.vertex_count * sizeof(Eigen::Vector3i) +

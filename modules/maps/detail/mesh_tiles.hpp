@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@
 #include <Eigen/Core>
 
 #include "core/triangle_mesh.hpp"
+#include "maps/detail/tile_codec.hpp"
 
 namespace lidarmesh::maps_detail {
 
@@ -57,8 +59,8 @@ public:
     void put(const TriangleMesh& mesh);
 
     // Tiles not yet final whose column lies farther than `distance` (in x-y) from every one of
-    // `positions` (all of them, if it is empty) become final: decimated within `max_error` if > 0, and spilled if a folder
-    // is set.
+    // `positions` (all of them, if it is empty) become final: decimated within `max_error` if > 0,
+    // and spilled if a folder is set.
     void finalizeFarFrom(const std::vector<Eigen::Vector3d>& positions, double distance,
                          double max_error);
 
@@ -78,15 +80,15 @@ public:
 
 private:
     using Key = std::uint64_t;  // packed column (x, y)
-    struct Tile {
-        std::vector<Eigen::Vector3i> vertices;  // fixed point, relative to the corner
-        std::vector<Eigen::Matrix<std::uint32_t, 3, 1>> triangles;
-        std::map<std::string, std::vector<float>> attributes;
-        std::vector<bool> cut;
+    // The geometry is empty while the tile is held encoded or spilled.
+    struct Tile : TileGeometry {
         Eigen::Vector3d lo, hi;  // bounds of the vertices, world frame
         bool final = false;
-        bool spilled = false;  // the content is in its file, not in memory
+        bool spilled = false;                        // the content is in its file, not in memory
+        std::shared_ptr<const EncodedTile> encoded;  // a final tile's content, in memory
         std::size_t vertex_count = 0, triangle_count = 0, attribute_count = 0;
+        std::size_t encoded_bytes = 0;  // of a final tile (encoded, or spilled after encoding)
+        bool inMemory() const { return !spilled && !encoded; }
         std::size_t compactBytes() const;
     };
 
@@ -103,9 +105,9 @@ private:
     Eigen::Vector2i columnOf(Key key) const;
     std::int64_t cornerUnits(Key key, int axis) const;  // the tile's corner, in 2^-20 m
     std::string fileOf(Key key) const;
-    // The tile's content in memory (read from its file if spilled).
+    // The tile's content in memory (read from its file if spilled, decoded if encoded).
     Tile load(Key key, const Tile& tile) const;
-    // f(content) with the tile's content, read for the call if spilled.
+    // f(content) with the tile's content, read or decoded for the call if need be.
     template <class F>
     void withContent(Key key, const Tile& stored, F&& f) const;
     void spill(Key key, Tile& tile);
