@@ -25,7 +25,8 @@ using maps_detail::blockCoord;
 using maps_detail::BlockKey;
 using maps_detail::blockKey;
 
-TriangleMesh weld(std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> blocks);
+TriangleMesh weld(std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> blocks,
+                  bool normals = true);
 
 // Evicted blocks are looked for every this many scans: the TSDF's leaves are walked each time.
 constexpr std::uint64_t kEvictEvery = 10;
@@ -207,8 +208,9 @@ void BlockMeshMap::evictFarBlocks(double distance) {
         const auto it = blocks_.find(key);
         if (it != blocks_.end()) meshes.emplace_back(key, &it->second);
     }
-    // Welded on their shared edges; joined to the tiles by position in the background.
-    TriangleMesh evicted = meshes.empty() ? TriangleMesh() : weld(std::move(meshes));
+    // Welded on their shared edges; joined to the tiles by position in the background. No
+    // normals: tiles do not keep them (at the end of a 40-frame city run, 33 MB of the peak).
+    TriangleMesh evicted = meshes.empty() ? TriangleMesh() : weld(std::move(meshes), false);
     for (const BlockKey key : keys) {
         empty_signs_.erase(key);
         if (blocks_.erase(key) == 0) continue;
@@ -231,8 +233,6 @@ void BlockMeshMap::addToTiles(TriangleMesh evicted, const std::vector<Eigen::Vec
     if (!evicted.empty()) {
         // To the tiles around them by position: a vertex on an edge two blocks share is
         // computed from the same samples, so it is bit-identical in both.
-        evicted.vertex_normals.clear();
-        evicted.triangle_normals.clear();
         for (auto& v : evicted.vertices) v = maps_detail::MeshTiles::snapped(v);
         Eigen::Vector3d lo = evicted.vertices.front(), hi = lo;
         for (const auto& v : evicted.vertices) {
@@ -483,7 +483,8 @@ std::vector<std::pair<std::string, double>> BlockMeshMap::statistics() const {
 namespace {
 
 // The blocks' meshes as one, their shared vertices (same edge key) welded; in key order.
-TriangleMesh weld(std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> blocks) {
+TriangleMesh weld(std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> blocks,
+                  bool normals) {
     std::sort(blocks.begin(), blocks.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
     TriangleMesh out;
@@ -501,8 +502,10 @@ TriangleMesh weld(std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>
         }
     }
     out.removeUnreferencedVertices();
-    out.computeTriangleNormals();
-    out.computeVertexNormals();
+    if (normals) {
+        out.computeTriangleNormals();
+        out.computeVertexNormals();
+    }
     return out;
 }
 
