@@ -2,35 +2,30 @@
 
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <utility>
 
 #include "core/error.hpp"
+#include "io/write_error.hpp"
 
 namespace lidarmesh {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_path_(path_ + ".tmp") {
-    out_.open(tmp_path_, std::ios::binary | std::ios::trunc);
-    if (!out_) {
-        throw DataError(path_ + ": cannot create " + tmp_path_ + ": " + std::strerror(errno));
+    if (!buf_.open(tmp_path_)) {
+        throw DataError(writeErrorMessage(path_, "create " + tmp_path_, buf_.error()));
     }
 }
 
 AtomicFile::~AtomicFile() {
     if (committed_) return;
-    out_.close();
+    buf_.close();
     std::remove(tmp_path_.c_str());
 }
 
 void AtomicFile::commit() {
     out_.flush();
-    const bool written = static_cast<bool>(out_);
-    out_.close();
-    if (!written || out_.fail()) {
-        throw DataError(path_ + ": writing failed (disk full or file system error)");
-    }
+    if (!buf_.close() || !out_) throw DataError(writeErrorMessage(path_, "write it", buf_.error()));
     if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
-        throw DataError(path_ + ": cannot rename " + tmp_path_ + " to it: " + std::strerror(errno));
+        throw DataError(writeErrorMessage(path_, "rename " + tmp_path_ + " to it", errno));
     }
     committed_ = true;
 }

@@ -4,14 +4,15 @@
 // before commit() leaves the previous `path`, if any, untouched, and the destructor removes the
 // temporary, so a result is never left half-written.
 
-#include <fstream>
 #include <ostream>
 #include <string>
+
+#include "io/detail/posix_file_buf.hpp"
 
 namespace lidarmesh {
 
 class AtomicFile {
-  public:
+public:
     // Opens path + ".tmp" for binary writing; DataError naming it if it cannot be created.
     explicit AtomicFile(std::string path);
     AtomicFile(const AtomicFile&) = delete;
@@ -24,13 +25,15 @@ class AtomicFile {
 
     // Flushes, closes and renames the temporary to path(). No fsync: this guards against
     // partial files from failed or interrupted writers, not against power loss. DataError
-    // naming the file if any write failed (e.g. the disk is full) or the rename fails.
+    // naming the file and the system's reason (e.g. ENOSPC, the disk is full) if any write
+    // failed or the rename fails.
     void commit();
 
-  private:
+private:
     std::string path_;
     std::string tmp_path_;
-    std::ofstream out_;
+    io_detail::PosixFileBuf buf_;
+    std::ostream out_{&buf_};
     bool committed_ = false;
 };
 

@@ -61,3 +61,22 @@ TEST_CASE("io: a failed pose write leaves the previous file intact", "[io][atomi
                        Catch::Contains(path.string()) && Catch::Contains("cannot create"));
     CHECK(contents(path) == "previous\n");
 }
+
+TEST_CASE("io: a full disk is a DataError naming the file and ENOSPC, the old file kept",
+          "[io][atomic][badinput]") {
+    const fs::path path = test::scratchDir("io_atomic_full") / "poses.txt";
+    test::writeText(path, "previous\n");
+    Trajectory many;
+    many.poses.resize(10000);  // more than any stream buffer holds
+    // Every write to /dev/full fails with ENOSPC, as on a full disk. The failed writer removes
+    // its temporary, so each attempt gets the link anew.
+    const auto writeToFullDisk = [&] {
+        fs::remove(path.string() + ".tmp");
+        fs::create_symlink("/dev/full", path.string() + ".tmp");
+        writeKittiPoses(path.string(), many);
+    };
+    REQUIRE_DATA_ERROR(writeToFullDisk(),
+                       Catch::Contains(path.string() + ": cannot write it: No space left on "
+                                                       "device (the disk is full"));
+    CHECK(contents(path) == "previous\n");
+}
