@@ -27,7 +27,7 @@ SE3 parseKittiCalibration(const std::string& text, const std::string& calib_txt)
         }
         const std::string where = calib_txt + ":" + std::to_string(number) + ": ";
         if (!io_detail::parseNumbers(std::string_view(line).substr(colon + 1), values, bad)) {
-            throw DataError(where + "'" + bad + "' is not a number");
+            throw DataError(where + io_detail::notANumber(bad));
         }
         if (values.size() != 12) {
             throw DataError(where + "'Tr:' has " + std::to_string(values.size()) +

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <charconv>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -25,7 +27,8 @@ bool parseNumbers(std::string_view text, std::vector<double>& out, std::string& 
         const std::size_t start = text[i] == '+' ? i + 1 : i;
         double value = 0.0;
         const auto [ptr, ec] = std::from_chars(text.data() + start, text.data() + end, value);
-        if (ec != std::errc() || ptr != text.data() + end) {
+        // "nan" and "inf" parse, but no pose, stamp or calibration is valid with them.
+        if (ec != std::errc() || ptr != text.data() + end || !std::isfinite(value)) {
             bad = std::string(text.substr(i, end - i));
             return false;
         }
@@ -35,6 +38,11 @@ bool parseNumbers(std::string_view text, std::vector<double>& out, std::string& 
 }
 
 std::string readTextFile(const std::string& path) {
+    // A folder opens and reads as empty text, which would be reported as "no poses".
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        throw DataError(path + ": a folder; expected a text file");
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw DataError(path + ": file not found or not readable");
     std::ostringstream text;
@@ -56,12 +64,35 @@ std::vector<NumberRow> parseNumberRows(const std::string& text, const std::strin
         NumberRow row;
         row.line = number;
         if (!parseNumbers(line, row.values, bad)) {
-            throw DataError(path + ":" + std::to_string(number) + ": '" + bad +
-                            "' is not a number");
+            throw DataError(path + ":" + std::to_string(number) + ": " + notANumber(bad));
         }
         rows.push_back(std::move(row));
     }
     return rows;
+}
+
+std::string notANumber(const std::string& token) {
+    double value = 0.0;
+    const char* first = token.data() + (!token.empty() && token[0] == '+' ? 1 : 0);
+    const char* last = token.data() + token.size();
+    const auto [ptr, ec] = std::from_chars(first, last, value);
+    const bool non_finite = ec == std::errc() && ptr == last && !std::isfinite(value);
+    return "'" + printable(token) + "' is not " +
+           (non_finite ? "a finite number (NaN or Inf is not valid here)" : "a number");
+}
+
+std::string printable(const std::string& text) {
+    static const char* kHex = "0123456789abcdef";
+    std::string out;
+    for (const char c : text.substr(0, 80)) {
+        const auto b = static_cast<unsigned char>(c);
+        if (b >= 0x20 && b < 0x7f) {
+            out += c;
+        } else {
+            out += std::string("\\x") + kHex[b >> 4] + kHex[b & 15];
+        }
+    }
+    return text.size() > 80 ? out + "..." : out;
 }
 
 std::string formatExact(double value) {

@@ -82,3 +82,21 @@ TEST_CASE("io: pose files of neither format are refused", "[io][poses][errors]")
     test::writeText(dir / "empty.txt", "\n# nothing\n");
     REQUIRE_DATA_ERROR(readPoses((dir / "empty.txt").string()), Catch::Contains("no poses"));
 }
+
+TEST_CASE("io: NaN or Inf in a pose, and a folder given as a pose file, are refused",
+          "[io][poses][errors][badinput]") {
+    const fs::path dir = test::scratchDir("io_nan_poses");
+    // from_chars reads "nan" and "inf"; a pose with them made every metric NaN, with exit 0.
+    test::writeText(dir / "nan.txt", "1 0 0 0 0 1 0 0 0 0 1 0\nnan 0 0 1 0 1 0 0 0 0 1 0\n");
+    REQUIRE_DATA_ERROR(readPoses((dir / "nan.txt").string()),
+                       Catch::Contains("nan.txt:2: 'nan' is not a finite number"));
+    test::writeText(dir / "inf.txt", "0 1 2 -inf 0 0 0 1\n");
+    REQUIRE_DATA_ERROR(readTumPoses((dir / "inf.txt").string()),
+                       Catch::Contains("inf.txt:1: '-inf' is not a finite number"));
+    REQUIRE_DATA_ERROR(readPoses(dir.string()),
+                       Catch::Contains(dir.string() + ": a folder; expected a text file"));
+    // Bytes that are not text are shown escaped, not written to the terminal as they are.
+    test::writeText(dir / "binary.txt", "\xff\xfe\x01 2 3\n");
+    REQUIRE_DATA_ERROR(readPoses((dir / "binary.txt").string()),
+                       Catch::Contains("binary.txt:1: '\\xff\\xfe\\x01' is not a number"));
+}
