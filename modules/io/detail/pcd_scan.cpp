@@ -66,6 +66,8 @@ private:
     throw DataError(path + ": " + what);
 }
 
+constexpr std::size_t kMaxPcdFields = 1024;
+
 // One non-negative integer below 2^32 (PCL keeps WIDTH, HEIGHT, POINTS, COUNT as uint32).
 std::optional<std::uint64_t> count(const std::string& word) {
     std::uint64_t v = 0;
@@ -138,6 +140,13 @@ std::size_t checkPcdHeader(const std::string& path) {
                                                  "'; valid: 0.7 (PCD v0.7, the format PCL writes)");
             }
             if (fields.empty()) fail(path, "the PCD header has no FIELDS line");
+            // PCL's reader takes time quadratic in the number of fields (2 million of them
+            // ran for minutes); a real scan has a few dozen at most.
+            if (fields.size() > kMaxPcdFields) {
+                fail(path, "the PCD header has " + withThousands(fields.size()) +
+                               " FIELDS; lidarmesh reads at most " + withThousands(kMaxPcdFields) +
+                               " (use COUNT for a long field)");
+            }
             if (sizes.size() != fields.size() || types.size() != fields.size() ||
                 (!counts.empty() && counts.size() != fields.size())) {
                 fail(path, "the PCD header has " + std::to_string(fields.size()) + " FIELDS but " +

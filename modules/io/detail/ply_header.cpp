@@ -1,6 +1,7 @@
 #include "io/detail/ply_header.hpp"
 
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -36,6 +37,9 @@ PlyType parseType(const std::string& path, const std::string& where, const std::
 PlyHeader parsePlyHeader(const std::string& path, const std::string& bytes) {
     PlyHeader header;
     bool have_format = false;
+    // The property names of the current element: a set, so that a header of millions of
+    // properties is refused or read in linear time, not searched once per property.
+    std::set<std::string> names;
     std::size_t pos = 0;
     for (int number = 1;; ++number) {
         const std::size_t end = bytes.find('\n', pos);
@@ -83,6 +87,7 @@ PlyHeader parsePlyHeader(const std::string& path, const std::string& bytes) {
             }
             element.count = static_cast<std::size_t>(count);
             header.elements.push_back(std::move(element));
+            names.clear();
         } else if (keyword == "property") {
             if (header.elements.empty()) fail(path, where + "a property before any element");
             PlyProperty property;
@@ -104,14 +109,11 @@ PlyHeader parsePlyHeader(const std::string& path, const std::string& bytes) {
                                "<count type> <item type> <name>', got '" +
                                line + "'");
             }
-            auto& properties = header.elements.back().properties;
-            for (const auto& p : properties) {
-                if (p.name == property.name) {
-                    fail(path, where + "property '" + property.name + "' appears twice in '" +
-                                   header.elements.back().name + "'");
-                }
+            if (!names.insert(property.name).second) {
+                fail(path, where + "property '" + property.name + "' appears twice in '" +
+                               header.elements.back().name + "'");
             }
-            properties.push_back(std::move(property));
+            header.elements.back().properties.push_back(std::move(property));
         } else {
             fail(path, where + "unknown keyword '" + keyword +
                            "'; valid: format, element, property, comment, obj_info, end_header");

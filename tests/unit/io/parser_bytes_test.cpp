@@ -1,6 +1,7 @@
 // The readers' byte entry points (what the fuzz targets of tests/fuzz call) read what the file
 // readers read, and the inputs the fuzzing and its review turned up are typed errors that name
 // the file and what would be valid.
+#include <chrono>
 #include <filesystem>
 #include <string>
 
@@ -102,4 +103,31 @@ TEST_CASE("io: an empty .bin and a PCD header PCL would crash on are typed error
     REQUIRE_DATA_ERROR(readScanFile((kScratch / "many_points.pcd").string()),
                        Contains("declares 4,000,000,000 points but the 0 bytes of binary data") &&
                            Contains("hold at most 0"));
+}
+
+TEST_CASE("io: headers of a great many properties or fields are refused quickly",
+          "[io][errors][badinput]") {
+    const fs::path kScratch = test::scratchDir("io_many_properties");
+    // Each property name was compared with every earlier one: 2 million took hours.
+    std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n";
+    for (int i = 0; i < 200000; ++i) ply += "property float p" + std::to_string(i) + "\n";
+    ply += "end_header\n" + std::string(8, '\0');
+    const auto start = std::chrono::steady_clock::now();
+    REQUIRE_DATA_ERROR(parsePlyScan(ply, "many.ply"),
+                       Contains("many.ply") && Contains("truncated or its header is wrong"));
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+    // PCL's PCD reader is quadratic in the fields itself: more than 1,024 are refused first.
+    std::string names, fours, types;
+    for (int i = 0; i < 1025; ++i) {
+        names += " f" + std::to_string(i);
+        fours += " 4";
+        types += " F";
+    }
+    test::writeText(kScratch / "many_fields.pcd",
+                    "VERSION 0.7\nFIELDS" + names + "\nSIZE" + fours + "\nTYPE" + types +
+                        "\nWIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA binary\n" +
+                        std::string(4100, '\0'));
+    REQUIRE_DATA_ERROR(
+        readScanFile((kScratch / "many_fields.pcd").string()),
+        Contains("many_fields.pcd: the PCD header has 1,025 FIELDS") && Contains("at most 1,024"));
 }
