@@ -38,4 +38,23 @@ ConfigNode loadLayer(const std::string& file, std::string& base_path) {
     return node;
 }
 
+void extendBaseChain(std::vector<std::string>& chain, const std::string& file,
+                     const ConfigNode& base) {
+    // The same file by any relative path: compared as canonical paths.
+    std::error_code ec;
+    std::string id = std::filesystem::weakly_canonical(file, ec).string();
+    if (ec) id = file;
+    std::string names;
+    for (const auto& f : chain) names += std::filesystem::path(f).filename().string() + " -> ";
+    names += std::filesystem::path(id).filename().string();
+    for (const auto& f : chain) {
+        if (f == id) {
+            base.fail("the bases form a cycle (" + names +
+                      "); a file cannot be its own base, directly or through others");
+        }
+    }
+    if (chain.size() > 16) base.fail("more than 16 nested bases (" + names + ")");
+    chain.push_back(id);
+}
+
 }  // namespace lidarmesh

@@ -1,11 +1,13 @@
 #include "core/config_node.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/utf8.hpp"
 
 namespace lidarmesh {
 
@@ -39,12 +41,33 @@ std::size_t expandedSize(const YAML::Node& root, std::size_t limit) {
     return count;
 }
 constexpr std::size_t kMaxNodes = 100000;
+
+// YAML is Unicode text; a file with a UTF-16 or UTF-32 byte order mark is left to yaml-cpp,
+// which decodes those, and any other must be UTF-8.
+void checkUtf8(const std::string& text, const std::string& file) {
+    if (text.rfind("\xff\xfe", 0) == 0 || text.rfind("\xfe\xff", 0) == 0 ||
+        text.rfind(std::string("\0\0\xfe\xff", 4), 0) == 0) {
+        return;
+    }
+    const auto bad = firstInvalidUtf8(text);
+    if (!bad) return;
+    const std::size_t newline = text.rfind('\n', *bad);
+    const std::size_t line_start = newline == std::string::npos ? 0 : newline + 1;
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + *bad, '\n'));
+    static const char* kHex = "0123456789ABCDEF";
+    const auto b = static_cast<unsigned char>(text[*bad]);
+    throw ConfigError(file + ":" + std::to_string(line) + ": byte 0x" + kHex[b >> 4] +
+                      kHex[b & 15] + " at column " + std::to_string(*bad - line_start + 1) +
+                      " is not UTF-8; a YAML file is UTF-8 text (convert it, e.g. iconv -f "
+                      "latin1 -t utf-8)");
+}
 }  // namespace
 
 ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path, int line)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), line_(line) {}
 
 ConfigNode ConfigNode::parse(const std::string& text, const std::string& file) {
+    checkUtf8(text, file);
     try {
         YAML::Node root = YAML::Load(text);
         if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);

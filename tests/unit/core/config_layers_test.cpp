@@ -167,3 +167,30 @@ TEST_CASE("a base whose name the file system refuses is a ConfigError naming the
                         Catch::Contains("a.yaml:1: key 'base'") &&
                             Catch::Contains("cannot be read: File name too long"));
 }
+
+TEST_CASE("bases that form a cycle are a ConfigError naming the cycle",
+          "[config][layers][badinput]") {
+    const auto dir = test::scratchDir("config_layers_cycle");
+    write(dir / "a.yaml", "base: b.yaml\nmap: {voxel_size: 0.5}\n");
+    write(dir / "b.yaml", "base: ./a.yaml\n");
+    REQUIRE_THROWS_WITH(loadLayered((dir / "a.yaml").string(), noCheck),
+                        Catch::Contains("b.yaml:1: key 'base'") &&
+                            Catch::Contains("cycle (a.yaml -> b.yaml -> a.yaml)"));
+    write(dir / "self.yaml", "base: self.yaml\n");
+    REQUIRE_THROWS_WITH(loadLayered((dir / "self.yaml").string(), noCheck),
+                        Catch::Contains("self.yaml:1: key 'base'") &&
+                            Catch::Contains("cycle (self.yaml -> self.yaml)"));
+}
+
+TEST_CASE("a YAML file that is not UTF-8 is a ConfigError naming the line and byte",
+          "[config][layers][badinput]") {
+    const auto dir = test::scratchDir("config_not_utf8");
+    // Latin-1 "é" (0xE9) in a comment and in a key: yaml-cpp takes either as it is.
+    write(dir / "latin1.yaml", "map:\n  voxel_size: 0.5  # caf\xe9\n");
+    REQUIRE_THROWS_AS(loadLayered((dir / "latin1.yaml").string(), noCheck), ConfigError);
+    REQUIRE_THROWS_WITH(loadLayered((dir / "latin1.yaml").string(), noCheck),
+                        Catch::Contains("latin1.yaml:2: byte 0xE9 at column 25 is not UTF-8"));
+    write(dir / "utf8.yaml",
+          "map:\n  voxel_size: 0.5  # caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x9a\x97\n");
+    CHECK_NOTHROW(loadLayered((dir / "utf8.yaml").string(), noCheck));
+}
