@@ -28,9 +28,13 @@ FolderSource::FolderSource(const std::string& folder, const std::string& poses_f
     : folder_(folder), poses_file_(poses_file) {
     if (!fs::is_directory(folder)) throw DataError(folder + ": no such folder");
     for (const auto& entry : fs::directory_iterator(folder)) {
-        if (entry.is_regular_file() && isScanFile(entry.path())) {
-            files_.push_back(entry.path().string());
+        if (!isScanFile(entry.path())) continue;
+        // Skipped, it would shift every later scan against its pose.
+        if (!entry.is_regular_file()) {
+            throw DataError(entry.path().string() +
+                            ": not a regular file; expected a .bin, .ply or .pcd scan");
         }
+        files_.push_back(entry.path().string());
     }
     std::sort(files_.begin(), files_.end());
     if (files_.empty()) {

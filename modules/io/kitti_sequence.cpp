@@ -48,9 +48,13 @@ std::vector<std::string> scanFilesIn(const fs::path& velodyne) {
     std::vector<std::string> files;
     for (const auto& entry : fs::directory_iterator(velodyne)) {
         // Only .bin: a "NNNNNN.bin.tmp" left by an interrupted writer is not a scan.
-        if (entry.is_regular_file() && entry.path().extension() == ".bin") {
-            files.push_back(entry.path().string());
+        if (entry.path().extension() != ".bin") continue;
+        // Skipped, it would shift every later scan against its pose and stamp.
+        if (!entry.is_regular_file()) {
+            throw DataError(entry.path().string() +
+                            ": not a regular file; expected a KITTI .bin scan");
         }
+        files.push_back(entry.path().string());
     }
     std::sort(files.begin(), files.end());
     if (files.empty()) {

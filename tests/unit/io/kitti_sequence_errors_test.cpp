@@ -114,3 +114,16 @@ TEST_CASE("io: a folder that is no scan source says what was expected", "[io][er
                                                          Contains("sequences/NN/velodyne"));
     REQUIRE_DATA_ERROR(openScanSource((dir / "absent").string()), Contains("no such folder"));
 }
+
+TEST_CASE("io: a folder named like a scan is refused, not skipped", "[io][errors][badinput]") {
+    // Skipped, it shifted every later scan against its pose and its stamp.
+    const fs::path root = makeKittiRoot("io_folder_as_scan", 3, 3, true);
+    const fs::path velodyne = root / "sequences/00/velodyne";
+    fs::remove(velodyne / "000001.bin");
+    fs::create_directory(velodyne / "000001.bin");
+    REQUIRE_DATA_ERROR(KittiSequence(root.string(), "00"),
+                       Contains("000001.bin: not a regular file; expected a KITTI .bin scan"));
+    REQUIRE_DATA_ERROR(openScanSource(velodyne.string(), "", "", ""),
+                       Contains("000001.bin: not a regular file; expected a .bin, .ply or "
+                                ".pcd scan"));
+}
