@@ -262,9 +262,9 @@ RunSummary runSequence(const RunOptions& options) {
         earlier_seconds +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    pipeline.map().writeMesh(writer.path("mesh.ply"));
+    pipeline.map().writeMesh(writer.staged("mesh.ply"));
     if (const auto cloud = pipeline.map().cloud()) {
-        writePointCloudPly(writer.path("map.ply"), cloud->points,
+        writePointCloudPly(writer.staged("map.ply"), cloud->points,
                            cloud->hasNormals() ? &cloud->normals : nullptr);
     }
 
@@ -304,7 +304,7 @@ RunSummary runSequence(const RunOptions& options) {
     if (options.save_local_meshes > 0) info["local_meshes_saved"] = local_meshes.saved();
     info["poses_source"] = pipeline.usesGroundTruthPoses() ? "ground_truth" : "estimated";
     if (gt) {
-        writeKittiPoses(writer.path("ground_truth.txt"), truth);
+        writeKittiPoses(writer.staged("ground_truth.txt"), truth);
         const OdometryErrors e = evaluateOdometry(estimate, truth);
         summary.errors = e;
         info["metrics"] = {

@@ -1,11 +1,13 @@
 #include "pipelines/run_writer.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 
 #include "core/error.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
+#include "io/write_error.hpp"
 #include "lidarmesh_git_revision.hpp"
 
 namespace lidarmesh {
@@ -16,15 +18,31 @@ bool gitDirty() { return LIDARMESH_GIT_DIRTY; }
 namespace {
 std::ofstream openPartial(const std::string& path) {
     std::ofstream out(path + ".partial", std::ios::trunc);
-    if (!out) throw DataError(path + ".partial: cannot create the file");
+    if (!out) throw DataError(writeErrorMessage(path + ".partial", "create it", errno));
     return out;
 }
-void promote(std::ofstream& out, const std::string& path) {
+// The per-frame files are flushed every frame, so their writes happen here and errno still
+// holds the reason when one fails.
+void flushOrThrow(std::ofstream& out, const std::string& partial) {
+    errno = 0;
+    out.flush();
+    if (!out) throw DataError(writeErrorMessage(partial, "write it", errno));
+}
+void closeOrThrow(std::ofstream& out, const std::string& partial) {
+    flushOrThrow(out, partial);
+    errno = 0;
     out.close();
-    if (!out) throw DataError(path + ".partial: write failed");
-    std::filesystem::rename(path + ".partial", path);
+    if (!out) throw DataError(writeErrorMessage(partial, "write it", errno));
 }
 }  // namespace
+
+std::string RunWriter::staged(const std::string& name) {
+    const std::string partial = path(name) + ".partial";
+    // Left by an earlier run that failed: it must not be promoted if this run writes none.
+    std::remove(partial.c_str());
+    staged_.push_back(name);
+    return partial;
+}
 
 RunWriter::RunWriter(const std::string& out_dir, const std::vector<std::string>& stage_names)
     : dir_(out_dir), stages_(stage_names) {
@@ -43,7 +61,7 @@ RunWriter::RunWriter(const std::string& out_dir, const std::vector<std::string>&
 RunWriter::~RunWriter() = default;
 
 void RunWriter::writeConfig(const YAML::Node& resolved) {
-    AtomicFile f(path("config.yaml"));
+    AtomicFile f(staged("config.yaml"));
     YAML::Emitter e;
     e << resolved;
     f.stream() << "# Resolved lidarmesh configuration (every default filled in), revision "
@@ -123,28 +141,42 @@ void RunWriter::addFrame(std::size_t index, const SE3& pose, const FrameTimings&
         writeColumns(stats_, stats_columns_, map.statistics);
         stats_.flush();
     }
-    poses_.flush();
-    poses_hex_.flush();
-    timings_.flush();
-    memory_.flush();
-    if (!poses_ || !poses_hex_ || !timings_ || !memory_ || (stats_.is_open() && !stats_)) {
-        throw DataError(dir_ + ": writing results failed");
-    }
+    flushOrThrow(poses_, path("poses.txt.partial"));
+    flushOrThrow(poses_hex_, path("poses_hex.txt.partial"));
+    flushOrThrow(timings_, path("timings.csv.partial"));
+    flushOrThrow(memory_, path("memory.csv.partial"));
+    if (stats_.is_open()) flushOrThrow(stats_, path("map_stats.csv.partial"));
 }
 
 void RunWriter::finish(nlohmann::json run_info) {
     if (first_frame_) memory_ << "frame,map_bytes,process_rss\n";
-    promote(poses_, path("poses.txt"));
-    promote(poses_hex_, path("poses_hex.txt"));
-    promote(timings_, path("timings.csv"));
-    promote(memory_, path("memory.csv"));
-    if (stats_.is_open()) promote(stats_, path("map_stats.csv"));
+    std::vector<std::string> names{"poses.txt", "poses_hex.txt", "timings.csv", "memory.csv"};
+    closeOrThrow(poses_, path("poses.txt.partial"));
+    closeOrThrow(poses_hex_, path("poses_hex.txt.partial"));
+    closeOrThrow(timings_, path("timings.csv.partial"));
+    closeOrThrow(memory_, path("memory.csv.partial"));
+    if (stats_.is_open()) {
+        closeOrThrow(stats_, path("map_stats.csv.partial"));
+        names.push_back("map_stats.csv");
+    }
     run_info["version"] = LIDARMESH_VERSION;
     run_info["revision"] = gitRevision();
     run_info["revision_dirty"] = gitDirty();
-    AtomicFile f(path("run.json"));
+    AtomicFile f(staged("run.json"));
     f.stream() << run_info.dump(2) << "\n";
     f.commit();
+    // Only now, with every file of the run written, does any of them replace an earlier run's:
+    // a full disk or any failure before this point leaves that run's folder as it was.
+    // run.json, the mark of a complete run, comes last.
+    names.insert(names.end(), staged_.begin(), staged_.end());
+    for (const std::string& name : names) {
+        const std::string partial = path(name) + ".partial";
+        std::error_code ec;
+        if (!std::filesystem::exists(partial, ec)) continue;  // e.g. mesh.ply of a point map
+        if (std::rename(partial.c_str(), path(name).c_str()) != 0) {
+            throw DataError(writeErrorMessage(path(name), "rename " + partial + " to it", errno));
+        }
+    }
 }
 
 }  // namespace lidarmesh

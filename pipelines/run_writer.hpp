@@ -11,9 +11,10 @@
 //   run.json      lidarmesh version, git revision, command, data, frames, wall time, metrics
 //   mesh.ply / map.ply   the map, when it is a mesh or points
 //   local_meshes/        with --save-local-meshes K, every K-th local mesh
-// Per-frame files grow as `<name>.partial`, flushed each frame, and are renamed to their final
-// names only by finish(): an interrupted run never leaves a truncated poses.txt, and never
-// overwrites the results of an earlier complete run.
+// Every file is written as `<name>.partial` (per-frame files grow so, flushed each frame) and
+// renamed to its final name only by finish(), once all of them are complete, run.json last: a
+// run that is interrupted or fails (bad data, a full disk) never leaves a truncated poses.txt,
+// and never overwrites any file of an earlier complete run in the same folder.
 
 #include <fstream>
 #include <string>
@@ -61,8 +62,11 @@ public:
     // and statistics; a name missing in a later frame is written as 0.
     void addFrame(std::size_t index, const SE3& pose, const FrameTimings& timings,
                   const FrameTrack& track, const MapFrame& map);
-    // Renames the per-frame files into place and writes run.json.
+    // Writes run.json, then renames every file of the run into place.
     void finish(nlohmann::json run_info);
+    // Where to write the file `name` of the run (mesh.ply, ...): `name`.partial, renamed to
+    // `name` by finish() if it exists by then.
+    std::string staged(const std::string& name);
     const std::string& dir() const { return dir_; }
     // What the per-frame files hold so far, and their columns (a run's checkpoint); restore()
     // puts them back as they were saved, to be continued by addFrame (run_checkpoint.cpp).
@@ -75,6 +79,7 @@ private:
     std::vector<std::string> stages_;
     std::ofstream poses_, poses_hex_, timings_, memory_, stats_;
     std::vector<std::string> memory_columns_, stats_columns_;
+    std::vector<std::string> staged_;  // written elsewhere as .partial, renamed by finish()
     bool first_frame_ = true;
 };
 

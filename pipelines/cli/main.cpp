@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 
@@ -31,6 +32,10 @@ int main(int argc, char** argv) {
     // instead of returning large blocks to the kernel after every scan.
     mallopt(M_MMAP_THRESHOLD, 1 << 30);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    // A file over the size limit (`ulimit -f`) would kill the process by SIGXFSZ, with no
+    // message and a temporary file left behind; ignored, the write fails with EFBIG instead
+    // and becomes the usual one-line error naming the file.
+    std::signal(SIGXFSZ, SIG_IGN);
     for (int i = 0; i < argc; ++i) g_invocation += (i ? " " : "") + std::string(argv[i]);
     CLI::App app{"lidarmesh: modular LiDAR odometry and mesh mapping (PUMA, PPM and baselines)"};
     app.require_subcommand(1);
@@ -43,6 +48,10 @@ int main(int argc, char** argv) {
     cli::addStagesCommand(app, action);
     cli::addExperimentCommand(app, action);
     cli::addDecimateCommand(app, action);
+    // One line, like every other error (CLI11 adds a second, "Run with --help ...").
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return std::string("lidarmesh: usage error: ") + e.what() + " (see --help)\n";
+    });
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
