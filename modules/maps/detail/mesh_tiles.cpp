@@ -365,7 +365,11 @@ void MeshTiles::withContent(Key key, const Tile& stored, F&& f) const {
 TriangleMesh MeshTiles::joined() const {
     TriangleMesh mesh;
     std::map<Units, int> welded;
-    for (const auto& [key, stored] : tiles_) {
+    // Named copies, not structured bindings: lambdas cannot capture those before C++20 (clang
+    // refuses; gcc accepts it as an extension).
+    for (const auto& entry : tiles_) {
+        const Key key = entry.first;
+        const auto& stored = entry.second;
         withContent(key, stored,
                     [&](const Tile& tile) { appendTo(mesh, key, tile, welded, false); });
     }
@@ -389,7 +393,9 @@ void MeshTiles::writePly(const std::string& path) const {
         for (int a = 0; a < 3; ++a) u[a] = cornerUnits(key, a) + tile.vertices[v][a];
         return u;
     };
-    for (const auto& [key, stored] : tiles_) {
+    for (const auto& entry : tiles_) {
+        const Key key = entry.first;
+        const auto& stored = entry.second;
         withContent(key, stored, [&](const Tile& tile) {
             for (std::size_t v = 0; v < tile.vertices.size(); ++v) {
                 if (!tile.cut[v] || welded.emplace(unitsOf(key, tile, v), -1).second) ++vertices;
@@ -401,7 +407,9 @@ void MeshTiles::writePly(const std::string& path) const {
     std::map<Key, int> first_index;
     int next = 0;
     std::vector<float> values(names.size());
-    for (const auto& [key, stored] : tiles_) {
+    for (const auto& entry : tiles_) {
+        const Key key = entry.first;
+        const auto& stored = entry.second;
         first_index[key] = next;
         withContent(key, stored, [&](const Tile& tile) {
             for (std::size_t v = 0; v < tile.vertices.size(); ++v) {
@@ -420,7 +428,9 @@ void MeshTiles::writePly(const std::string& path) const {
             }
         });
     }
-    for (const auto& [key, stored] : tiles_) {
+    for (const auto& entry : tiles_) {
+        const Key key = entry.first;
+        const auto& stored = entry.second;
         withContent(key, stored, [&](const Tile& tile) {
             std::vector<int> index(tile.vertices.size());
             int counter = first_index[key];
