@@ -1,11 +1,13 @@
 #include "io/bag_source.hpp"
 
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <vector>
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <boost/make_shared.hpp>
 
 #include "core/error.hpp"
 #include "io/detail/bag_records.hpp"
@@ -63,33 +65,43 @@ struct BagSource::Bag {
     // Message `index`, read under `mutex`; DataError prefixed with `where` if it cannot be.
     boost::shared_ptr<sensor_msgs::PointCloud2> cloud(std::size_t index, std::mutex& mutex,
                                                       const std::string& where) const {
-        boost::shared_ptr<sensor_msgs::PointCloud2> msg;
+        const rosbag::MessageInstance& m = messages[index];
+        if (!m.isType<sensor_msgs::PointCloud2>()) {
+            throw DataError(where + ": the message does not deserialise as " +
+                            std::string(kPointCloud2) + " (another definition, MD5 " +
+                            m.getMD5Sum() + ")");
+        }
+        // The serialised bytes, checked before they are deserialised (instantiate() would
+        // trust the lengths inside them).
+        std::vector<std::uint8_t> bytes;
         try {
             std::lock_guard<std::mutex> lock(mutex);
-            msg = messages[index].instantiate<sensor_msgs::PointCloud2>();
+            bytes.resize(m.size());
+            ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+            m.write(out);
         } catch (const std::exception& e) {
             throw DataError(where + ": cannot read the message: " + e.what());
         }
-        if (!msg) {
-            throw DataError(where + ": the message does not deserialise as " +
-                            std::string(kPointCloud2) + " (another definition, MD5 " +
-                            messages[index].getMD5Sum() + ")");
-        }
-        return msg;
+        return boost::make_shared<sensor_msgs::PointCloud2>(
+            io_detail::deserializePointCloud2(bytes, where));
     }
 };
 
 BagSource::BagSource(const std::string& path, const std::string& topic,
                      const std::string& poses_file)
     : path_(path), topic_(topic), poses_file_(poses_file), bag_(std::make_unique<Bag>()) {
+    // The records are walked first: rosbag trusts every length and position in the file
+    // (io/detail/bag_records.hpp), and the walk also says where a truncated bag was cut.
+    const io_detail::BagRecordWalk walk = io_detail::walkBagRecords(path);
+    if (!walk.is_bag) {
+        throw DataError(path + ": not a ROS 1 bag (it does not start with '#ROSBAG V2.0')");
+    }
+    if (walk.truncated) throw DataError(path + ": " + describeTruncation(walk, topic));
+    const std::string problem = io_detail::bagIndexProblem(walk);
+    if (!problem.empty()) throw DataError(path + ": malformed ROS 1 bag: " + problem);
     try {
         bag_->bag.open(path, rosbag::bagmode::Read);
     } catch (const rosbag::BagException& e) {
-        const io_detail::BagRecordWalk walk = io_detail::walkBagRecords(path);
-        if (!walk.is_bag) {
-            throw DataError(path + ": not a ROS 1 bag (it does not start with '#ROSBAG V2.0')");
-        }
-        if (walk.truncated) throw DataError(path + ": " + describeTruncation(walk, topic));
         throw DataError(path + ": cannot read the ROS 1 bag: " + e.what());
     }
     const auto topics = topicsOf(bag_->bag);

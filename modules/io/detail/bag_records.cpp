@@ -11,8 +11,9 @@ namespace lidarmesh::io_detail {
 namespace {
 
 constexpr char kMagic[] = "#ROSBAG V2.0\n";
-constexpr std::uint8_t kOpMessage = 0x02, kOpBagHeader = 0x03, kOpChunk = 0x05,
-                       kOpConnection = 0x07;
+constexpr std::uint8_t kOpMessage = 0x02, kOpBagHeader = 0x03, kOpIndexData = 0x04, kOpChunk = 0x05,
+                       kOpChunkInfo = 0x06, kOpConnection = 0x07;
+constexpr std::uint32_t kIndexEntryBytes = 12;  // time (sec, nsec) and offset, u32 each
 
 class RecordReader {
 public:
@@ -67,6 +68,30 @@ T fieldValue(const Fields& fields, const char* name) {
 
 std::uint8_t opOf(const Fields& fields) { return fieldValue<std::uint8_t>(fields, "op"); }
 
+// The message offsets of an index data record (version 1: `count` entries of time and
+// offset), added to the chunk it follows. rosbag reads `count` entries whatever the record's
+// length, so the two must agree. False if the file ends inside the data.
+bool readIndexData(RecordReader& in, const Fields& fields, std::uint32_t data_len,
+                   BagRecordWalk& walk, BagRecordWalk::Chunk* chunk) {
+    const std::uint64_t count = fieldValue<std::uint32_t>(fields, "count");
+    if (data_len > walk.file_size - in.position()) return false;
+    std::string data(data_len, '\0');
+    if (!in.read(data.data(), data_len)) return false;
+    if (walk.unreadable.empty() && (!chunk || fieldValue<std::uint32_t>(fields, "ver") != 1 ||
+                                    count * kIndexEntryBytes != data_len)) {
+        walk.unreadable =
+            "an index data record that is not version 1 with count x 12 bytes, "
+            "or follows no chunk";
+    }
+    if (!chunk) return true;
+    for (std::uint64_t i = 0; i + kIndexEntryBytes <= data.size(); i += kIndexEntryBytes) {
+        std::uint32_t offset = 0;
+        std::memcpy(&offset, data.data() + i + 8, sizeof offset);
+        chunk->indexed.push_back(offset);
+    }
+    return true;
+}
+
 }  // namespace
 
 BagRecordWalk walkBagRecords(const std::string& path) {
@@ -81,14 +106,23 @@ BagRecordWalk walkBagRecords(const std::string& path) {
     walk.is_bag = true;
     std::map<std::uint32_t, std::string> topics;  // connection id -> topic
     bool clean_end = false;                       // the file ends between two records
+    // The uncompressed chunk whose records are being read (data_end 0: none), and the chunk
+    // that index data records belong to (they follow their chunk).
+    BagRecordWalk::Chunk* open_chunk = nullptr;
+    std::uint64_t data_start = 0, data_end = 0;
+    BagRecordWalk::Chunk* last_chunk = nullptr;
     while (true) {
         walk.end_in_index = walk.index_pos > 0 && in.position() >= walk.index_pos;
-        if (in.position() == walk.file_size) {
+        const std::uint64_t at = in.position();
+        if (at == walk.file_size) {
             clean_end = true;
             break;
         }
+        if (open_chunk && at >= data_end) open_chunk = nullptr;
+        walk.records.insert(at);
         std::uint32_t header_len = 0;
-        if (!in.readU32(header_len) || header_len > walk.file_size) break;
+        // Lengths are checked against the bytes left before anything is allocated.
+        if (!in.readU32(header_len) || header_len > walk.file_size - in.position()) break;
         std::string header(header_len, '\0');
         if (!in.read(header.data(), header_len)) break;
         const Fields fields = parseHeader(header);
@@ -100,14 +134,39 @@ BagRecordWalk walkBagRecords(const std::string& path) {
         }
         std::uint32_t data_len = 0;
         if (!in.readU32(data_len)) break;
-        if (op == kOpChunk && fields.count("compression") && fields.at("compression") == "none") {
-            continue;  // its records follow: read them one by one
+        const std::uint64_t end = in.position() + data_len;
+        if (open_chunk) {
+            // A record of an uncompressed chunk must end inside it: rosbag reads it from a
+            // buffer of the chunk's bytes without a bounds check.
+            if (end > data_end && walk.unreadable.empty()) {
+                walk.unreadable =
+                    "a record at byte " + std::to_string(at) + " runs past the end of its chunk";
+            }
+            if (op == kOpMessage) open_chunk->messages.insert(at - data_start);
+        }
+        if (op == kOpChunk) {
+            BagRecordWalk::Chunk& chunk = walk.chunks[at];
+            chunk.compression = fields.count("compression") ? fields.at("compression") : "";
+            chunk.size = fieldValue<std::uint32_t>(fields, "size");
+            chunk.data_size = data_len;
+            last_chunk = &chunk;
+            if (chunk.compression == "none" && !open_chunk) {
+                open_chunk = &chunk;
+                data_start = in.position();
+                data_end = end;
+                continue;  // its records follow: read them one by one
+            }
         }
         if (op == kOpConnection) {
             topics[fieldValue<std::uint32_t>(fields, "conn")] =
                 fields.count("topic") ? fields.at("topic") : "";
         }
         if (op == kOpBagHeader) walk.index_pos = fieldValue<std::uint64_t>(fields, "index_pos");
+        if (op == kOpChunkInfo) {
+            walk.chunk_infos.push_back(fieldValue<std::uint64_t>(fields, "chunk_pos"));
+        }
+        if (op == kOpIndexData && !readIndexData(in, fields, data_len, walk, last_chunk)) break;
+        if (op == kOpIndexData) continue;  // its data is read
         walk.cut_in_compressed_chunk = op == kOpChunk;
         if (!in.skip(data_len, walk.file_size)) break;
         walk.cut_in_compressed_chunk = false;

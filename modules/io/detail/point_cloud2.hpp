@@ -2,7 +2,9 @@
 // Scans as sensor_msgs/PointCloud2 messages in the layouts of point_layout.hpp, and back.
 // Only bag_writer.cpp, bag_source.cpp and tests include this: it pulls in the ROS headers.
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include <sensor_msgs/PointCloud2.h>
 
@@ -36,5 +38,11 @@ struct CloudFields {
 // shorter than its header says.
 Scan decodePointCloud2(const sensor_msgs::PointCloud2& msg, const std::string& where,
                        CloudFields* fields = nullptr);
+
+// The message serialised in `bytes` (as a bag stores it), each length checked against the
+// bytes before ROS's deserialiser allocates it. DataError prefixed with `where` if one runs
+// past the end.
+sensor_msgs::PointCloud2 deserializePointCloud2(std::vector<std::uint8_t>& bytes,
+                                                const std::string& where);
 
 }  // namespace lidarmesh::io_detail
