@@ -5,8 +5,12 @@
 # (-fsanitize=fuzzer-no-link) to the libraries holding the parsers (core, io, pipeline) and
 # builds tests/fuzz as libFuzzer binaries too (linked with -fsanitize=fuzzer). One tree serves
 # the unit suite and the fuzz targets, so CI compiles the project with sanitizers once.
-# Debian's libraries (PCL, yaml-cpp, TBB, Embree, Open3D, ...) are not instrumented.
+# Debian's libraries (PCL, yaml-cpp, TBB, Embree, Open3D, ...) are not instrumented, but their
+# header templates compiled into our code are: tests/sanitizers/ubsan_ignorelist.txt names the
+# third-party headers whose UBSan reports are not ours (compile-time, as -fno-sanitize-recover
+# leaves UBSan's runtime suppressions no effect).
 asan_flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+asan_flags+=" -fsanitize-ignorelist=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/sanitizers/ubsan_ignorelist.txt"
 
 configure_asan_tree() {
   local src="$1" build="$2"
