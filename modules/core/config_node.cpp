@@ -19,20 +19,26 @@ int lineOf(const YAML::Node& node, int fallback) {
 // yaml-cpp shares an aliased node (*name) with its anchor (&name); whatever walks or copies the
 // tree (overlay, Clone, the emitter) expands it, so a few lines of nested aliases ("billion
 // laughs") would become billions of nodes. A configuration is a few hundred nodes. Counts the
-// nodes of the expanded tree, stopping past `limit`.
+// nodes of the expanded tree, stopping past `limit`. Nodes are counted as they are found, not
+// as they are visited, so no more than `limit` are ever held: a sequence that aliases itself
+// repeats without end, and counting on visit pushed ten times `limit` nodes first.
 std::size_t expandedSize(const YAML::Node& root, std::size_t limit) {
-    std::size_t count = 0;
+    std::size_t count = 1;
     std::vector<YAML::Node> stack{root};
-    while (!stack.empty() && count <= limit) {
+    auto found = [&](const YAML::Node& node) {
+        stack.push_back(node);
+        return ++count <= limit;
+    };
+    while (!stack.empty()) {
         const YAML::Node node = stack.back();
         stack.pop_back();
-        ++count;
         if (node.IsSequence()) {
-            for (const auto& child : node) stack.push_back(child);
+            for (const auto& child : node) {
+                if (!found(child)) return count;
+            }
         } else if (node.IsMap()) {
             for (const auto& kv : node) {
-                stack.push_back(kv.first);
-                stack.push_back(kv.second);
+                if (!found(kv.first) || !found(kv.second)) return count;
             }
         }
     }
