@@ -40,19 +40,26 @@ private:
 
 using Fields = std::map<std::string, std::string>;
 
-Fields parseHeader(const std::string& bytes) {
+// The name=value fields of a record header (or of a connection record's data). `well_formed`:
+// the fields' lengths cover the bytes exactly and each field has a '=' - ROS's own header
+// parser (ros::Header::parse) reads a field at the length it says, past the end if need be.
+Fields parseHeader(const std::string& bytes, bool& well_formed) {
     Fields fields;
     std::size_t at = 0;
-    while (at + 4 <= bytes.size()) {
+    well_formed = true;
+    while (at < bytes.size()) {
         std::uint32_t len = 0;
+        if (bytes.size() - at < 4) break;
         std::memcpy(&len, bytes.data() + at, 4);
         at += 4;
         if (len > bytes.size() - at) break;
         const std::string field = bytes.substr(at, len);
         at += len;
         const auto eq = field.find('=');
+        if (eq == std::string::npos) well_formed = false;
         if (eq != std::string::npos) fields[field.substr(0, eq)] = field.substr(eq + 1);
     }
+    if (at != bytes.size()) well_formed = false;
     return fields;
 }
 
@@ -125,7 +132,12 @@ BagRecordWalk walkBagRecords(const std::string& path) {
         if (!in.readU32(header_len) || header_len > walk.file_size - in.position()) break;
         std::string header(header_len, '\0');
         if (!in.read(header.data(), header_len)) break;
-        const Fields fields = parseHeader(header);
+        bool well_formed = true;
+        const Fields fields = parseHeader(header, well_formed);
+        if (!well_formed && walk.unreadable.empty()) {
+            walk.unreadable = "the record header at byte " + std::to_string(at) +
+                              " is not a list of name=value fields";
+        }
         const std::uint8_t op = opOf(fields);
         walk.cut_topic.clear();
         if (op == kOpMessage) {
@@ -160,6 +172,16 @@ BagRecordWalk walkBagRecords(const std::string& path) {
         if (op == kOpConnection) {
             topics[fieldValue<std::uint32_t>(fields, "conn")] =
                 fields.count("topic") ? fields.at("topic") : "";
+            // Its data is the connection header, which rosbag parses as a record header.
+            if (data_len > walk.file_size - in.position()) break;
+            std::string data(data_len, '\0');
+            if (!in.read(data.data(), data_len)) break;
+            parseHeader(data, well_formed);
+            if (!well_formed && walk.unreadable.empty()) {
+                walk.unreadable = "the connection header at byte " + std::to_string(at) +
+                                  " is not a list of name=value fields";
+            }
+            continue;  // its data is read
         }
         if (op == kOpBagHeader) walk.index_pos = fieldValue<std::uint64_t>(fields, "index_pos");
         if (op == kOpChunkInfo) {
