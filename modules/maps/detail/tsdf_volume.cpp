@@ -220,8 +220,10 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
             const auto [slot, inserted] =
                 leaf_index.insert(leaf, static_cast<std::uint32_t>(leaves.size()));
             if (!inserted) continue;
-            const openvdb::Coord c(leaf.x() << kBlockShift, leaf.y() << kBlockShift,
-                                   leaf.z() << kBlockShift);
+            // Times kBlockSize, not << kBlockShift: leaves left of the origin are negative, and
+            // shifting a negative int left is undefined before C++20.
+            const openvdb::Coord c(leaf.x() * kBlockSize, leaf.y() * kBlockSize,
+                                   leaf.z() * kBlockSize);
             LeafUpdates l;
             l.distance = grids_->distance->tree().touchLeaf(c);
             l.weight = grids_->weight->tree().touchLeaf(c);
