@@ -3,6 +3,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "io/detail/files.hpp"
 
@@ -118,6 +119,7 @@ BagRecordWalk walkBagRecords(const std::string& path) {
     BagRecordWalk::Chunk* open_chunk = nullptr;
     std::uint64_t data_start = 0, data_end = 0;
     BagRecordWalk::Chunk* last_chunk = nullptr;
+    std::vector<std::uint64_t> pending;  // connection records of the open chunk since a message
     while (true) {
         walk.end_in_index = walk.index_pos > 0 && in.position() >= walk.index_pos;
         const std::uint64_t at = in.position();
@@ -125,7 +127,10 @@ BagRecordWalk walkBagRecords(const std::string& path) {
             clean_end = true;
             break;
         }
-        if (open_chunk && at >= data_end) open_chunk = nullptr;
+        if (open_chunk && at >= data_end) {
+            open_chunk = nullptr;
+            pending.clear();
+        }
         walk.records.insert(at);
         std::uint32_t header_len = 0;
         // Lengths are checked against the bytes left before anything is allocated.
@@ -154,7 +159,14 @@ BagRecordWalk walkBagRecords(const std::string& path) {
                 walk.unreadable =
                     "a record at byte " + std::to_string(at) + " runs past the end of its chunk";
             }
-            if (op == kOpMessage) open_chunk->messages.insert(at - data_start);
+            // rosbag reads a message at its index offset, skipping connection records there, so
+            // connection records followed by a message are places a read may start too.
+            if (op == kOpConnection) pending.push_back(at - data_start);
+            if (op == kOpMessage) {
+                open_chunk->messages.insert(pending.begin(), pending.end());
+                open_chunk->messages.insert(at - data_start);
+            }
+            if (op != kOpConnection) pending.clear();
         }
         if (op == kOpChunk) {
             BagRecordWalk::Chunk& chunk = walk.chunks[at];

@@ -30,7 +30,8 @@ struct BagRecordWalk {
         std::string compression;      // "none", "bz2", "lz4" or what the header says
         std::uint64_t size = 0;       // uncompressed data bytes (the header's `size`)
         std::uint64_t data_size = 0;  // data bytes in the file
-        // Uncompressed chunks: where its message records start, relative to its data.
+        // Uncompressed chunks: where a message read may start, relative to its data: a message
+        // record, or connection records right before one.
         std::set<std::uint64_t> messages;
         // The message offsets its index data records give (relative to its uncompressed data).
         std::vector<std::uint64_t> indexed;
