@@ -30,4 +30,10 @@ void AtomicFile::commit() {
     committed_ = true;
 }
 
+void writeTextFile(const std::string& path, const std::string& text) {
+    AtomicFile file(path);
+    file.stream() << text;
+    file.commit();
+}
+
 }  // namespace lidarmesh

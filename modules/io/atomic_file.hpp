@@ -37,4 +37,7 @@ private:
     bool committed_ = false;
 };
 
+// `text` written to `path` through an AtomicFile.
+void writeTextFile(const std::string& path, const std::string& text);
+
 }  // namespace lidarmesh

@@ -12,16 +12,6 @@ namespace lidarmesh::sim {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-void writeText(const std::string& path, const std::string& text) {
-    AtomicFile file(path);
-    file.stream() << text;
-    file.commit();
-}
-
-}  // namespace
-
 KittiOutput::KittiOutput(const std::string& dir, const SE3& world_to_output)
     : SequenceOutput(dir, world_to_output),
       sequence_((fs::path(dir) / "sequences" / "00").string()) {
@@ -48,14 +38,14 @@ void KittiOutput::writeScan(std::size_t index, const Scan& scan) {
 void KittiOutput::writePoses(const Trajectory& world_poses) {
     writeKittiPoses((fs::path(root_) / "poses" / "00.txt").string(), toOutput(world_poses));
     // The LiDAR is KITTI's "camera": poses/00.txt is in the LiDAR frame.
-    writeText(sequence_ + "/calib.txt", "Tr: 1 0 0 0 0 1 0 0 0 0 1 0\n");
+    writeTextFile(sequence_ + "/calib.txt", "Tr: 1 0 0 0 0 1 0 0 0 0 1 0\n");
     std::string times;
     char line[32];
     for (const double stamp : world_poses.stamps) {
         std::snprintf(line, sizeof line, "%e\n", stamp);
         times += line;
     }
-    writeText(sequence_ + "/times.txt", times);
+    writeTextFile(sequence_ + "/times.txt", times);
 }
 
 }  // namespace lidarmesh::sim

@@ -20,12 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void writeText(const std::string& path, const std::string& text) {
-    AtomicFile file(path);
-    file.stream() << text;
-    file.commit();
-}
-
 YAML::Node summaryYaml(const SimulationSummary& s) {
     YAML::Node n(YAML::NodeType::Map);
     n["frames"] = s.frames;
@@ -97,10 +91,10 @@ void SequenceOutput::writeConfig(const SimulationConfig& config,
     doc["summary"] = summaryYaml(summary);
     YAML::Emitter yaml;
     yaml << doc;
-    writeText((fs::path(root_) / "simulation.yaml").string(),
-              "# lidarmesh simulate: the configuration of this sequence. Run it again with\n"
-              "#   lidarmesh simulate --config simulation.yaml --out DIR\n" +
-                  std::string(yaml.c_str()) + "\n");
+    writeTextFile((fs::path(root_) / "simulation.yaml").string(),
+                  "# lidarmesh simulate: the configuration of this sequence. Run it again with\n"
+                  "#   lidarmesh simulate --config simulation.yaml --out DIR\n" +
+                      std::string(yaml.c_str()) + "\n");
 }
 
 std::unique_ptr<SequenceOutput> makeSequenceOutput(const OutputOptions& options,

@@ -18,13 +18,10 @@
 
 using lidarmesh::test::runCli;
 using lidarmesh::test::scratchDir;
+using lidarmesh::test::shippedConfig;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string config(const std::string& name) {
-    return std::string(LIDARMESH_SOURCE_DIR) + "/configs/" + name;
-}
 
 // Every file of a folder and its bytes.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
@@ -68,7 +65,8 @@ TEST_CASE("A rerun that cannot write its results leaves the earlier run's folder
                    &out) == 0);
     const fs::path res = dir / "res";
     const std::string data = " --data " + (dir / "data").string() + " --sequence 00 --out ";
-    REQUIRE(runCli("run --config " + config("frame_to_map.yaml") + data + res.string(), &out) == 0);
+    REQUIRE(runCli("run --config " + shippedConfig("frame_to_map.yaml") + data + res.string(),
+                   &out) == 0);
     const auto before = snapshot(res);
     REQUIRE(before.count("map.ply"));
     REQUIRE(before.at("map.ply").size() > 1000000);
@@ -76,7 +74,8 @@ TEST_CASE("A rerun that cannot write its results leaves the earlier run's folder
     // shell): the per-frame files fit, map.ply does not. Without SIGXFSZ ignored the process
     // died of it, with no message; config.yaml was replaced at the start of the run.
     const fs::path other = dir / "finer.yaml";
-    std::ofstream(other) << "base: " << config("frame_to_map.yaml") << "\nmap: {voxel_size: 0.2}\n";
+    std::ofstream(other) << "base: " << shippedConfig("frame_to_map.yaml")
+                         << "\nmap: {voxel_size: 0.2}\n";
     const int code =
         runCliWithFileLimit(400, "run --config " + other.string() + data + res.string(), &out);
     INFO(out);

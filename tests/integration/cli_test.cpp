@@ -18,12 +18,10 @@
 
 using lidarmesh::test::runCli;
 using lidarmesh::test::scratchDir;
+using lidarmesh::test::shippedConfig;
 namespace fs = std::filesystem;
 
 namespace {
-std::string config(const std::string& name) {
-    return std::string(LIDARMESH_SOURCE_DIR) + "/configs/" + name;
-}
 std::size_t countLines(const fs::path& p) {
     std::ifstream in(p);
     std::size_t n = 0;
@@ -64,15 +62,15 @@ TEST_CASE("A misspelt stage type exits 2 naming the file, line, key and valid ty
 TEST_CASE("Usage errors exit 2, data errors exit 1", "[cli]") {
     const auto dir = scratchDir("cli_codes");
     std::string out;
-    CHECK(runCli("run --config " + config("frame_to_map.yaml"), &out) == 2);  // no --data
+    CHECK(runCli("run --config " + shippedConfig("frame_to_map.yaml"), &out) == 2);  // no --data
     CHECK(runCli("frobnicate", &out) == 2);
-    CHECK(runCli("run --config " + config("frame_to_map.yaml") + " --data " + dir.string() +
+    CHECK(runCli("run --config " + shippedConfig("frame_to_map.yaml") + " --data " + dir.string() +
                      " --frames 5:2",
                  &out) == 2);
     CHECK_THAT(out, Catch::Contains("--frames"));
     // A folder with one truncated scan: a data error naming the file.
     std::ofstream(dir / "000000.bin", std::ios::binary) << std::string(17, '\0');
-    CHECK(runCli("run --config " + config("frame_to_map.yaml") + " --data " + dir.string() +
+    CHECK(runCli("run --config " + shippedConfig("frame_to_map.yaml") + " --data " + dir.string() +
                      " --out " + (dir / "out").string(),
                  &out) == 1);
     CHECK_THAT(out, Catch::Contains("000000.bin") && Catch::Contains("multiple of 16"));
@@ -86,7 +84,7 @@ TEST_CASE("run writes a complete, self-describing run folder", "[cli][sim]") {
                        (dir / "data").string(),
                    &out) == 0);
     const fs::path res = dir / "res";
-    REQUIRE(runCli("run --config " + config("frame_to_map.yaml") + " --data " +
+    REQUIRE(runCli("run --config " + shippedConfig("frame_to_map.yaml") + " --data " +
                        (dir / "data").string() + " --sequence 00 --frames 1:6 --out " +
                        res.string(),
                    &out) == 0);
@@ -274,7 +272,7 @@ TEST_CASE("run leaves out NaN points, says so once, and counts them in run.json"
         }
     }
     const fs::path res = dir / "res";
-    REQUIRE(runCli("run --config " + config("frame_to_map.yaml") + " --data " +
+    REQUIRE(runCli("run --config " + shippedConfig("frame_to_map.yaml") + " --data " +
                        (dir / "data").string() + " --sequence 00 --out " + res.string(),
                    &out) == 0);
     INFO(out);

@@ -38,4 +38,8 @@ int runCli(const std::string& args, std::string* output) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+std::string shippedConfig(const std::string& name) {
+    return std::string(LIDARMESH_SOURCE_DIR) + "/configs/" + name;
+}
+
 }  // namespace lidarmesh::test

@@ -17,4 +17,7 @@ std::filesystem::path scratchDir(const std::string& tag);
 // Runs the lidarmesh CLI with `args`, returns its exit code; stdout+stderr go to `output`.
 int runCli(const std::string& args, std::string* output = nullptr);
 
+// The path of configs/<name> in the source tree.
+std::string shippedConfig(const std::string& name);
+
 }  // namespace lidarmesh::test
