@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <unordered_set>
 
 #include <tbb/parallel_for.h>
@@ -178,7 +179,7 @@ void BlockMeshMap::evictFarBlocks(double distance) {
     const double d2 = distance * distance;
     std::vector<BlockKey> keys;
     for (const BlockKey key : volume_->blockKeys()) {
-        if (distance < 0.0 || (chunkCentre(chunkOf(key)) - origin_).squaredNorm() > d2) {
+        if ((chunkCentre(chunkOf(key)) - origin_).squaredNorm() > d2) {
             keys.push_back(key);
         }
     }
@@ -203,6 +204,11 @@ void BlockMeshMap::evictFarBlocks(double distance) {
     }
     for (const BlockKey key : due) pending_.erase(key);
     remesh(due);
+    evictBlocks(keys, {origin_}, config_.global_mesh.final_distance);
+}
+
+void BlockMeshMap::evictBlocks(const std::vector<BlockKey>& keys,
+                               std::vector<Eigen::Vector3d> positions, double final_distance) {
     std::vector<std::pair<BlockKey, const maps_detail::BlockMesh*>> meshes;
     for (const BlockKey key : keys) {
         const auto it = blocks_.find(key);
@@ -219,17 +225,16 @@ void BlockMeshMap::evictFarBlocks(double distance) {
     }
     volume_->removeBlocks(keys);
     evicted_ += keys.size();
-    std::vector<Eigen::Vector3d> sensor;
-    if (distance >= 0.0) sensor.push_back(origin_);
     // One batch at a time, in order: the tiles do not depend on the timing.
     waitForTiles();
-    tile_work_ =
-        std::async(std::launch::async, [this, mesh = std::move(evicted), sensor]() mutable {
-            addToTiles(std::move(mesh), sensor);
-        });
+    tile_work_ = std::async(
+        std::launch::async,
+        [this, mesh = std::move(evicted), positions = std::move(positions),
+         final_distance]() mutable { addToTiles(std::move(mesh), positions, final_distance); });
 }
 
-void BlockMeshMap::addToTiles(TriangleMesh evicted, const std::vector<Eigen::Vector3d>& sensor) {
+void BlockMeshMap::addToTiles(TriangleMesh evicted, const std::vector<Eigen::Vector3d>& positions,
+                              double final_distance) {
     if (!evicted.empty()) {
         // To the tiles around them by position: a vertex on an edge two blocks share is
         // computed from the same samples, so it is bit-identical in both.
@@ -244,7 +249,7 @@ void BlockMeshMap::addToTiles(TriangleMesh evicted, const std::vector<Eigen::Vec
         tiles_.put(weldVertices(near));
     }
     const GlobalMeshConfig& g = config_.global_mesh;
-    if (g.final_distance > 0.0) tiles_.finalizeFarFrom(sensor, g.final_distance, g.max_error);
+    if (final_distance > 0.0) tiles_.finalizeFarFrom(positions, final_distance, g.max_error);
     const maps_detail::MeshTiles::Sizes sizes = tiles_.sizes();
     std::lock_guard<std::mutex> lock(tiles_mutex_);
     tile_sizes_ = sizes;
@@ -430,7 +435,41 @@ void BlockMeshMap::finish() {
 void BlockMeshMap::evictAll() {
     // The drive is over: every block joins the tiles, and every tile is final.
     if (config_.evict_distance <= 0.0) return;
-    evictFarBlocks(-1.0);
+    // No ray is cast any more: the scenes go first (Embree's BVHs were 93 MB of the end-of-run
+    // peak on a 40-frame city run).
+    for (auto& slot : slots_) {
+        for (const auto& [chunk, id] : slot->ids) slot->scene->removeBlock(id);
+        slot->ids.clear();
+        slot->free_ids.clear();
+        slot->stale.clear();
+        slot->next_id = 0;
+        slot->scene->commit();
+    }
+    // Then the blocks one tile column at a time, in column order, rather than the window's
+    // mesh welded at once (that was 180-540 MB over the largest per-frame RSS of a city run).
+    // A column's blocks reach its own tiles and their neighbours' (cut vertices), so after
+    // each column the tiles farther than a tile from every column still to come are final.
+    const double tile = config_.global_mesh.tile;
+    const double block = maps_detail::kBlockSize * config_.voxel_size;
+    std::map<std::pair<long, long>, std::vector<BlockKey>> columns;
+    for (const BlockKey key : volume_->blockKeys()) {
+        const Eigen::Vector3d centre =
+            (blockCoord(key).cast<double>() + Eigen::Vector3d::Constant(0.5)) * block;
+        columns[{static_cast<long>(std::floor(centre.x() / tile)),
+                 static_cast<long>(std::floor(centre.y() / tile))}]
+            .push_back(key);
+    }
+    while (!columns.empty()) {
+        const auto first = columns.begin();
+        std::vector<BlockKey> keys = std::move(first->second);
+        columns.erase(first);
+        std::vector<Eigen::Vector3d> later;
+        for (const auto& [column, column_keys] : columns) {
+            later.emplace_back((static_cast<double>(column.first) + 0.5) * tile,
+                               (static_cast<double>(column.second) + 0.5) * tile, 0.0);
+        }
+        evictBlocks(keys, later, config_.global_mesh.final_distance > 0.0 ? tile : 0.0);
+    }
     waitForTiles();
     report(*slots_[front_]);
     report_.memory = next_report_.memory;

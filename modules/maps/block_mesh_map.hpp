@@ -210,13 +210,19 @@ private:
     void syncScene(SceneSlot& slot);
     TriangleMesh chunkMesh(maps_detail::BlockKey chunk_key) const;
     void report(const SceneSlot& slot);
-    // Moves the blocks farther than `distance` from origin_ (all with a negative distance)
-    // out of the TSDF into the tiles; then finalises the tiles beyond final_distance.
+    // Moves the blocks farther than `distance` from origin_ out of the TSDF into the tiles;
+    // then finalises the tiles beyond final_distance.
     void evictFarBlocks(double distance);
-    void evictAll();  // finish(): with evict_distance > 0, every block, every tile final
-    // The evicted blocks' mesh into the tiles, then tiles far from `sensor` (all, if empty)
-    // finalised; runs in the background (tile_work_), one batch after the other.
-    void addToTiles(TriangleMesh evicted, const std::vector<Eigen::Vector3d>& sensor);
+    // finish(), with nothing pending: with evict_distance > 0, every block, every tile final.
+    void evictAll();
+    // Moves `keys` out of the TSDF and the blocks into the tiles (in the background); then the
+    // tiles farther than final_distance from every one of `positions` (all, if it is empty)
+    // become final.
+    void evictBlocks(const std::vector<maps_detail::BlockKey>& keys,
+                     std::vector<Eigen::Vector3d> positions, double final_distance);
+    // evictBlocks' work on tile_work_, one batch after the other.
+    void addToTiles(TriangleMesh evicted, const std::vector<Eigen::Vector3d>& positions,
+                    double final_distance);
     // Waits for the tile work in flight; rethrows its error.
     void waitForTiles() const;
     // Waits for the update in flight (async), making its scene the target; rethrows its error.
