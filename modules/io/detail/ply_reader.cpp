@@ -56,6 +56,8 @@ public:
         value = decode(type, buf);
         return true;
     }
+    void beginItem(const PlyElement& /*element*/) {}
+    void endItem() {}
     std::size_t remaining() const { return bytes_.size() - at_; }
     // The fewest bytes a value of `type` takes.
     static std::size_t minBytes(PlyType type) { return plySizeOf(type); }
@@ -66,16 +68,30 @@ private:
     bool swap_;
 };
 
+// An ASCII body holds one item a line (the PLY format): an item's values may not run on to
+// the next line, nor a line hold more values than its item (read as one stream, a line with
+// one number too many shifted every later point).
 class AsciiCursor {
 public:
     AsciiCursor(const std::string& path, const std::string& bytes, std::size_t at, int line)
         : path_(path), bytes_(bytes), at_(at), line_(line) {}
-    // False at the end of the data; a token that is not a number is a DataError.
-    bool next(PlyType /*type*/, double& value) {
+    // An item of `element` starts: on the next line that is not blank.
+    void beginItem(const PlyElement& element) {
+        element_ = &element;
         while (at_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[at_]))) {
             if (bytes_[at_++] == '\n') ++line_;
         }
+    }
+    // False at the end of the data; a token that is not a number, or the end of the item's
+    // line, is a DataError.
+    bool next(PlyType /*type*/, double& value) {
+        skipBlanks();
         if (at_ == bytes_.size()) return false;
+        if (bytes_[at_] == '\n') {
+            fail(path_ + ":" + std::to_string(line_),
+                 "the line ends before the values of a '" + element_->name + "' item (" +
+                     properties() + "); an ASCII PLY holds one item a line");
+        }
         std::size_t end = at_;
         while (end < bytes_.size() && !std::isspace(static_cast<unsigned char>(bytes_[end]))) {
             ++end;
@@ -89,15 +105,39 @@ public:
         at_ = end;
         return true;
     }
+    // The item's line must end here.
+    void endItem() {
+        skipBlanks();
+        if (at_ < bytes_.size() && bytes_[at_] != '\n') {
+            fail(path_ + ":" + std::to_string(line_), "more values than its '" + element_->name +
+                                                          "' item holds (" + properties() +
+                                                          "); an ASCII PLY holds one item a line");
+        }
+    }
     std::size_t remaining() const { return bytes_.size() - at_; }
     // The fewest bytes a value takes: one character and a separator.
     static std::size_t minBytes(PlyType) { return 2; }
 
 private:
+    void skipBlanks() {
+        while (at_ < bytes_.size() && bytes_[at_] != '\n' &&
+               std::isspace(static_cast<unsigned char>(bytes_[at_]))) {
+            ++at_;
+        }
+    }
+    std::string properties() const {
+        std::string names;
+        for (const PlyProperty& p : element_->properties) {
+            names += (names.empty() ? "" : " ") + p.name + (p.is_list ? " (a list)" : "");
+        }
+        return names;
+    }
+
     const std::string& path_;
     const std::string& bytes_;
     std::size_t at_;
     int line_;
+    const PlyElement* element_ = nullptr;
 };
 
 [[noreturn]] void truncated(const std::string& path, const PlyElement& element, std::size_t i) {
@@ -123,6 +163,7 @@ void readElement(const std::string& path, Cursor& cursor, PlyElement& element) {
     }
     double value = 0.0;
     for (std::size_t i = 0; i < element.count; ++i) {
+        cursor.beginItem(element);
         for (std::size_t k = 0; k < n_props; ++k) {
             const PlyProperty& p = element.properties[k];
             if (!p.is_list) {
@@ -142,6 +183,7 @@ void readElement(const std::string& path, Cursor& cursor, PlyElement& element) {
             }
             lists[k]->offsets.push_back(lists[k]->values.size());
         }
+        cursor.endItem();
     }
 }
 

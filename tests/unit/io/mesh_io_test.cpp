@@ -116,6 +116,29 @@ TEST_CASE("io: truncated and inconsistent mesh PLY files are refused", "[io][mes
                        Catch::Contains("no 'vertex' element"));
 }
 
+TEST_CASE("io: an ASCII PLY holds one item a line: a value too many or too few is an error",
+          "[io][mesh][errors]") {
+    const fs::path dir = test::scratchDir("io_mesh_ascii_lines");
+    const std::string header =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    // Read as one stream of numbers, the extra value shifted every later vertex.
+    test::writeText(dir / "extra.ply", header + "0 0 0 7\n1 0 0 7\n0 1 0 7\n3 0 1 2\n");
+    REQUIRE_DATA_ERROR(readPly((dir / "extra.ply").string()),
+                       Catch::Contains("extra.ply:10") && Catch::Contains("more values") &&
+                           Catch::Contains("'vertex' item holds (x y z)"));
+    test::writeText(dir / "short.ply", header + "0 0\n0 1 0 0\n0 1 0\n3 0 1 2\n\n\n\n");
+    REQUIRE_DATA_ERROR(readPly((dir / "short.ply").string()),
+                       Catch::Contains("short.ply:10") && Catch::Contains("line ends before"));
+    test::writeText(dir / "face.ply", header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2 0\n");
+    REQUIRE_DATA_ERROR(readPly((dir / "face.ply").string()),
+                       Catch::Contains("face.ply:13") &&
+                           Catch::Contains("'face' item holds (vertex_indices (a list))"));
+    // Blank lines between items, trailing blanks and CR LF are fine.
+    test::writeText(dir / "blank.ply", header + "0 0 0 \r\n\n1 0 0\t\n0 1 0\n3 0 1 2");
+    CHECK(readPly((dir / "blank.ply").string()).triangles.size() == 1);
+}
+
 TEST_CASE("io: a mesh that cannot be written is a DataError naming the file",
           "[io][mesh][errors]") {
     const fs::path dir = test::scratchDir("io_mesh_unwritable");
