@@ -147,12 +147,13 @@ RunSummary runSequence(const RunOptions& options) {
     for (const auto& stage : OdometryPipeline::stageNames()) stages.push_back(stage);
     RunWriter writer(options.out_dir, stages);
     writer.writeConfig(pipeline.resolvedConfig());
-    pipeline.map().setOutputFolder(options.out_dir);
+    pipeline.map().setTileFolder(writer.stagedFolder("mesh_tiles", options.resume));
     const auto start = std::chrono::steady_clock::now();
     Progress progress("run", end - options.frames.first);
     RunSummary summary;
     Trajectory estimate;
-    LocalMeshSaver local_meshes(writer.path("local_meshes"), options.save_local_meshes);
+    LocalMeshSaver local_meshes(writer.stagedFolder("local_meshes", options.resume),
+                                options.save_local_meshes);
 
     // Checkpoints: what the run has done so far, written every checkpoint_every frames.
     std::size_t next = options.frames.first;

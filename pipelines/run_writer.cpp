@@ -44,6 +44,15 @@ std::string RunWriter::staged(const std::string& name) {
     return partial;
 }
 
+std::string RunWriter::stagedFolder(const std::string& name, bool resume) {
+    const std::string partial = path(name) + ".partial";
+    std::error_code ec;
+    if (!resume) std::filesystem::remove_all(partial, ec);
+    if (ec) throw DataError(writeErrorMessage(partial, "remove it", ec.value()));
+    staged_.push_back(name);
+    return partial;
+}
+
 RunWriter::RunWriter(const std::string& out_dir, const std::vector<std::string>& stage_names)
     : dir_(out_dir), stages_(stage_names) {
     std::error_code ec;
@@ -173,6 +182,11 @@ void RunWriter::finish(nlohmann::json run_info) {
         const std::string partial = path(name) + ".partial";
         std::error_code ec;
         if (!std::filesystem::exists(partial, ec)) continue;  // e.g. mesh.ply of a point map
+        // rename() replaces a file, not a folder that holds any.
+        if (std::filesystem::is_directory(partial, ec)) {
+            std::filesystem::remove_all(path(name), ec);
+            if (ec) throw DataError(writeErrorMessage(path(name), "remove it", ec.value()));
+        }
         if (std::rename(partial.c_str(), path(name).c_str()) != 0) {
             throw DataError(writeErrorMessage(path(name), "rename " + partial + " to it", errno));
         }

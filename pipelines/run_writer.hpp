@@ -67,6 +67,10 @@ public:
     // Where to write the file `name` of the run (mesh.ply, ...): `name`.partial, renamed to
     // `name` by finish() if it exists by then.
     std::string staged(const std::string& name);
+    // The same for a folder the run fills as it goes (mesh_tiles/, local_meshes/): what an
+    // earlier failed run left under `name`.partial is removed, unless this run resumes it.
+    // finish() replaces an earlier run's `name` whole.
+    std::string stagedFolder(const std::string& name, bool resume);
     const std::string& dir() const { return dir_; }
     // What the per-frame files hold so far, and their columns (a run's checkpoint); restore()
     // puts them back as they were saved, to be continued by addFrame (run_checkpoint.cpp).

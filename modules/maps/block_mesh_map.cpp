@@ -586,10 +586,10 @@ bool BlockMeshMap::writeMesh(const std::string& path) const {
     return Map::writeMesh(path);
 }
 
-void BlockMeshMap::setOutputFolder(const std::string& folder) {
+void BlockMeshMap::setTileFolder(const std::string& folder) {
     const GlobalMeshConfig& g = config_.global_mesh;
     if (config_.evict_distance > 0.0 && g.spill && g.final_distance > 0.0) {
-        tiles_.spillTo(folder + "/mesh_tiles");
+        tiles_.spillTo(folder);
     }
 }
 

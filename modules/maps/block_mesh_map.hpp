@@ -185,7 +185,7 @@ public:
     std::optional<TriangleMesh> mesh() const override;
     // With evict_distance > 0, mesh.ply streamed from the tiles (finish() evicts every block).
     bool writeMesh(const std::string& path) const override;
-    void setOutputFolder(const std::string& folder) override;
+    void setTileFolder(const std::string& folder) override;
 
     // The TSDF's marching cubes from scratch: every block re-meshed (what the blocks kept
     // incrementally must equal).

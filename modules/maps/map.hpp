@@ -49,10 +49,11 @@ public:
     // mesh. A map whose mesh is not in memory at once (the mesh map's spilled tiles) streams
     // it instead.
     virtual bool writeMesh(const std::string& path) const;
-    // The run's output folder, given before the first scan by `lidarmesh run`: a map may keep
-    // files there as it goes (the mesh map's final global mesh tiles, mesh_tiles/). Callers
-    // without an output folder (benchmarks, Python) do not call it.
-    virtual void setOutputFolder(const std::string& /*folder*/) {}
+    // A folder the map may write its final global mesh tiles to as it goes (spilled, with an
+    // index.csv), given before the first scan: `lidarmesh run` gives <out>/mesh_tiles, staged
+    // as mesh_tiles.partial until the run is complete. Callers without an output folder
+    // (benchmarks, Python) do not call it.
+    virtual void setTileFolder(const std::string& /*folder*/) {}
 
     // Checkpoints (lidarmesh run --checkpoint-every K, --resume). A map that returns true
     // saves its whole state, and a map of the same configuration load()s it and continues

@@ -164,10 +164,10 @@ void MeshMap::publishGlobalSizes() {
                      tiles.memory_attributes};
 }
 
-void MeshMap::setOutputFolder(const std::string& folder) {
+void MeshMap::setTileFolder(const std::string& folder) {
     if (!config_.global_mesh.spill || config_.global_mesh.final_distance <= 0.0) return;
     std::lock_guard<std::mutex> lock(global_mutex_);
-    global_.spillTo(folder + "/mesh_tiles");
+    global_.spillTo(folder);
 }
 
 bool MeshMap::writeMesh(const std::string& path) const {

@@ -41,9 +41,9 @@
 #include <mutex>
 
 #include "maps/detail/mesh_tiles.hpp"
-#include "maps/global_mesh_config.hpp"
 #include "maps/detail/remesh_worker.hpp"
 #include "maps/detail/window_cloud.hpp"
+#include "maps/global_mesh_config.hpp"
 #include "maps/map.hpp"
 #include "maps/mesh_stage_slots.hpp"
 
@@ -104,8 +104,8 @@ public:
     std::optional<TriangleMesh> mesh() const override;
     // mesh.ply from the tiles, one at a time.
     bool writeMesh(const std::string& path) const override;
-    // Spilled tiles go to folder/mesh_tiles/ (global_mesh.spill).
-    void setOutputFolder(const std::string& folder) override;
+    // Spilled tiles go to `folder` (global_mesh.spill).
+    void setTileFolder(const std::string& folder) override;
 
     // The latest finished local mesh (null before the first one).
     std::shared_ptr<const TriangleMesh> localMesh() const;

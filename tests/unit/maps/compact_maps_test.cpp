@@ -79,7 +79,7 @@ TEST_CASE("mesh map: final tiles spilled to disk give the same mesh.ply, and les
             "{tile: 4, final_distance: 10, spill: " + std::string(spill ? "true" : "false") + "}"));
         const auto out = dir / (spill ? "spilled" : "in_memory");
         std::filesystem::create_directories(out);
-        map->setOutputFolder(out.string());
+        map->setTileFolder((out / "mesh_tiles").string());
         std::size_t before_finish = 0;
         for (const auto& s : scans) map->integrate(s, SE3::identity());
         for (const auto& [name, bytes] : map->memoryParts()) {
@@ -132,8 +132,8 @@ TEST_CASE("tsdf_blocks: evicted blocks give the triangles of a map that keeps th
                                       "final_distance: 21, spill: false}\n");
     std::filesystem::create_directories(dir / "spilled");
     std::filesystem::create_directories(dir / "in_memory");
-    evict->setOutputFolder((dir / "spilled").string());
-    evict_memory->setOutputFolder((dir / "in_memory").string());
+    evict->setTileFolder((dir / "spilled" / "mesh_tiles").string());
+    evict_memory->setTileFolder((dir / "in_memory" / "mesh_tiles").string());
     sim::Measurement m;
     std::size_t tsdf_keep = 0, tsdf_evict = 0;
     for (std::size_t i = 0; i < sim.numFrames(); ++i) {
