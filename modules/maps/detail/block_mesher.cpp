@@ -187,7 +187,12 @@ BlockMesh meshBlock(const Eigen::Vector3i& block, const float* distance_in, cons
             }
         }
     }
-    out.mesh.computeTriangleNormals();
+    // Held while the block is in the window: no spare capacity (push_back's growth was a
+    // third of the blocks' memory), and no triangle normals (the scene computes its planes,
+    // the welded mesh its normals).
+    out.mesh.vertices.shrink_to_fit();
+    out.mesh.triangles.shrink_to_fit();
+    out.edge_keys.shrink_to_fit();
     return out;
 }
 

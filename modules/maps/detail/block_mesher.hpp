@@ -28,7 +28,7 @@
 namespace lidarmesh::maps_detail {
 
 struct BlockMesh {
-    TriangleMesh mesh;                     // world frame, triangle normals towards free space
+    TriangleMesh mesh;                     // world frame, wound towards free space, no normals
     std::vector<std::uint64_t> edge_keys;  // per vertex
     std::uint8_t signs = 0;  // of the observed samples: bit 0 negative, bit 1 positive
 
