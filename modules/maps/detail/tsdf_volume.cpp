@@ -14,6 +14,7 @@
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tools/VolumeToMesh.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "core/voxel_table.hpp"
 
@@ -174,11 +175,6 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
     IntegrationScratch& scratch = grids_->scratch;
     const bool use_normals = params_.min_cosine < 1.0 && normals.size() == points.size();
     const RayTracer tracer(params_, origin);
-    const std::size_t tasks = (points.size() + kRaysPerTask - 1) / kRaysPerTask;
-    if (scratch.traced.size() < tasks) {
-        scratch.traced.resize(tasks);
-        scratch.reached.resize(tasks);
-    }
     auto shardOf = [](const Voxel& leaf) {
         const auto h =
             (static_cast<std::uint64_t>(static_cast<std::uint32_t>(leaf.x())) * 73856093u) ^
@@ -187,88 +183,103 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
         return static_cast<std::size_t>((h * 0x9E3779B97F4A7C15ull) >> 58);  // 64 shards
     };
     static_assert(kShards == 64, "shardOf keeps 6 bits");
-    tbb::parallel_for(std::size_t{0}, tasks, [&](std::size_t k) {
-        auto& out = scratch.traced[k];
-        for (auto& shard : out) shard.clear();
-        std::vector<Voxel>& reached = scratch.reached[k];
-        reached.clear();
-        Voxel last(std::numeric_limits<int>::min(), 0, 0);
-        std::vector<SampleUpdate>* bucket = nullptr;
-        const std::size_t end = std::min(points.size(), (k + 1) * kRaysPerTask);
-        for (std::size_t i = k * kRaysPerTask; i < end; ++i) {
-            tracer.trace(points[i], use_normals ? &normals[i] : nullptr,
-                         [&](const openvdb::Coord& c, float d, float w) {
-                             const Voxel leaf(c.x() >> kBlockShift, c.y() >> kBlockShift,
-                                              c.z() >> kBlockShift);
-                             if (leaf != last) {
-                                 last = leaf;
-                                 reached.push_back(leaf);
-                                 bucket = &out[shardOf(leaf)];
-                             }
-                             bucket->push_back({c, d, w});
-                         });
-        }
-    });
-
     std::vector<LeafUpdates>& leaves = scratch.leaves;
     VoxelTable& leaf_index = scratch.leaf_index;
     for (const Voxel& v : scratch.leaf_coords) leaf_index.erase(v);
     scratch.leaf_coords.clear();
     leaves.clear();
-    for (std::size_t k = 0; k < tasks; ++k) {
-        for (const Voxel& leaf : scratch.reached[k]) {
-            const auto [slot, inserted] =
-                leaf_index.insert(leaf, static_cast<std::uint32_t>(leaves.size()));
-            if (!inserted) continue;
-            // Times kBlockSize, not << kBlockShift: leaves left of the origin are negative, and
-            // shifting a negative int left is undefined before C++20.
-            const openvdb::Coord c(leaf.x() * kBlockSize, leaf.y() * kBlockSize,
-                                   leaf.z() * kBlockSize);
-            LeafUpdates l;
-            l.distance = grids_->distance->tree().touchLeaf(c);
-            l.weight = grids_->weight->tree().touchLeaf(c);
-            leaves.push_back(l);
-            scratch.leaf_coords.push_back(leaf);
-        }
-    }
-
+    // (2) and (3) for the `tasks` of a round.
     // A sample farther than a cell diagonal from the zero level, before and after, on the same
     // side, moves no vertex: its change does not count (see BlockChanges).
     const auto near = static_cast<float>(std::sqrt(3.0) * params_.voxel_size);
-    tbb::parallel_for(std::size_t{0}, kShards, [&](std::size_t shard) {
-        constexpr int low = kBlockSize - 1;
-        Voxel last(std::numeric_limits<int>::min(), 0, 0);
-        LeafUpdates* l = nullptr;
+    auto updateLeaves = [&](std::size_t tasks) {
         for (std::size_t k = 0; k < tasks; ++k) {
-            for (const SampleUpdate& u : scratch.traced[k][shard]) {
-                const Voxel leaf(u.c.x() >> kBlockShift, u.c.y() >> kBlockShift,
-                                 u.c.z() >> kBlockShift);
-                if (leaf != last) {
-                    last = leaf;
-                    l = &leaves[leaf_index.find(leaf)];
-                }
-                const openvdb::Index at = Leaf::coordToOffset(u.c);
-                const float last_w = l->weight->getValue(at);
-                const float last_d = l->distance->getValue(at);
-                const float new_w = last_w + u.w;
-                const float new_d = (last_d * last_w + u.d * u.w) / new_w;
-                l->distance->setValueOn(at, new_d);
-                l->weight->setValueOn(at, new_w);
-                if (last_w <= 0.0F) {
-                    if (std::abs(new_d) < near) l->fresh |= new_d < 0.0F ? 1 : 2;
-                } else if ((new_d < 0.0F) != (last_d < 0.0F) ||
-                           std::min(std::abs(new_d), std::abs(last_d)) < near) {
-                    l->change = std::max(l->change, std::abs(new_d - last_d));
-                }
-                for (int axis = 0; axis < 3; ++axis) {
-                    const int local = u.c[axis] & low;
-                    if (local <= margin) l->faces |= static_cast<std::uint8_t>(1 << axis);
-                    if (local >= kBlockSize - margin)
-                        l->faces |= static_cast<std::uint8_t>(8 << axis);
-                }
+            for (const Voxel& leaf : scratch.reached[k]) {
+                const auto [slot, inserted] =
+                    leaf_index.insert(leaf, static_cast<std::uint32_t>(leaves.size()));
+                if (!inserted) continue;
+                // Times kBlockSize, not << kBlockShift: leaves left of the origin are negative,
+                // and shifting a negative int left is undefined before C++20.
+                const openvdb::Coord c(leaf.x() * kBlockSize, leaf.y() * kBlockSize,
+                                       leaf.z() * kBlockSize);
+                LeafUpdates l;
+                l.distance = grids_->distance->tree().touchLeaf(c);
+                l.weight = grids_->weight->tree().touchLeaf(c);
+                leaves.push_back(l);
+                scratch.leaf_coords.push_back(leaf);
             }
         }
-    });
+        tbb::parallel_for(std::size_t{0}, kShards, [&](std::size_t shard) {
+            constexpr int low = kBlockSize - 1;
+            Voxel last(std::numeric_limits<int>::min(), 0, 0);
+            LeafUpdates* l = nullptr;
+            for (std::size_t k = 0; k < tasks; ++k) {
+                for (const SampleUpdate& u : scratch.traced[k][shard]) {
+                    const Voxel leaf(u.c.x() >> kBlockShift, u.c.y() >> kBlockShift,
+                                     u.c.z() >> kBlockShift);
+                    if (leaf != last) {
+                        last = leaf;
+                        l = &leaves[leaf_index.find(leaf)];
+                    }
+                    const openvdb::Index at = Leaf::coordToOffset(u.c);
+                    const float last_w = l->weight->getValue(at);
+                    const float last_d = l->distance->getValue(at);
+                    const float new_w = last_w + u.w;
+                    const float new_d = (last_d * last_w + u.d * u.w) / new_w;
+                    l->distance->setValueOn(at, new_d);
+                    l->weight->setValueOn(at, new_w);
+                    if (last_w <= 0.0F) {
+                        if (std::abs(new_d) < near) l->fresh |= new_d < 0.0F ? 1 : 2;
+                    } else if ((new_d < 0.0F) != (last_d < 0.0F) ||
+                               std::min(std::abs(new_d), std::abs(last_d)) < near) {
+                        l->change = std::max(l->change, std::abs(new_d - last_d));
+                    }
+                    for (int axis = 0; axis < 3; ++axis) {
+                        const int local = u.c[axis] & low;
+                        if (local <= margin) l->faces |= static_cast<std::uint8_t>(1 << axis);
+                        if (local >= kBlockSize - margin)
+                            l->faces |= static_cast<std::uint8_t>(8 << axis);
+                    }
+                }
+            }
+        });
+    };
+    // The rays in rounds of a few tasks a thread, one round after the other (so still in ray
+    // order): the buffers hold a round's updates, not the scan's (all at once, 125 MB of a
+    // city run's heap); the leaves' changes add up over the rounds.
+    const std::size_t tasks_per_round =
+        4 * static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+    const std::size_t all_tasks = (points.size() + kRaysPerTask - 1) / kRaysPerTask;
+    for (std::size_t first = 0; first < all_tasks; first += tasks_per_round) {
+        const std::size_t tasks = std::min(tasks_per_round, all_tasks - first);
+        if (scratch.traced.size() < tasks) {
+            scratch.traced.resize(tasks);
+            scratch.reached.resize(tasks);
+        }
+        tbb::parallel_for(std::size_t{0}, tasks, [&](std::size_t k) {
+            auto& out = scratch.traced[k];
+            for (auto& shard : out) shard.clear();
+            std::vector<Voxel>& reached = scratch.reached[k];
+            reached.clear();
+            Voxel last(std::numeric_limits<int>::min(), 0, 0);
+            std::vector<SampleUpdate>* bucket = nullptr;
+            const std::size_t end = std::min(points.size(), (first + k + 1) * kRaysPerTask);
+            for (std::size_t i = (first + k) * kRaysPerTask; i < end; ++i) {
+                tracer.trace(points[i], use_normals ? &normals[i] : nullptr,
+                             [&](const openvdb::Coord& c, float d, float w) {
+                                 const Voxel leaf(c.x() >> kBlockShift, c.y() >> kBlockShift,
+                                                  c.z() >> kBlockShift);
+                                 if (leaf != last) {
+                                     last = leaf;
+                                     reached.push_back(leaf);
+                                     bucket = &out[shardOf(leaf)];
+                                 }
+                                 bucket->push_back({c, d, w});
+                             });
+            }
+        });
+        updateLeaves(tasks);
+    }
 
     // Each leaf, and its neighbours on the sides it touched within their reach (with the
     // leaf's largest change: a bound on the change of the samples they share).
