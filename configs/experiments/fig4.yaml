@@ -1,9 +1,11 @@
-# PUMA's Fig. 4: map memory over frames of PUMA's mesh, a TSDF, surfels and a point map, on an
-# urban (city, like KITTI 07) and a rural (like KITTI 04) simulated sequence. The maps are built
-# at the ground-truth poses (poses.source: ground_truth): the memory of a map depends on what
-# it integrates, not on how the poses were found, and this skips 30 minutes of Poisson re-meshing
-# for the mesh map's odometry. The point map keeps every scan (KISS-ICP's 0.5 m voxels of up to
-# 20 points, no range crop): the "points" of the figure.
+# PUMA's Fig. 4: map memory over frames of PUMA's mesh, the real-time block mesh
+# (configs/realtime.yaml: a TSDF near the sensor, mesh tiles behind it), a TSDF, surfels and
+# a point map, on an urban (city, like KITTI 07) and a rural (like KITTI 04) simulated
+# sequence. The maps are built at the ground-truth poses (poses.source: ground_truth): the
+# memory of a map depends on what it integrates, not on how the poses were found, and this
+# skips 30 minutes of Poisson re-meshing for the mesh map's odometry. The point map keeps
+# every scan (KISS-ICP's 0.5 m voxels of up to 20 points, no range crop): the "points" of the
+# figure.
 #
 #   lidarmesh experiment configs/experiments/fig4.yaml --workers 1
 #   -> results/fig4/curves/memory.map_bytes.csv    bytes of each map in memory, per frame
@@ -27,6 +29,7 @@ datasets:
                              ground_truth: {enabled: false}}}
 variants:
   - {name: mesh, base: ../puma.yaml, overrides: {poses.source: ground_truth, map.remesh_every: 30}}
+  - {name: realtime, base: ../realtime.yaml, overrides: {poses.source: ground_truth}}
   - {name: tsdf, base: ../baselines/tsdf.yaml,
      overrides: {poses.source: ground_truth, map.remesh_every: 100000}}
   - {name: surfel, base: ../baselines/surfel.yaml, overrides: {poses.source: ground_truth}}

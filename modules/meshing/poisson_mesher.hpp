@@ -33,6 +33,11 @@ public:
         // Drop vertices farther than this from every input point [m], with their triangles;
         // 0 keeps them (the reference). Removes Poisson's extrapolated membranes outright.
         double max_distance = 0.0;
+        // pcl: the depths from which PoissonRecon solves the Laplacian and extracts the
+        // iso-surface block by block (Kazhdan et al. 2006, Sec. 6), which bounds the memory of
+        // those steps at the cost of some time; PCL's defaults.
+        int solver_divide = 8;
+        int iso_divide = 8;
         template <class V>
         void fields(V& v) {
             v("backend", backend, Choices{"open3d", "pcl"}, "Poisson implementation");
@@ -46,6 +51,8 @@ public:
               "density support: count radius [m], 0 = 2 finest cells");
             v("max_distance", max_distance,
               "drop vertices farther than this from the input points [m], 0 = keep all");
+            v("solver_divide", solver_divide, "pcl: depth of the block Gauss-Seidel solver");
+            v("iso_divide", iso_divide, "pcl: depth of the block iso-surface extraction");
         }
         void validate(const ConfigNode& node) const {
             require(depth >= 1 && depth <= 16, node, "depth", "in [1, 16]", depth);
@@ -55,6 +62,8 @@ public:
             require(!(backend == "pcl" && density == "octree"), node, "density",
                     "support with backend pcl (pcl::Poisson returns no octree densities)", density);
             require(max_distance >= 0.0, node, "max_distance", ">= 0", max_distance);
+            require(solver_divide >= 1, node, "solver_divide", ">= 1", solver_divide);
+            require(iso_divide >= 1, node, "iso_divide", ">= 1", iso_divide);
         }
     };
     explicit PoissonMesher(const Config& config) : config_(config) {}

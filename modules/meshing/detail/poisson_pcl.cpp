@@ -28,6 +28,8 @@ TriangleMesh poissonPcl(const PointCloud& points, const PoissonMesher::Config& c
     pcl::Poisson<pcl::PointNormal> poisson;
     poisson.setDepth(config.depth);
     poisson.setScale(static_cast<float>(config.scale));
+    poisson.setSolverDivide(config.solver_divide);
+    poisson.setIsoDivide(config.iso_divide);
     poisson.setThreads(config.threads > 0
                            ? config.threads
                            : static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
