@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -67,6 +68,40 @@ void checkUtf8(const std::string& text, const std::string& file) {
                       " is not UTF-8; a YAML file is UTF-8 text (convert it, e.g. iconv -f "
                       "latin1 -t utf-8)");
 }
+
+// YAML limits an implicit key (one not written after "? ") to 1024 characters (YAML 1.2,
+// 7.4.2); past it yaml-cpp reports the flow or block around the key instead. The line of the
+// first longer word that a ':' ends, and its length.
+std::optional<std::pair<int, std::size_t>> overlongKey(const std::string& text) {
+    constexpr std::size_t kMaxKey = 1024;
+    int line = 1;
+    std::size_t word = 0;  // start of the current word
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == ':' && i - word > kMaxKey) return std::make_pair(line, i - word);
+        if (c == '\n') ++line;
+        if (c == '\n' || c == ' ' || c == '\t' || c == ',' || c == '{' || c == '[' || c == ':') {
+            word = i + 1;
+        }
+    }
+    return std::nullopt;
+}
+
+// Whether any line holds more than blanks, a comment or a document marker.
+bool hasContent(const std::string& text) {
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) {
+        const std::size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        if (line.compare(first, 3, "---") == 0 || line.compare(first, 3, "...") == 0) {
+            const std::size_t rest = line.find_first_not_of(" \t\r", first + 3);
+            if (rest == std::string::npos || line[rest] == '#') continue;
+        }
+        return true;
+    }
+    return false;
+}
 }  // namespace
 
 ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path, int line)
@@ -84,6 +119,12 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& file) {
         }
         return ConfigNode(root, file, "", lineOf(root, 1));
     } catch (const YAML::Exception& e) {
+        if (const auto key = overlongKey(text)) {
+            throw ConfigError(file + ":" + std::to_string(key->first) + ": a key of " +
+                              std::to_string(key->second) +
+                              " characters; YAML allows at most 1024 in a key (yaml-cpp: " + e.msg +
+                              ")");
+        }
         throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) +
                           ": invalid YAML: " + e.msg);
     }
@@ -99,6 +140,13 @@ ConfigNode ConfigNode::load(const std::string& file) {
     if (!in) throw ConfigError(file + ": cannot open the configuration file");
     std::stringstream text;
     text << in.rdbuf();
+    // An empty file is most likely the wrong one: running on every default would hide that.
+    if (!hasContent(text.str())) {
+        throw ConfigError(file +
+                          ": holds no configuration (empty, or only comments); write {} to run "
+                          "with every default, or start from one, e.g. base: "
+                          "configs/frame_to_map.yaml");
+    }
     return parse(text.str(), file);
 }
 

@@ -194,3 +194,35 @@ TEST_CASE("a YAML file that is not UTF-8 is a ConfigError naming the line and by
           "map:\n  voxel_size: 0.5  # caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x9a\x97\n");
     CHECK_NOTHROW(loadLayered((dir / "utf8.yaml").string(), noCheck));
 }
+
+TEST_CASE("an empty YAML file is a ConfigError; {} runs with the defaults",
+          "[config][layers][badinput]") {
+    const auto dir = test::scratchDir("config_empty");
+    for (const std::string text : {"", "\n\n", "# only a comment\n  # and another\n", "---\n"}) {
+        write(dir / "empty.yaml", text);
+        REQUIRE_THROWS_WITH(
+            loadLayered((dir / "empty.yaml").string(), noCheck),
+            Catch::Contains("empty.yaml: holds no configuration") && Catch::Contains("write {}"));
+    }
+    write(dir / "defaults.yaml", "# every default\n{}\n");
+    CHECK_NOTHROW(loadLayered((dir / "defaults.yaml").string(), noCheck));
+    write(dir / "child.yaml", "base: empty.yaml\n");
+    REQUIRE_THROWS_WITH(loadLayered((dir / "child.yaml").string(), noCheck),
+                        Catch::Contains("empty.yaml: holds no configuration"));
+}
+
+TEST_CASE("a YAML key over 1024 characters is named as such, not as yaml-cpp's flow error",
+          "[config][layers][badinput]") {
+    const auto dir = test::scratchDir("config_long_key");
+    const std::string key(5000, 'k');
+    write(dir / "block.yaml", "map:\n  " + key + ": 1\n");
+    REQUIRE_THROWS_WITH(loadLayered((dir / "block.yaml").string(), noCheck),
+                        Catch::Contains("block.yaml:2: a key of 5000 characters") &&
+                            Catch::Contains("at most 1024"));
+    write(dir / "flow.yaml", "preprocess: {voxel: 0.5}\nmap: {" + key + ": 1}\n");
+    REQUIRE_THROWS_WITH(loadLayered((dir / "flow.yaml").string(), noCheck),
+                        Catch::Contains("flow.yaml:2: a key of 5000 characters"));
+    // A long value is fine.
+    write(dir / "value.yaml", "description: " + std::string(5000, 'v') + "\n");
+    CHECK_NOTHROW(loadLayered((dir / "value.yaml").string(), noCheck));
+}
