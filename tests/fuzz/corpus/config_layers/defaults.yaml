@@ -1,1 +1,2 @@
 # every key at its default
+{}
