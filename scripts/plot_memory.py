@@ -10,7 +10,8 @@ to the run folder's name.
     scripts/plot_memory.py results/puma results/rt --km --rss --out per_km.png
 
 --km puts the distance driven on the x axis (from the run's poses.txt, the poses the map was
-built at), so drives of different lengths compare per km; --rss adds the process's resident
+built at), so drives of different lengths compare per km, and labels each curve with its
+growth over the second half of the drive (MB/km); --rss adds the process's resident
 set (memory.csv's process_rss), what a machine must hold.
 """
 import argparse
@@ -103,7 +104,13 @@ def main():
                 fail(f"{run}: {len(km)} poses for {len(x)} frames of memory.csv")
             x = [km[int(f) - int(columns["frame"][0])] for f in columns["frame"]]
         end = columns["map_bytes"][-1] / 1e6
-        per_km = f", {end / x[-1]:.0f} MB/km" if args.km and x[-1] > 0 else ""
+        # Growth over the second half of the drive: a map bounded by what is near the sensor
+        # stays near 0 however long it is, one that keeps the drive does not.
+        half = len(x) // 2
+        per_km = ""
+        if args.km and x[-1] > x[half]:
+            growth = (columns["map_bytes"][-1] - columns["map_bytes"][half]) / 1e6
+            per_km = f", {growth / (x[-1] - x[half]):+.0f} MB/km over the second half"
         line, = ax.plot(x, [b / 1e6 for b in columns["map_bytes"]], lw=2,
                         label=f"{label} ({end:.1f} MB at the end{per_km})")
         if args.parts:
