@@ -136,8 +136,10 @@ EncodedTile encodeTile(TileGeometry& tile, bool coarse) {
             if (tile.cut[v]) continue;
             for (int a = 0; a < 3; ++a) {
                 const std::int64_t u = tile.vertices[v][a];
-                tile.vertices[v][a] =
-                    static_cast<int>(((u + kHalf) >> kCoarseShift) << kCoarseShift);
+                // Times 2^shift, not << shift: below the tile's corner u is negative, and
+                // shifting a negative value left is undefined before C++20 (UBSan).
+                tile.vertices[v][a] = static_cast<int>(((u + kHalf) >> kCoarseShift) *
+                                                       (std::int64_t{1} << kCoarseShift));
             }
         }
         splitCoordinates(tile.vertices, tile.cut, high, encoded.cut_low_bits);
