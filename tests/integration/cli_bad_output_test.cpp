@@ -10,30 +10,18 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include <sys/wait.h>
 
 #include "support/test_data.hpp"
 
+using lidarmesh::test::readTree;
 using lidarmesh::test::runCli;
 using lidarmesh::test::scratchDir;
 using lidarmesh::test::shippedConfig;
 namespace fs = std::filesystem;
 
 namespace {
-
-// Every file of a folder and its bytes.
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::directory_iterator(dir)) {
-        std::ifstream in(e.path(), std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        files[e.path().filename().string()] = text.str();
-    }
-    return files;
-}
 
 // runCli under a shell's file size limit (`ulimit -f blocks`).
 int runCliWithFileLimit(int blocks, const std::string& args, std::string* output) {
@@ -67,7 +55,7 @@ TEST_CASE("A rerun that cannot write its results leaves the earlier run's folder
     const std::string data = " --data " + (dir / "data").string() + " --sequence 00 --out ";
     REQUIRE(runCli("run --config " + shippedConfig("frame_to_map.yaml") + data + res.string(),
                    &out) == 0);
-    const auto before = snapshot(res);
+    const auto before = readTree(res);
     REQUIRE(before.count("map.ply"));
     REQUIRE(before.at("map.ply").size() > 1000000);
     // Another configuration, and files limited to 200-400 KB (512- or 1024-byte blocks, by the
@@ -84,9 +72,10 @@ TEST_CASE("A rerun that cannot write its results leaves the earlier run's folder
     CHECK_THAT(out, Catch::Contains((res / "map.ply").string()) &&
                         Catch::Contains("File too large") && Catch::Contains("ulimit -f"));
     std::map<std::string, std::string> after;
-    for (const auto& [name, bytes] : snapshot(res)) {
-        // What the failed run had written stays beside, under names no reader takes for results.
-        if (fs::path(name).extension() == ".partial") continue;
+    for (const auto& [name, bytes] : readTree(res)) {
+        // What the failed run had written stays beside, under names no reader takes for results
+        // (files and folders named .partial).
+        if (name.find(".partial") != std::string::npos) continue;
         CHECK(fs::path(name).extension() != ".tmp");
         after[name] = bytes;
     }

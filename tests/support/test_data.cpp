@@ -4,6 +4,8 @@
 #include <unistd.h>
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 
 #include <catch2/catch.hpp>
 
@@ -40,6 +42,17 @@ int runCli(const std::string& args, std::string* output) {
 
 std::string shippedConfig(const std::string& name) {
     return std::string(LIDARMESH_SOURCE_DIR) + "/configs/" + name;
+}
+
+std::map<std::string, std::string> readTree(const std::filesystem::path& root) {
+    std::map<std::string, std::string> files;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+        if (!e.is_regular_file()) continue;
+        std::ifstream in(e.path(), std::ios::binary);
+        files[std::filesystem::relative(e.path(), root).string()] =
+            std::string(std::istreambuf_iterator<char>(in), {});
+    }
+    return files;
 }
 
 }  // namespace lidarmesh::test

@@ -3,6 +3,7 @@
 // clone: tests that need them report "skipped" and pass), and a scratch folder per test.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -16,6 +17,9 @@ std::filesystem::path scratchDir(const std::string& tag);
 
 // Runs the lidarmesh CLI with `args`, returns its exit code; stdout+stderr go to `output`.
 int runCli(const std::string& args, std::string* output = nullptr);
+
+// Every file under `root`, by path relative to it, with its bytes.
+std::map<std::string, std::string> readTree(const std::filesystem::path& root);
 
 // The path of configs/<name> in the source tree.
 std::string shippedConfig(const std::string& name);

@@ -2,8 +2,6 @@
 // the same seed gives the same bytes, and simulation.yaml reproduces the configuration.
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 
 #include <catch2/catch.hpp>
@@ -20,22 +18,11 @@
 
 using namespace lidarmesh;
 using namespace lidarmesh::sim;
+using lidarmesh::test::readTree;
 using lidarmesh::test::scratchDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-// Every file under `root`, by relative path, with its bytes.
-std::map<std::string, std::string> readTree(const fs::path& root) {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(root)) {
-        if (!e.is_regular_file()) continue;
-        std::ifstream in(e.path(), std::ios::binary);
-        files[fs::relative(e.path(), root).string()] =
-            std::string(std::istreambuf_iterator<char>(in), {});
-    }
-    return files;
-}
 
 // A short city drive with everything switched on: moving cars, motion distortion, a dense pass.
 SimulationConfig everythingOn() {
