@@ -1,5 +1,7 @@
 #include "core/triangle_mesh.hpp"
 
+#include <algorithm>
+
 #include <string>
 
 #include "core/error.hpp"
@@ -17,15 +19,21 @@ void TriangleMesh::computeTriangleNormals() {
     }
 }
 
-void TriangleMesh::computeVertexNormals() {
-    vertex_normals.assign(vertices.size(), Eigen::Vector3d::Zero());
-    for (const auto& t : triangles) {
+void TriangleMesh::computeVertexNormals() { computeVertexNormals(0, 0); }
+
+void TriangleMesh::computeVertexNormals(std::size_t first_vertex, std::size_t first_triangle) {
+    vertex_normals.resize(vertices.size());
+    std::fill(vertex_normals.begin() + static_cast<std::ptrdiff_t>(first_vertex),
+              vertex_normals.end(), Eigen::Vector3d::Zero());
+    for (std::size_t i = first_triangle; i < triangles.size(); ++i) {
+        const auto& t = triangles[i];
         // The unnormalised cross product weights each face by twice its area.
         const Eigen::Vector3d n =
             (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]);
         for (int k = 0; k < 3; ++k) vertex_normals[t[k]] += n;
     }
-    for (auto& n : vertex_normals) {
+    for (std::size_t i = first_vertex; i < vertex_normals.size(); ++i) {
+        Eigen::Vector3d& n = vertex_normals[i];
         const double len = n.norm();
         if (len > 0.0) n /= len;
     }

@@ -26,6 +26,10 @@ struct TriangleMesh {
     // area-weighted mean of the adjacent faces.
     void computeTriangleNormals();
     void computeVertexNormals();
+    // computeVertexNormals of the vertices from `first_vertex` on, from the triangles from
+    // `first_triangle` on (which must index only those): a part appended to the mesh gets the
+    // normals it had on its own, the earlier vertices keep theirs.
+    void computeVertexNormals(std::size_t first_vertex, std::size_t first_triangle);
 
     // Keep the vertices whose flag is true, with the triangles whose three vertices are kept;
     // re-indexes triangles and compacts every per-vertex array.

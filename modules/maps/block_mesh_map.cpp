@@ -8,6 +8,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/free_heap.hpp"
 #include "fusion/mesh_decimation.hpp"
 #include "maps/detail/block_mesher.hpp"
 #include "maps/detail/integration_points.hpp"
@@ -272,7 +273,6 @@ void BlockMeshMap::remesh(const std::vector<BlockKey>& keys_in) {
             volume_->readBlock(b, margin(), distance, weight);
             meshes[i] = maps_detail::meshBlock(b, distance, weight, margin(), config_.voxel_size,
                                                config_.min_weight, config_.fill_holes);
-            if (config_.hit_normals == "interpolated") meshes[i].mesh.computeVertexNormals();
         });
     });
     for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -357,18 +357,22 @@ TriangleMesh BlockMeshMap::chunkMesh(BlockKey chunk_key) const {
             }
         }
     }
+    const bool normals = config_.hit_normals == "interpolated";
     TriangleMesh mesh;
     mesh.vertices.reserve(vertices);
-    mesh.vertex_normals.reserve(vertices);
+    if (normals) mesh.vertex_normals.reserve(vertices);
     mesh.triangles.reserve(triangles);
     for (const TriangleMesh* m : parts) {
-        const auto offset = static_cast<int>(mesh.vertices.size());
+        const std::size_t first_vertex = mesh.vertices.size();
+        const std::size_t first_triangle = mesh.triangles.size();
+        const auto offset = static_cast<int>(first_vertex);
         mesh.vertices.insert(mesh.vertices.end(), m->vertices.begin(), m->vertices.end());
-        mesh.vertex_normals.insert(mesh.vertex_normals.end(), m->vertex_normals.begin(),
-                                   m->vertex_normals.end());
         for (const auto& t : m->triangles) {
             mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
         }
+        // Each block's own vertex normals, computed here rather than kept with the block:
+        // only the scene reads them.
+        if (normals) mesh.computeVertexNormals(first_vertex, first_triangle);
     }
     return mesh;
 }
@@ -411,6 +415,9 @@ bool BlockMeshMap::inWindow(const Eigen::Vector3d& chunk_centre) const {
 
 void BlockMeshMap::finish() {
     join();
+    // With eviction the scenes go before the pending blocks are re-meshed: no ray is cast any
+    // more, and the re-meshing would otherwise add to their memory.
+    if (config_.evict_distance > 0.0) releaseScenes();
     if (pending_.empty()) {
         evictAll();
         return;
@@ -423,7 +430,8 @@ void BlockMeshMap::finish() {
     next_report_.integration_ms = 0.0;
     next_report_.extraction_ms = msSince(start);
     start = std::chrono::steady_clock::now();
-    syncScene(*slots_[front_]);
+    // With eviction, evictAll() releases the scenes next: no ray is cast on them any more.
+    if (config_.evict_distance <= 0.0) syncScene(*slots_[front_]);
     next_report_.commit_ms = msSince(start);
     next_report_.remeshed = keys.size();
     report(*slots_[front_]);
@@ -432,12 +440,9 @@ void BlockMeshMap::finish() {
     evictAll();
 }
 
-void BlockMeshMap::evictAll() {
-    // The drive is over: every block joins the tiles, and every tile is final.
-    if (config_.evict_distance <= 0.0) return;
-    // No ray is cast any more: the scenes go first (Embree's BVHs were 93 MB of the end-of-run
-    // peak on a 40-frame city run).
+void BlockMeshMap::releaseScenes() {
     for (auto& slot : slots_) {
+        if (!slot->scene) continue;  // nothing integrated yet
         for (const auto& [chunk, id] : slot->ids) slot->scene->removeBlock(id);
         slot->ids.clear();
         slot->free_ids.clear();
@@ -445,6 +450,15 @@ void BlockMeshMap::evictAll() {
         slot->next_id = 0;
         slot->scene->commit();
     }
+    releaseFreeHeap();
+}
+
+void BlockMeshMap::evictAll() {
+    // The drive is over: every block joins the tiles, and every tile is final.
+    if (config_.evict_distance <= 0.0) return;
+    // No ray is cast any more: the scenes go first (Embree's BVHs were 93 MB of the end-of-run
+    // peak on a 40-frame city run).
+    releaseScenes();
     // Then the blocks one tile column at a time, in column order, rather than the window's
     // mesh welded at once (that was 180-540 MB over the largest per-frame RSS of a city run).
     // A column's blocks reach its own tiles and their neighbours' (cut vertices), so after
@@ -469,6 +483,7 @@ void BlockMeshMap::evictAll() {
                                (static_cast<double>(column.second) + 0.5) * tile, 0.0);
         }
         evictBlocks(keys, later, config_.global_mesh.final_distance > 0.0 ? tile : 0.0);
+        releaseFreeHeap();
     }
     waitForTiles();
     report(*slots_[front_]);

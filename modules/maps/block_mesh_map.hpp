@@ -215,6 +215,8 @@ private:
     void evictFarBlocks(double distance);
     // finish(), with nothing pending: with evict_distance > 0, every block, every tile final.
     void evictAll();
+    // Empties the scenes (each stays, without chunks) and hands the freed heap back.
+    void releaseScenes();
     // Moves `keys` out of the TSDF and the blocks into the tiles (in the background); then the
     // tiles farther than final_distance from every one of `positions` (all, if it is empty)
     // become final.

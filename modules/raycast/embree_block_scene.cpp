@@ -15,7 +15,7 @@ namespace lidarmesh {
 struct EmbreeBlockScene::Impl {
     struct Block {
         RTCGeometry geometry = nullptr;  // null: no such block
-        raycast_detail::TrianglePlanes planes;
+        raycast_detail::HitSurface surface;
     };
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
@@ -77,7 +77,7 @@ void EmbreeBlockScene::setBlocks(
             rtcAttachGeometryByID(s.scene, b.geometry, id);
             ++s.live;
         } else {
-            s.triangles -= b.planes.size();
+            s.triangles -= b.surface.size();
         }
         // New buffers on the attached geometry: Embree rebuilds its BVH at the next commit.
         auto* vertices = static_cast<float*>(
@@ -89,7 +89,7 @@ void EmbreeBlockScene::setBlocks(
         raycast_detail::throwOnDeviceError(s.device, "allocating a block's buffers");
         fills.push_back({mesh, id, vertices, indices});
     }
-    // In parallel, each block's own memory: its buffers and hit planes.
+    // In parallel, each block's own memory: its buffers and hit surface.
     tbb::parallel_for(std::size_t{0}, fills.size(), [&](std::size_t f) {
         const Fill& fill = fills[f];
         const TriangleMesh& mesh = *fill.mesh;
@@ -101,11 +101,11 @@ void EmbreeBlockScene::setBlocks(
             for (int k = 0; k < 3; ++k)
                 fill.indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
         }
-        s.blocks[fill.id].planes.assign(mesh, mesh.vertex_normals.size() == mesh.vertices.size());
+        s.blocks[fill.id].surface.assign(mesh, fill.indices, /*interpolate=*/true);
     });
     for (const Fill& fill : fills) {
         rtcCommitGeometry(s.blocks[fill.id].geometry);
-        s.triangles += s.blocks[fill.id].planes.size();
+        s.triangles += s.blocks[fill.id].surface.size();
         ++s.pending;
     }
 }
@@ -117,8 +117,8 @@ void EmbreeBlockScene::removeBlock(unsigned id) {
     rtcDetachGeometry(s.scene, id);
     rtcReleaseGeometry(b.geometry);
     b.geometry = nullptr;
-    s.triangles -= b.planes.size();
-    b.planes = {};
+    s.triangles -= b.surface.size();
+    b.surface = {};
     --s.live;
     ++s.pending;
 }
@@ -141,7 +141,7 @@ void EmbreeBlockScene::intersect(const std::vector<Eigen::Vector3d>& origins,
     const Impl& s = *impl_;
     raycast_detail::castRays(
         s.live > 0 ? s.scene : nullptr, s.offset, origins, directions, t_near, t_far, hits,
-        [&s](unsigned id) -> const raycast_detail::TrianglePlanes& { return s.blocks[id].planes; });
+        [&s](unsigned id) -> const raycast_detail::HitSurface& { return s.blocks[id].surface; });
 }
 
 std::size_t EmbreeBlockScene::numTriangles() const { return impl_->triangles; }

@@ -33,9 +33,9 @@ public:
 
     // Block `id` (any unsigned, best dense from 0) becomes `mesh` (world frame), replacing
     // what it held; an empty mesh removes it. Seen by rays after the next commit(). With the
-    // mesh's vertex normals, its hits report the normal interpolated there (TrianglePlanes).
+    // mesh's vertex normals, its hits report the normal interpolated there (HitSurface).
     void setBlock(unsigned id, const TriangleMesh& mesh);
-    // setBlock of each (id, mesh), ids distinct: the buffers and hit planes are filled in
+    // setBlock of each (id, mesh), ids distinct: the buffers and hit surfaces are filled in
     // parallel (TBB), the scene itself is changed on the calling thread.
     void setBlocks(const std::vector<std::pair<unsigned, const TriangleMesh*>>& blocks);
     void removeBlock(unsigned id);

@@ -30,7 +30,7 @@ struct EmbreeScene::Impl {
     // Subtracted from vertices and ray origins before they are converted to float.
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
     // Each hit's distance is recomputed exactly from its triangle's plane.
-    raycast_detail::TrianglePlanes planes;
+    raycast_detail::HitSurface surface;
 
     ~Impl() {
         if (scene) rtcReleaseScene(scene);
@@ -41,7 +41,6 @@ struct EmbreeScene::Impl {
 EmbreeScene::EmbreeScene(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
     mesh.validate("EmbreeScene mesh");
     Impl& s = *impl_;
-    s.planes.assign(mesh);
     const std::size_t n = mesh.triangles.size();
     if (n == 0) return;
 
@@ -63,6 +62,8 @@ EmbreeScene::EmbreeScene(const TriangleMesh& mesh) : impl_(std::make_unique<Impl
         for (int k = 0; k < 3; ++k)
             indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
     }
+    // The index buffer lives as long as the geometry, which the scene keeps.
+    s.surface.assign(mesh, indices, /*interpolate=*/false);
     rtcCommitGeometry(geometry);
 
     s.scene = rtcNewScene(s.device);
@@ -80,7 +81,7 @@ EmbreeScene::~EmbreeScene() = default;
 EmbreeScene::EmbreeScene(EmbreeScene&&) noexcept = default;
 EmbreeScene& EmbreeScene::operator=(EmbreeScene&&) noexcept = default;
 
-std::size_t EmbreeScene::numTriangles() const { return impl_ ? impl_->planes.size() : 0; }
+std::size_t EmbreeScene::numTriangles() const { return impl_ ? impl_->surface.size() : 0; }
 
 void EmbreeScene::intersect(const std::vector<Eigen::Vector3d>& origins,
                             const std::vector<Eigen::Vector3d>& directions, double t_near,
@@ -89,7 +90,7 @@ void EmbreeScene::intersect(const std::vector<Eigen::Vector3d>& origins,
     const Eigen::Vector3d offset = impl_ ? impl_->offset : Eigen::Vector3d::Zero();
     raycast_detail::castRays(
         scene, offset, origins, directions, t_near, t_far, hits,
-        [this](unsigned) -> const raycast_detail::TrianglePlanes& { return impl_->planes; });
+        [this](unsigned) -> const raycast_detail::HitSurface& { return impl_->surface; });
 }
 
 }  // namespace lidarmesh

@@ -2,27 +2,17 @@
 
 namespace lidarmesh::raycast_detail {
 
-void TrianglePlanes::assign(const TriangleMesh& mesh, bool interpolate) {
-    const std::size_t n = mesh.triangles.size();
-    normals.resize(n);
-    offsets.resize(n);
-    corner_normals.clear();
+void HitSurface::assign(const TriangleMesh& mesh, const unsigned* embree_indices,
+                        bool interpolate) {
+    vertices = mesh.vertices;
+    vertex_normals.clear();
     if (interpolate && mesh.vertex_normals.size() == mesh.vertices.size()) {
-        corner_normals.resize(3 * n);
-        for (std::size_t i = 0; i < n; ++i) {
-            for (int k = 0; k < 3; ++k) {
-                corner_normals[3 * i + k] = mesh.vertex_normals[mesh.triangles[i][k]].cast<float>();
-            }
-        }
+        vertex_normals.reserve(mesh.vertices.size());
+        for (const Eigen::Vector3d& n : mesh.vertex_normals)
+            vertex_normals.push_back(n.cast<float>());
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto& tri = mesh.triangles[i];
-        const Eigen::Vector3d& v0 = mesh.vertices[tri[0]];
-        const Eigen::Vector3d c = (mesh.vertices[tri[1]] - v0).cross(mesh.vertices[tri[2]] - v0);
-        const double len = c.norm();
-        normals[i] = len > 0.0 ? Eigen::Vector3d(c / len) : Eigen::Vector3d::Zero();
-        offsets[i] = normals[i].dot(v0);
-    }
+    indices = embree_indices;
+    triangles = mesh.triangles.size();
 }
 
 void castStream(RTCScene scene, const Eigen::Vector3d& offset, const Eigen::Vector3d* origins,

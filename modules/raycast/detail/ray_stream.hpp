@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -21,23 +22,44 @@
 
 namespace lidarmesh::raycast_detail {
 
-// Per triangle, in double: the unit normal n (as wound) and n . v0, the triangle's plane.
-// With `interpolate` (and the mesh's vertex normals), also its corners' vertex normals: a hit
-// then reports the normal interpolated at its barycentric coordinates (Phong 1975), which
-// varies continuously across the mesh, while its distance still comes from the plane.
-struct TrianglePlanes {
-    std::vector<Eigen::Vector3d> normals;
-    std::vector<double> offsets;
-    std::vector<Eigen::Vector3f> corner_normals;  // 3 a triangle, or none
-    void assign(const TriangleMesh& mesh, bool interpolate = false);
-    std::size_t size() const { return normals.size(); }
-    // The normal reported for a hit of triangle `tri` at barycentric (u, v) (Embree's).
-    Eigen::Vector3d hitNormal(unsigned tri, float u, float v) const {
-        if (corner_normals.empty()) return normals[tri];
-        const Eigen::Vector3f n = (1.0F - u - v) * corner_normals[3 * tri] +
-                                  u * corner_normals[3 * tri + 1] + v * corner_normals[3 * tri + 2];
+// A geometry's vertices in double (and its vertex normals, or none), beside Embree's float
+// copy: a hit's triangle plane, unit normal n (as wound) and n . v0, is computed from them when
+// the hit is found. Per triangle this costs 3 indices, kept by Embree (`indices`, its index
+// buffer), rather than a plane and three corner normals stored ahead (68 bytes): a scene
+// holds ~1 M triangles and a scan hits ~50 k of them. With vertex normals, a hit reports the
+// normal interpolated at its barycentric coordinates (Phong 1975), which varies continuously
+// across the mesh, while its distance still comes from the plane.
+struct HitSurface {
+    std::vector<Eigen::Vector3d> vertices;
+    std::vector<Eigen::Vector3f> vertex_normals;  // one a vertex, or none
+    const unsigned* indices = nullptr;            // 3 a triangle, owned by the Embree geometry
+    std::size_t triangles = 0;
+
+    // The mesh's vertices, and its vertex normals with `interpolate` (if it has them).
+    void assign(const TriangleMesh& mesh, const unsigned* embree_indices, bool interpolate);
+    std::size_t size() const { return triangles; }
+    std::size_t memoryBytes() const {
+        return vertices.capacity() * sizeof(Eigen::Vector3d) +
+               vertex_normals.capacity() * sizeof(Eigen::Vector3f);
+    }
+    // The plane of triangle `tri`: its unit normal (zero if degenerate) and n . v0.
+    std::pair<Eigen::Vector3d, double> plane(unsigned tri) const {
+        const unsigned* t = indices + 3 * std::size_t{tri};
+        const Eigen::Vector3d& v0 = vertices[t[0]];
+        const Eigen::Vector3d c = (vertices[t[1]] - v0).cross(vertices[t[2]] - v0);
+        const double len = c.norm();
+        const Eigen::Vector3d n = len > 0.0 ? Eigen::Vector3d(c / len) : Eigen::Vector3d::Zero();
+        return {n, n.dot(v0)};
+    }
+    // The normal reported for a hit of triangle `tri` at barycentric (u, v) (Embree's), whose
+    // plane normal is `facet`.
+    Eigen::Vector3d hitNormal(unsigned tri, float u, float v, const Eigen::Vector3d& facet) const {
+        if (vertex_normals.empty()) return facet;
+        const unsigned* t = indices + 3 * std::size_t{tri};
+        const Eigen::Vector3f n = (1.0F - u - v) * vertex_normals[t[0]] + u * vertex_normals[t[1]] +
+                                  v * vertex_normals[t[2]];
         const float length = n.norm();
-        return length > 0.0F ? Eigen::Vector3d((n / length).cast<double>()) : normals[tri];
+        return length > 0.0F ? Eigen::Vector3d((n / length).cast<double>()) : facet;
     }
 };
 
@@ -65,12 +87,12 @@ double refineDistance(const Eigen::Vector3d& origin, const Eigen::Vector3d& dire
                       const Eigen::Vector3d& normal, double plane_offset, float embree_t,
                       double t_near, double t_far);
 
-// RayCaster::intersect on a committed scene; planes_of(geometry id) -> const TrianglePlanes&.
-template <class PlanesOf>
+// RayCaster::intersect on a committed scene; surface_of(geometry id) -> const HitSurface&.
+template <class SurfaceOf>
 void castRays(RTCScene scene, const Eigen::Vector3d& offset,
               const std::vector<Eigen::Vector3d>& origins,
               const std::vector<Eigen::Vector3d>& directions, double t_near, double t_far,
-              std::vector<RayHit>& hits, const PlanesOf& planes_of) {
+              std::vector<RayHit>& hits, const SurfaceOf& surface_of) {
     const std::size_t n = directions.size();
     if (origins.size() != 1 && origins.size() != n) {
         throw DataError("RayCaster::intersect: " + std::to_string(origins.size()) +
@@ -94,14 +116,14 @@ void castRays(RTCScene scene, const Eigen::Vector3d& offset,
                            directions.data() + i, m, near_f, far_f, stream);
                 for (std::size_t k = 0; k < m; ++k) {
                     if (stream[k].geometry == RTC_INVALID_GEOMETRY_ID) continue;
-                    const TrianglePlanes& planes = planes_of(stream[k].geometry);
+                    const HitSurface& surface = surface_of(stream[k].geometry);
                     const unsigned tri = stream[k].triangle;
+                    const auto [normal, offset_along_normal] = surface.plane(tri);
                     RayHit& h = hits[i + k];
                     h.triangle = static_cast<int>(tri);
-                    h.normal = planes.hitNormal(tri, stream[k].u, stream[k].v);
-                    h.t = refineDistance(origins[shared ? 0 : i + k], directions[i + k],
-                                         planes.normals[tri], planes.offsets[tri], stream[k].t,
-                                         near_d, t_far);
+                    h.normal = surface.hitNormal(tri, stream[k].u, stream[k].v, normal);
+                    h.t = refineDistance(origins[shared ? 0 : i + k], directions[i + k], normal,
+                                         offset_along_normal, stream[k].t, near_d, t_far);
                 }
             }
         });
