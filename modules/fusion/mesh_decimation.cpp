@@ -6,7 +6,6 @@
 #include <limits>
 #include <map>
 #include <unordered_map>
-#include <unordered_set>
 
 #include <meshoptimizer.h>
 #include <tbb/blocked_range.h>
@@ -22,26 +21,6 @@ namespace {
 // Halvings of the target before a tile is kept as it was.
 constexpr int kMaxAttempts = 6;
 constexpr double kMinSplitTile = 1.0;  // metres: the smallest quarter a kept tile splits into
-
-struct PositionHash {
-    std::size_t operator()(const Eigen::Vector3d& p) const {
-        std::size_t h = 0;
-        for (int k = 0; k < 3; ++k) {
-            // +0.0 and -0.0 compare equal: hash them alike.
-            const double x = p[k] == 0.0 ? 0.0 : p[k];
-            h = h * 0x9E3779B97F4A7C15ull + std::hash<double>{}(x);
-        }
-        return h;
-    }
-};
-
-struct TriangleHash {
-    std::size_t operator()(const std::array<int, 3>& t) const {
-        return (static_cast<std::size_t>(t[0]) * 73856093u) ^
-               (static_cast<std::size_t>(t[1]) * 19349669u) ^
-               (static_cast<std::size_t>(t[2]) * 83492791u);
-    }
-};
 
 // The triangle's indices rotated so that the smallest comes first (same winding): two copies
 // of one triangle compare equal, its flipped twin (the other face of a thin wall) does not.
@@ -64,25 +43,55 @@ void recomputeNormals(TriangleMesh& mesh, bool vertex_normals) {
 }  // namespace
 
 TriangleMesh weldVertices(const TriangleMesh& mesh) {
-    std::unordered_map<Eigen::Vector3d, int, PositionHash> first;
-    first.reserve(mesh.vertices.size());
-    std::vector<int> remap(mesh.vertices.size());
-    std::vector<bool> keep(mesh.vertices.size(), false);
-    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-        const auto [it, inserted] = first.emplace(mesh.vertices[i], static_cast<int>(i));
-        remap[i] = it->second;
-        keep[i] = inserted;
+    // By sorting rather than hash tables: a tile batch welds ~1 M vertices, and node-based
+    // tables of them were 113 MB of a realtime.yaml run's peak heap; sorted indices take 4
+    // bytes each. Equal positions end adjacent, lowest index first (stable sort), so each
+    // vertex maps to its first copy as a table of first occurrences would map it. (+0.0 and
+    // -0.0 compare equal under both < and ==.)
+    const std::size_t n = mesh.vertices.size();
+    const auto& p = mesh.vertices;
+    std::vector<int> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<int>(i);
+    std::stable_sort(order.begin(), order.end(), [&p](int a, int b) {
+        return std::lexicographical_compare(p[a].data(), p[a].data() + 3, p[b].data(),
+                                            p[b].data() + 3);
+    });
+    std::vector<int> remap(n);
+    std::vector<bool> keep(n, false);
+    for (std::size_t k = 0; k < n;) {
+        const int first = order[k];
+        keep[first] = true;
+        std::size_t j = k;
+        for (; j < n && p[order[j]] == p[first]; ++j) remap[order[j]] = first;
+        k = j;
+    }
+    // The triangles' first copies, in their order: sorted by welded corners (canonical
+    // rotation) and then index, the first of each run is kept.
+    std::vector<std::array<int, 3>> welded(mesh.triangles.size());
+    std::vector<int> candidates;
+    candidates.reserve(mesh.triangles.size());
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const auto& t = mesh.triangles[i];
+        const Eigen::Vector3i w(remap[t[0]], remap[t[1]], remap[t[2]]);
+        if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) continue;
+        welded[i] = canonical(w);
+        candidates.push_back(static_cast<int>(i));
+    }
+    std::vector<int> sorted = candidates;
+    std::sort(sorted.begin(), sorted.end(), [&welded](int a, int b) {
+        return welded[a] != welded[b] ? welded[a] < welded[b] : a < b;
+    });
+    std::vector<bool> first_copy(mesh.triangles.size(), false);
+    for (std::size_t k = 0; k < sorted.size(); ++k) {
+        if (k == 0 || welded[sorted[k]] != welded[sorted[k - 1]]) first_copy[sorted[k]] = true;
     }
     TriangleMesh out = mesh;
     out.triangles.clear();
     out.triangle_normals.clear();
-    std::unordered_set<std::array<int, 3>, TriangleHash> seen;
-    seen.reserve(mesh.triangles.size());
-    for (const auto& t : mesh.triangles) {
-        const Eigen::Vector3i w(remap[t[0]], remap[t[1]], remap[t[2]]);
-        if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) continue;
-        if (!seen.insert(canonical(w)).second) continue;
-        out.triangles.push_back(w);
+    for (const int i : candidates) {
+        if (!first_copy[i]) continue;
+        const auto& t = mesh.triangles[i];
+        out.triangles.emplace_back(remap[t[0]], remap[t[1]], remap[t[2]]);
     }
     out.keepVertices(keep);
     out.removeUnreferencedVertices();

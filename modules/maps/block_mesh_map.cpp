@@ -261,38 +261,49 @@ void BlockMeshMap::waitForTiles() const {
 }
 
 void BlockMeshMap::remesh(const std::vector<BlockKey>& keys_in) {
-    // In parallel: each block reads the field and writes its own mesh.
     std::vector<BlockKey> keys = keys_in;
     std::sort(keys.begin(), keys.end());
-    std::vector<maps_detail::BlockMesh> meshes(keys.size());
-    arena_->execute([&] {
-        tbb::parallel_for(std::size_t{0}, keys.size(), [&](std::size_t i) {
-            constexpr int n = maps_detail::TsdfVolume::kBlockSamples + 6;
-            float distance[n * n * n], weight[n * n * n];
-            const Eigen::Vector3i b = blockCoord(keys[i]);
-            volume_->readBlock(b, margin(), distance, weight);
-            meshes[i] = maps_detail::meshBlock(b, distance, weight, margin(), config_.voxel_size,
-                                               config_.min_weight, config_.fill_holes);
+    // In batches, each replacing its blocks before the next is meshed: a scan re-meshes most
+    // blocks in view, and old and new meshes of all of them at once were a third of the
+    // blocks' memory on top of the map.
+    constexpr std::size_t kBatch = 1024;
+    std::vector<maps_detail::BlockMesh> meshes;
+    for (std::size_t first = 0; first < keys.size(); first += kBatch) {
+        const std::size_t count = std::min(kBatch, keys.size() - first);
+        meshes.assign(count, {});
+        // In parallel: each block reads the field and writes its own mesh.
+        arena_->execute([&] {
+            tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
+                constexpr int n = maps_detail::TsdfVolume::kBlockSamples + 6;
+                float distance[n * n * n], weight[n * n * n];
+                const Eigen::Vector3i b = blockCoord(keys[first + i]);
+                volume_->readBlock(b, margin(), distance, weight);
+                meshes[i] =
+                    maps_detail::meshBlock(b, distance, weight, margin(), config_.voxel_size,
+                                           config_.min_weight, config_.fill_holes);
+            });
         });
-    });
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-        const bool had = blocks_.erase(keys[i]) > 0;
-        const bool has = !meshes[i].mesh.empty();
-        if (has) {
-            empty_signs_.erase(keys[i]);
-            blocks_.emplace(keys[i], std::move(meshes[i]));
-        } else {
-            empty_signs_[keys[i]] = meshes[i].signs;
-        }
-        if (!had && !has) continue;
-        const BlockKey chunk = chunkOf(keys[i]);
-        if (has != had) {
-            int& count = chunk_blocks_[chunk];
-            count += has ? 1 : -1;
-            if (count == 0) chunk_blocks_.erase(chunk);
-        }
-        for (auto& slot : slots_) slot->stale.insert(chunk);
+        for (std::size_t i = 0; i < count; ++i) replaceBlock(keys[first + i], std::move(meshes[i]));
     }
+}
+
+void BlockMeshMap::replaceBlock(BlockKey key, maps_detail::BlockMesh mesh) {
+    const bool had = blocks_.erase(key) > 0;
+    const bool has = !mesh.mesh.empty();
+    if (has) {
+        empty_signs_.erase(key);
+        blocks_.emplace(key, std::move(mesh));
+    } else {
+        empty_signs_[key] = mesh.signs;
+    }
+    if (!had && !has) return;
+    const BlockKey chunk = chunkOf(key);
+    if (has != had) {
+        int& count = chunk_blocks_[chunk];
+        count += has ? 1 : -1;
+        if (count == 0) chunk_blocks_.erase(chunk);
+    }
+    for (auto& slot : slots_) slot->stale.insert(chunk);
 }
 
 void BlockMeshMap::syncScene(SceneSlot& slot) {
@@ -326,17 +337,24 @@ void BlockMeshMap::syncScene(SceneSlot& slot) {
         }
         changed.emplace_back(it->second, chunk);
     }
-    // In id order, so that the scene's changes do not depend on the hash tables' order.
+    // In id order, so that the scene's changes do not depend on the hash tables' order; in
+    // batches, so that only a batch's chunk meshes exist at once besides the scene's copies.
     std::sort(changed.begin(), changed.end());
-    std::vector<TriangleMesh> meshes(changed.size());
-    std::vector<std::pair<unsigned, const TriangleMesh*>> blocks(changed.size());
-    arena_->execute([&] {
-        tbb::parallel_for(std::size_t{0}, changed.size(), [&](std::size_t i) {
-            meshes[i] = chunkMesh(changed[i].second);
-            blocks[i] = {changed[i].first, &meshes[i]};
+    constexpr std::size_t kBatch = 128;
+    std::vector<TriangleMesh> meshes;
+    std::vector<std::pair<unsigned, const TriangleMesh*>> blocks;
+    for (std::size_t first = 0; first < changed.size(); first += kBatch) {
+        const std::size_t count = std::min(kBatch, changed.size() - first);
+        meshes.assign(count, {});
+        blocks.resize(count);
+        arena_->execute([&] {
+            tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
+                meshes[i] = chunkMesh(changed[first + i].second);
+                blocks[i] = {changed[first + i].first, &meshes[i]};
+            });
+            scene.setBlocks(blocks);
         });
-        scene.setBlocks(blocks);
-    });
+    }
     slot.stale.clear();
     scene.commit();
 }

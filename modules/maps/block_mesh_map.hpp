@@ -206,6 +206,8 @@ private:
     void integrateNow(const Scan& scan, const SE3& pose, SceneSlot& slot);
     // Re-meshes the blocks and marks their chunks stale in both slots.
     void remesh(const std::vector<maps_detail::BlockKey>& keys);
+    // Block `key`'s new mesh (empty: it has no surface now), its chunk marked stale.
+    void replaceBlock(maps_detail::BlockKey key, maps_detail::BlockMesh mesh);
     // Sets the slot's scene to the window's chunks as the blocks now are, and commits it.
     void syncScene(SceneSlot& slot);
     TriangleMesh chunkMesh(maps_detail::BlockKey chunk_key) const;
