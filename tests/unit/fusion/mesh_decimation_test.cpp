@@ -121,3 +121,30 @@ TEST_CASE("mesh decimation: a bumpy surface keeps its shape within the bound",
     weld_only.max_error = 0.0;
     CHECK(decimateMesh(bumps, weld_only).triangles.size() == bumps.triangles.size());
 }
+
+TEST_CASE("mesh decimation: welding keeps first copies in order, drops repeats and collapses",
+          "[fusion][decimation]") {
+    TriangleMesh m;
+    // 0 and 3 are one position (+0.0 and -0.0), so are 1 and 4; 5 is 2's twin.
+    m.vertices = {{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {-0.0, 0.0, -0.0},
+                  {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {1.0, 1.0, 0.0}};
+    m.triangles = {
+        {1, 6, 2},  // kept first
+        {3, 4, 5},  // the triangle below, through other copies: kept, it comes first of them
+        {0, 1, 2},  // a repeat of the one before (same corners, same winding): dropped
+        {4, 2, 3},  // the same again, rotated: dropped
+        {0, 2, 1},  // its flipped twin (the other face of a thin wall): kept
+        {0, 3, 6},  // collapses onto an edge once welded: dropped
+    };
+    const TriangleMesh w = weldVertices(m);
+    REQUIRE(w.vertices.size() == 4);
+    // Welded onto the lowest index of each position; the vertices keep their order.
+    CHECK(w.vertices[0] == Eigen::Vector3d(0.0, 0.0, 0.0));
+    CHECK(w.vertices[1] == Eigen::Vector3d(1.0, 0.0, 0.0));
+    CHECK(w.vertices[2] == Eigen::Vector3d(0.0, 1.0, 0.0));
+    CHECK(w.vertices[3] == Eigen::Vector3d(1.0, 1.0, 0.0));
+    REQUIRE(w.triangles.size() == 3);
+    CHECK(w.triangles[0] == Eigen::Vector3i(1, 3, 2));
+    CHECK(w.triangles[1] == Eigen::Vector3i(0, 1, 2));
+    CHECK(w.triangles[2] == Eigen::Vector3i(0, 2, 1));
+}
