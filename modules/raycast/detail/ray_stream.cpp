@@ -4,13 +4,15 @@ namespace lidarmesh::raycast_detail {
 
 void HitSurface::assign(const TriangleMesh& mesh, const unsigned* embree_indices,
                         bool interpolate) {
-    vertices = mesh.vertices;
-    vertex_normals.clear();
+    // New vectors rather than assigned ones: a block's surface is replaced every few scans,
+    // and an assigned vector would keep the capacity of its largest mesh so far.
+    vertices = std::vector<Eigen::Vector3d>(mesh.vertices);
+    std::vector<Eigen::Vector3f> normals;
     if (interpolate && mesh.vertex_normals.size() == mesh.vertices.size()) {
-        vertex_normals.reserve(mesh.vertices.size());
-        for (const Eigen::Vector3d& n : mesh.vertex_normals)
-            vertex_normals.push_back(n.cast<float>());
+        normals.reserve(mesh.vertices.size());
+        for (const Eigen::Vector3d& n : mesh.vertex_normals) normals.push_back(n.cast<float>());
     }
+    vertex_normals = std::move(normals);
     indices = embree_indices;
     triangles = mesh.triangles.size();
 }

@@ -38,10 +38,6 @@ struct HitSurface {
     // The mesh's vertices, and its vertex normals with `interpolate` (if it has them).
     void assign(const TriangleMesh& mesh, const unsigned* embree_indices, bool interpolate);
     std::size_t size() const { return triangles; }
-    std::size_t memoryBytes() const {
-        return vertices.capacity() * sizeof(Eigen::Vector3d) +
-               vertex_normals.capacity() * sizeof(Eigen::Vector3f);
-    }
     // The plane of triangle `tri`: its unit normal (zero if degenerate) and n . v0.
     std::pair<Eigen::Vector3d, double> plane(unsigned tri) const {
         const unsigned* t = indices + 3 * std::size_t{tri};
