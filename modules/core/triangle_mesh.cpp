@@ -1,7 +1,6 @@
 #include "core/triangle_mesh.hpp"
 
 #include <algorithm>
-
 #include <string>
 
 #include "core/error.hpp"

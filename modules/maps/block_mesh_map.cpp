@@ -433,8 +433,9 @@ bool BlockMeshMap::inWindow(const Eigen::Vector3d& chunk_centre) const {
 
 void BlockMeshMap::finish() {
     join();
-    // With eviction the scenes go before the pending blocks are re-meshed: no ray is cast any
-    // more, and the re-meshing would otherwise add to their memory.
+    // With eviction the scenes go first, before the pending blocks are re-meshed and evicted:
+    // no ray is cast any more, and both would otherwise add to their memory (Embree's BVHs
+    // were 93 MB of the end-of-run peak on a 40-frame city run).
     if (config_.evict_distance > 0.0) releaseScenes();
     if (pending_.empty()) {
         evictAll();
@@ -448,7 +449,7 @@ void BlockMeshMap::finish() {
     next_report_.integration_ms = 0.0;
     next_report_.extraction_ms = msSince(start);
     start = std::chrono::steady_clock::now();
-    // With eviction, evictAll() releases the scenes next: no ray is cast on them any more.
+    // With eviction the scenes are gone (above): nothing to bring up to date.
     if (config_.evict_distance <= 0.0) syncScene(*slots_[front_]);
     next_report_.commit_ms = msSince(start);
     next_report_.remeshed = keys.size();
@@ -474,10 +475,7 @@ void BlockMeshMap::releaseScenes() {
 void BlockMeshMap::evictAll() {
     // The drive is over: every block joins the tiles, and every tile is final.
     if (config_.evict_distance <= 0.0) return;
-    // No ray is cast any more: the scenes go first (Embree's BVHs were 93 MB of the end-of-run
-    // peak on a 40-frame city run).
-    releaseScenes();
-    // Then the blocks one tile column at a time, in column order, rather than the window's
+    // The blocks one tile column at a time, in column order, rather than the window's
     // mesh welded at once (that was 180-540 MB over the largest per-frame RSS of a city run).
     // A column's blocks reach its own tiles and their neighbours' (cut vertices), so after
     // each column the tiles farther than a tile from every column still to come are final.

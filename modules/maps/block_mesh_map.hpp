@@ -215,7 +215,8 @@ private:
     // Moves the blocks farther than `distance` from origin_ out of the TSDF into the tiles;
     // then finalises the tiles beyond final_distance.
     void evictFarBlocks(double distance);
-    // finish(), with nothing pending: with evict_distance > 0, every block, every tile final.
+    // finish(), with nothing pending and the scenes released: with evict_distance > 0, every
+    // block, every tile final.
     void evictAll();
     // Empties the scenes (each stays, without chunks) and hands the freed heap back.
     void releaseScenes();
