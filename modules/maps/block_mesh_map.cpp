@@ -408,8 +408,7 @@ void BlockMeshMap::report(const SceneSlot& slot) {
         std::lock_guard<std::mutex> lock(tiles_mutex_);
         r.tiles = tile_sizes_;
     }
-    r.memory = {{"tsdf_grid", volume_->distanceBytes()},
-                {"weight_grid", volume_->weightBytes()},
+    r.memory = {{"tsdf_grid", volume_->gridBytes()},
                 {"block_meshes", meshes},
                 {"global_mesh", r.tiles.memory_geometry},
                 {"global_mesh_attributes", r.tiles.memory_attributes}};
@@ -524,11 +523,8 @@ std::size_t BlockMeshMap::memoryBytes() const {
 
 std::vector<std::pair<std::string, std::size_t>> BlockMeshMap::memoryParts() const {
     if (!report_.memory.empty()) return report_.memory;
-    return {{"tsdf_grid", 0},
-            {"weight_grid", 0},
-            {"block_meshes", 0},
-            {"global_mesh", 0},
-            {"global_mesh_attributes", 0}};
+    return {
+        {"tsdf_grid", 0}, {"block_meshes", 0}, {"global_mesh", 0}, {"global_mesh_attributes", 0}};
 }
 
 std::vector<std::pair<std::string, double>> BlockMeshMap::statistics() const {

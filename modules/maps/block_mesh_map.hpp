@@ -168,8 +168,8 @@ public:
     void integrate(const Scan& scan, const SE3& pose) override;
     RegistrationTarget target() const override;
     std::size_t memoryBytes() const override;
-    // tsdf_grid, weight_grid, block_meshes, global_mesh and global_mesh_attributes (evicted
-    // blocks' tiles in memory).
+    // tsdf_grid (distances and weights), block_meshes, global_mesh and global_mesh_attributes
+    // (evicted blocks' tiles in memory).
     std::vector<std::pair<std::string, std::size_t>> memoryParts() const override;
     // integration_ms, extraction_ms, commit_ms (the update behind the target, split),
     // blocks_remeshed, blocks_pending (changed, under the tolerance or beyond target_range),

@@ -47,12 +47,10 @@ void TsdfMap::integrate(const Scan& scan, const SE3& pose) {
     }
 }
 
-std::size_t TsdfMap::memoryBytes() const {
-    return volume_->distanceBytes() + volume_->weightBytes();
-}
+std::size_t TsdfMap::memoryBytes() const { return volume_->gridBytes(); }
 
 std::vector<std::pair<std::string, std::size_t>> TsdfMap::memoryParts() const {
-    return {{"tsdf_grid", volume_->distanceBytes()}, {"weight_grid", volume_->weightBytes()}};
+    return {{"tsdf_grid", volume_->gridBytes()}};
 }
 
 std::optional<TriangleMesh> TsdfMap::mesh() const {

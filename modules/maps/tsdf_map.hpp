@@ -62,9 +62,11 @@ public:
 
     std::vector<TargetKind> provides() const override { return {TargetKind::Mesh}; }
     void integrate(const Scan& scan, const SE3& pose) override;
-    RegistrationTarget target() const override { return RegistrationTarget::ofMesh(target_, version_); }
+    RegistrationTarget target() const override {
+        return RegistrationTarget::ofMesh(target_, version_);
+    }
     std::size_t memoryBytes() const override;
-    // tsdf_grid, weight_grid.
+    // tsdf_grid (distances and weights).
     std::vector<std::pair<std::string, std::size_t>> memoryParts() const override;
     // The zero level of the whole field.
     std::optional<TriangleMesh> mesh() const override;

@@ -17,6 +17,7 @@
 #include <tbb/task_arena.h>
 
 #include "core/voxel_table.hpp"
+#include "maps/detail/tsdf_sample.hpp"
 
 namespace lidarmesh::maps_detail {
 
@@ -89,11 +90,11 @@ private:
     openvdb::Vec3d eye_;
 };
 
-// One sample update of a scan, as the ray tracer emits it.
+// One sample update of a scan, as the ray tracer emits it, in the leaf of its run.
 struct SampleUpdate {
-    openvdb::Coord c;
     float d;
     float w;
+    std::uint16_t offset;  // in the leaf (LeafNode::coordToOffset)
 };
 
 // Rays per parallel tracing task.
@@ -104,10 +105,9 @@ constexpr std::size_t kRaysPerTask = 2048;
 // The per-scan buffers of the parallel integration, kept from scan to scan: allocating and
 // zeroing them afresh was a third of its time.
 struct IntegrationScratch {
-    using Leaf = openvdb::FloatGrid::TreeType::LeafNodeType;
+    using Leaf = openvdb::Int32Grid::TreeType::LeafNodeType;
     struct LeafUpdates {
-        Leaf* distance = nullptr;
-        Leaf* weight = nullptr;
+        Leaf* samples = nullptr;
         float change = 0.0F;     // largest change of a distance near the surface
         std::uint8_t fresh = 0;  // signs of first-seen samples near the surface (1: -, 2: +)
         // Sides with a changed sample within the reach of a neighbour's cells (bits 0-2: low
@@ -116,53 +116,67 @@ struct IntegrationScratch {
     };
     // Leaves fall into kShards by a hash of their key: a leaf's updates all go to one shard.
     static constexpr std::size_t kShards = 64;
-    // Per tracing task: its updates by shard, in ray order; the leaves it reached, in order
-    // of first reach along its rays (a leaf may repeat).
-    std::vector<std::array<std::vector<SampleUpdate>, kShards>> traced;
-    std::vector<std::vector<Voxel>> reached;
+    static constexpr std::uint32_t kNoRun = ~std::uint32_t{0};
+    // A tracing task's consecutive updates in one leaf, chained to its next run in the same
+    // shard, so a shard reads its own runs only.
+    struct UpdateRun {
+        Voxel leaf;
+        std::uint32_t begin = 0, end = 0;  // in the task's updates
+        std::uint32_t next = kNoRun;
+    };
+    // Per tracing task: its updates and runs in ray order (the runs' leaves, in order of reach
+    // along its rays, may repeat), and each shard's first and last run. One flat buffer a task:
+    // per-shard buffers kept the capacity of each shard's busiest scan, 45 MB of a city run.
+    struct TracedTask {
+        std::vector<SampleUpdate> updates;
+        std::vector<UpdateRun> runs;
+        std::array<std::uint32_t, kShards> first{}, last{};
+    };
+    std::vector<TracedTask> traced;
     std::vector<LeafUpdates> leaves;
     VoxelTable leaf_index{4096};  // leaf coordinate -> index in leaves
     std::vector<Voxel> leaf_coords;
 };
 
+// One grid of packed samples (tsdf_sample.hpp): distance and weight side by side, half the
+// memory of a float grid of each, and one leaf to find per update instead of two.
 struct TsdfVolume::Grids {
-    openvdb::FloatGrid::Ptr distance;
-    openvdb::FloatGrid::Ptr weight;
+    explicit Grids(float truncation) : codec(truncation) {}
+    TsdfSampleCodec codec;
+    openvdb::Int32Grid::Ptr samples;
     IntegrationScratch scratch;
 };
 
-TsdfVolume::TsdfVolume(const TsdfParams& params) : params_(params), grids_(new Grids) {
+TsdfVolume::TsdfVolume(const TsdfParams& params)
+    : params_(params), grids_(new Grids(static_cast<float>(params.truncation))) {
     initializeOpenVdb();
-    const auto transform = openvdb::math::Transform::createLinearTransform(params.voxel_size);
-    grids_->distance = openvdb::FloatGrid::create(static_cast<float>(params.truncation));
-    grids_->distance->setTransform(transform);
-    grids_->distance->setGridClass(openvdb::GRID_LEVEL_SET);
-    grids_->weight = openvdb::FloatGrid::create(0.0F);
-    grids_->weight->setTransform(transform);
+    grids_->samples = openvdb::Int32Grid::create(grids_->codec.background());
+    grids_->samples->setTransform(
+        openvdb::math::Transform::createLinearTransform(params.voxel_size));
 }
 
 TsdfVolume::~TsdfVolume() = default;
 
 void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
                            const Eigen::Vector3d& origin) {
-    auto distance = grids_->distance->getAccessor();
-    auto weight = grids_->weight->getAccessor();
+    auto samples = grids_->samples->getAccessor();
+    const TsdfSampleCodec& codec = grids_->codec;
     const RayTracer tracer(params_, origin);
     for (const Eigen::Vector3d& p : points) {
         tracer.trace(p, nullptr, [&](const openvdb::Coord& c, float d, float w) {
-            const float last_w = weight.getValue(c);
-            const float last_d = distance.getValue(c);
+            const TsdfSampleCodec::Packed last = samples.getValue(c);
+            const float last_w = codec.weight(last);
             const float new_w = last_w + w;
-            distance.setValue(c, (last_d * last_w + d * w) / new_w);
-            weight.setValue(c, new_w);
+            samples.setValue(c, codec.pack((codec.distance(last) * last_w + d * w) / new_w, new_w));
         });
     }
 }
 
 // The same weighted averages as above, in three steps: (1) rays traced in parallel, each task
-// filing its updates under the shard of their leaf, in ray order; (2) serially, the leaves
-// reached created (a table lookup per leaf a ray enters, not per update); (3) shards updated
-// in parallel, each from the tasks' lists in task order, so straight in the leaves' buffers.
+// keeping its updates in ray order as runs within one leaf, each run chained to the task's
+// next one of the same shard of leaves; (2) serially, the leaves reached created (a table
+// lookup per leaf a ray enters, not per update); (3) shards updated in parallel, each along
+// its chains in task order, so straight in the leaves' buffers.
 // Each sample sees its updates in ray order, whatever the thread count: the result is
 // bit-identical. (Filing each update under its leaf serially, a counting sort, took a quarter
 // of the integration.)
@@ -171,8 +185,12 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
                            const Eigen::Vector3d& origin, int margin, BlockChanges& changed) {
     using Leaf = IntegrationScratch::Leaf;
     using LeafUpdates = IntegrationScratch::LeafUpdates;
+    using UpdateRun = IntegrationScratch::UpdateRun;
+    using TracedTask = IntegrationScratch::TracedTask;
     constexpr std::size_t kShards = IntegrationScratch::kShards;
+    constexpr std::uint32_t kNoRun = IntegrationScratch::kNoRun;
     IntegrationScratch& scratch = grids_->scratch;
+    const TsdfSampleCodec& codec = grids_->codec;
     const bool use_normals = params_.min_cosine < 1.0 && normals.size() == points.size();
     const RayTracer tracer(params_, origin);
     auto shardOf = [](const Voxel& leaf) {
@@ -194,7 +212,8 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
     const auto near = static_cast<float>(std::sqrt(3.0) * params_.voxel_size);
     auto updateLeaves = [&](std::size_t tasks) {
         for (std::size_t k = 0; k < tasks; ++k) {
-            for (const Voxel& leaf : scratch.reached[k]) {
+            for (const UpdateRun& run : scratch.traced[k].runs) {
+                const Voxel& leaf = run.leaf;
                 const auto [slot, inserted] =
                     leaf_index.insert(leaf, static_cast<std::uint32_t>(leaves.size()));
                 if (!inserted) continue;
@@ -203,42 +222,38 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
                 const openvdb::Coord c(leaf.x() * kBlockSize, leaf.y() * kBlockSize,
                                        leaf.z() * kBlockSize);
                 LeafUpdates l;
-                l.distance = grids_->distance->tree().touchLeaf(c);
-                l.weight = grids_->weight->tree().touchLeaf(c);
+                l.samples = grids_->samples->tree().touchLeaf(c);
                 leaves.push_back(l);
                 scratch.leaf_coords.push_back(leaf);
             }
         }
         tbb::parallel_for(std::size_t{0}, kShards, [&](std::size_t shard) {
-            constexpr int low = kBlockSize - 1;
-            Voxel last(std::numeric_limits<int>::min(), 0, 0);
-            LeafUpdates* l = nullptr;
             for (std::size_t k = 0; k < tasks; ++k) {
-                for (const SampleUpdate& u : scratch.traced[k][shard]) {
-                    const Voxel leaf(u.c.x() >> kBlockShift, u.c.y() >> kBlockShift,
-                                     u.c.z() >> kBlockShift);
-                    if (leaf != last) {
-                        last = leaf;
-                        l = &leaves[leaf_index.find(leaf)];
-                    }
-                    const openvdb::Index at = Leaf::coordToOffset(u.c);
-                    const float last_w = l->weight->getValue(at);
-                    const float last_d = l->distance->getValue(at);
-                    const float new_w = last_w + u.w;
-                    const float new_d = (last_d * last_w + u.d * u.w) / new_w;
-                    l->distance->setValueOn(at, new_d);
-                    l->weight->setValueOn(at, new_w);
-                    if (last_w <= 0.0F) {
-                        if (std::abs(new_d) < near) l->fresh |= new_d < 0.0F ? 1 : 2;
-                    } else if ((new_d < 0.0F) != (last_d < 0.0F) ||
-                               std::min(std::abs(new_d), std::abs(last_d)) < near) {
-                        l->change = std::max(l->change, std::abs(new_d - last_d));
-                    }
-                    for (int axis = 0; axis < 3; ++axis) {
-                        const int local = u.c[axis] & low;
-                        if (local <= margin) l->faces |= static_cast<std::uint8_t>(1 << axis);
-                        if (local >= kBlockSize - margin)
-                            l->faces |= static_cast<std::uint8_t>(8 << axis);
+                const TracedTask& task = scratch.traced[k];
+                for (std::uint32_t r = task.first[shard]; r != kNoRun; r = task.runs[r].next) {
+                    const UpdateRun& run = task.runs[r];
+                    LeafUpdates& l = leaves[leaf_index.find(run.leaf)];
+                    for (std::uint32_t i = run.begin; i < run.end; ++i) {
+                        const SampleUpdate& u = task.updates[i];
+                        const TsdfSampleCodec::Packed before = l.samples->getValue(u.offset);
+                        const float last_w = codec.weight(before);
+                        const float last_d = codec.distance(before);
+                        const float new_w = last_w + u.w;
+                        const float new_d = (last_d * last_w + u.d * u.w) / new_w;
+                        l.samples->setValueOn(u.offset, codec.pack(new_d, new_w));
+                        if (last_w <= 0.0F) {
+                            if (std::abs(new_d) < near) l.fresh |= new_d < 0.0F ? 1 : 2;
+                        } else if ((new_d < 0.0F) != (last_d < 0.0F) ||
+                                   std::min(std::abs(new_d), std::abs(last_d)) < near) {
+                            l.change = std::max(l.change, std::abs(new_d - last_d));
+                        }
+                        const openvdb::Coord local = Leaf::offsetToLocalCoord(u.offset);
+                        for (int axis = 0; axis < 3; ++axis) {
+                            if (local[axis] <= margin)
+                                l.faces |= static_cast<std::uint8_t>(1 << axis);
+                            if (local[axis] >= kBlockSize - margin)
+                                l.faces |= static_cast<std::uint8_t>(8 << axis);
+                        }
                     }
                 }
             }
@@ -252,30 +267,40 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
     const std::size_t all_tasks = (points.size() + kRaysPerTask - 1) / kRaysPerTask;
     for (std::size_t first = 0; first < all_tasks; first += tasks_per_round) {
         const std::size_t tasks = std::min(tasks_per_round, all_tasks - first);
-        if (scratch.traced.size() < tasks) {
-            scratch.traced.resize(tasks);
-            scratch.reached.resize(tasks);
-        }
+        if (scratch.traced.size() < tasks) scratch.traced.resize(tasks);
         tbb::parallel_for(std::size_t{0}, tasks, [&](std::size_t k) {
-            auto& out = scratch.traced[k];
-            for (auto& shard : out) shard.clear();
-            std::vector<Voxel>& reached = scratch.reached[k];
-            reached.clear();
+            TracedTask& out = scratch.traced[k];
+            out.updates.clear();
+            out.runs.clear();
+            out.first.fill(kNoRun);
+            out.last.fill(kNoRun);
             Voxel last(std::numeric_limits<int>::min(), 0, 0);
-            std::vector<SampleUpdate>* bucket = nullptr;
             const std::size_t end = std::min(points.size(), (first + k + 1) * kRaysPerTask);
             for (std::size_t i = (first + k) * kRaysPerTask; i < end; ++i) {
                 tracer.trace(points[i], use_normals ? &normals[i] : nullptr,
                              [&](const openvdb::Coord& c, float d, float w) {
                                  const Voxel leaf(c.x() >> kBlockShift, c.y() >> kBlockShift,
                                                   c.z() >> kBlockShift);
+                                 const auto at = static_cast<std::uint32_t>(out.updates.size());
                                  if (leaf != last) {
                                      last = leaf;
-                                     reached.push_back(leaf);
-                                     bucket = &out[shardOf(leaf)];
+                                     if (!out.runs.empty()) out.runs.back().end = at;
+                                     const std::size_t shard = shardOf(leaf);
+                                     const auto r = static_cast<std::uint32_t>(out.runs.size());
+                                     out.runs.push_back({leaf, at, at, kNoRun});
+                                     if (out.last[shard] == kNoRun) {
+                                         out.first[shard] = r;
+                                     } else {
+                                         out.runs[out.last[shard]].next = r;
+                                     }
+                                     out.last[shard] = r;
                                  }
-                                 bucket->push_back({c, d, w});
+                                 out.updates.push_back(
+                                     {d, w, static_cast<std::uint16_t>(Leaf::coordToOffset(c))});
                              });
+            }
+            if (!out.runs.empty()) {
+                out.runs.back().end = static_cast<std::uint32_t>(out.updates.size());
             }
         });
         updateLeaves(tasks);
@@ -303,7 +328,7 @@ void TsdfVolume::integrate(const std::vector<Eigen::Vector3d>& points,
 
 std::vector<BlockKey> TsdfVolume::blockKeys() const {
     std::vector<BlockKey> keys;
-    for (auto leaf = grids_->distance->tree().cbeginLeaf(); leaf; ++leaf) {
+    for (auto leaf = grids_->samples->tree().cbeginLeaf(); leaf; ++leaf) {
         const openvdb::Coord o = leaf->origin();
         keys.push_back(blockKey(o.x() >> kBlockShift, o.y() >> kBlockShift, o.z() >> kBlockShift));
     }
@@ -313,7 +338,8 @@ std::vector<BlockKey> TsdfVolume::blockKeys() const {
 
 void TsdfVolume::readBlock(const Eigen::Vector3i& block, int margin, float* distance,
                            float* weight) const {
-    using Leaf = openvdb::FloatGrid::TreeType::LeafNodeType;
+    using Leaf = openvdb::Int32Grid::TreeType::LeafNodeType;
+    const TsdfSampleCodec& codec = grids_->codec;
     const int n = kBlockSamples + 2 * margin;
     const auto background = static_cast<float>(params_.truncation);
     std::fill(distance, distance + n * n * n, background);
@@ -323,19 +349,16 @@ void TsdfVolume::readBlock(const Eigen::Vector3i& block, int margin, float* dist
     const openvdb::Coord lo(block.x() * kBlockSize - margin, block.y() * kBlockSize - margin,
                             block.z() * kBlockSize - margin);
     const openvdb::Coord hi = lo.offsetBy(n - 1);
-    auto distance_access = grids_->distance->getConstAccessor();
-    auto weight_access = grids_->weight->getConstAccessor();
+    auto access = grids_->samples->getConstAccessor();
     constexpr int mask = ~(kBlockSize - 1);
     for (int lx = lo.x() & mask; lx <= hi.x(); lx += kBlockSize) {
         for (int ly = lo.y() & mask; ly <= hi.y(); ly += kBlockSize) {
             for (int lz = lo.z() & mask; lz <= hi.z(); lz += kBlockSize) {
                 const openvdb::Coord leaf_origin(lx, ly, lz);
-                const Leaf* d_leaf = distance_access.probeConstLeaf(leaf_origin);
-                const Leaf* w_leaf = weight_access.probeConstLeaf(leaf_origin);
-                if (!d_leaf || !w_leaf) continue;
-                // A leaf stores z fastest: each (x, y) row of the overlap is one run in both.
-                const float* d_values = d_leaf->buffer().data();
-                const float* w_values = w_leaf->buffer().data();
+                const Leaf* leaf = access.probeConstLeaf(leaf_origin);
+                if (!leaf) continue;
+                // A leaf stores z fastest: each (x, y) row of the overlap is one run.
+                const TsdfSampleCodec::Packed* values = leaf->buffer().data();
                 const int z0 = std::max(lz, lo.z());
                 const int run = std::min(lz + kBlockSize - 1, hi.z()) - z0 + 1;
                 for (int x = std::max(lx, lo.x()); x <= std::min(lx + kBlockSize - 1, hi.x());
@@ -344,8 +367,10 @@ void TsdfVolume::readBlock(const Eigen::Vector3i& block, int margin, float* dist
                          ++y) {
                         const openvdb::Index from = Leaf::coordToOffset(openvdb::Coord(x, y, z0));
                         const int to = ((x - lo.x()) * n + (y - lo.y())) * n + (z0 - lo.z());
-                        std::copy_n(d_values + from, run, distance + to);
-                        std::copy_n(w_values + from, run, weight + to);
+                        for (int z = 0; z < run; ++z) {
+                            distance[to + z] = codec.distance(values[from + z]);
+                            weight[to + z] = codec.weight(values[from + z]);
+                        }
                     }
                 }
             }
@@ -355,12 +380,32 @@ void TsdfVolume::readBlock(const Eigen::Vector3i& block, int margin, float* dist
 
 TriangleMesh TsdfVolume::extractMesh(double min_weight,
                                      const std::optional<Eigen::AlignedBox3d>& region) const {
-    openvdb::FloatGrid::ConstPtr grid = grids_->distance;
+    // volumeToMesh reads a float level set: the distances of the leaves that meet the region
+    // (all without one), which are then clipped to it exactly.
+    using Leaf = openvdb::Int32Grid::TreeType::LeafNodeType;
+    const TsdfSampleCodec& codec = grids_->codec;
+    const double vs = params_.voxel_size;
+    openvdb::FloatGrid::Ptr grid =
+        openvdb::FloatGrid::create(static_cast<float>(params_.truncation));
+    grid->setTransform(grids_->samples->transformPtr()->copy());
+    grid->setGridClass(openvdb::GRID_LEVEL_SET);
+    for (auto leaf = grids_->samples->tree().cbeginLeaf(); leaf; ++leaf) {
+        if (region) {
+            const openvdb::Coord o = leaf->origin();
+            const Eigen::Vector3d lo = Eigen::Vector3d(o.x(), o.y(), o.z()) * vs;
+            const Eigen::AlignedBox3d box(lo, lo + Eigen::Vector3d::Constant(Leaf::DIM * vs));
+            if (!box.intersects(*region)) continue;
+        }
+        auto* out = grid->tree().touchLeaf(leaf->origin());
+        for (openvdb::Index i = 0; i < Leaf::SIZE; ++i) {
+            out->setValueOnly(i, codec.distance(leaf->getValue(i)));
+        }
+        out->setValueMask(leaf->getValueMask());
+    }
     if (region) {
         const Eigen::Vector3d lo = region->min(), hi = region->max();
-        grid = openvdb::tools::clip(*grids_->distance,
-                                    openvdb::BBoxd(openvdb::Vec3d(lo.x(), lo.y(), lo.z()),
-                                                   openvdb::Vec3d(hi.x(), hi.y(), hi.z())));
+        grid = openvdb::tools::clip(*grid, openvdb::BBoxd(openvdb::Vec3d(lo.x(), lo.y(), lo.z()),
+                                                          openvdb::Vec3d(hi.x(), hi.y(), hi.z())));
     }
     std::vector<openvdb::Vec3s> points;
     std::vector<openvdb::Vec3I> triangles;
@@ -371,8 +416,7 @@ TriangleMesh TsdfVolume::extractMesh(double min_weight,
     mesh.vertices.reserve(points.size());
     std::vector<double> cell_weight(points.size());
     std::vector<bool> keep(points.size());
-    auto weight = grids_->weight->getConstAccessor();
-    const double vs = params_.voxel_size;
+    auto samples = grids_->samples->getConstAccessor();
     for (std::size_t i = 0; i < points.size(); ++i) {
         const openvdb::Vec3s& v = points[i];
         mesh.vertices.emplace_back(v.x(), v.y(), v.z());
@@ -382,7 +426,9 @@ TriangleMesh TsdfVolume::extractMesh(double min_weight,
                                   static_cast<int>(std::floor(v.z() / vs)));
         float w = std::numeric_limits<float>::max();
         for (int k = 0; k < 8; ++k) {
-            w = std::min(w, weight.getValue(base.offsetBy(k & 1, (k >> 1) & 1, (k >> 2) & 1)));
+            w = std::min(
+                w,
+                codec.weight(samples.getValue(base.offsetBy(k & 1, (k >> 1) & 1, (k >> 2) & 1))));
         }
         cell_weight[i] = w;
         keep[i] = w >= min_weight;
@@ -404,29 +450,24 @@ TriangleMesh TsdfVolume::extractMesh(double min_weight,
 }
 
 void TsdfVolume::removeBlocks(const std::vector<BlockKey>& keys) {
-    using Leaf = openvdb::FloatGrid::TreeType::LeafNodeType;
-    const auto background = static_cast<float>(params_.truncation);
+    using Leaf = openvdb::Int32Grid::TreeType::LeafNodeType;
+    const TsdfSampleCodec::Packed background = grids_->codec.background();
     for (const BlockKey key : keys) {
         const Eigen::Vector3i b = blockCoord(key) * kBlockSize;
         const openvdb::Coord origin(b.x(), b.y(), b.z());
-        delete grids_->distance->tree().stealNode<Leaf>(origin, background, false);
-        delete grids_->weight->tree().stealNode<Leaf>(origin, 0.0F, false);
+        delete grids_->samples->tree().stealNode<Leaf>(origin, background, false);
     }
 }
 
 void TsdfVolume::prune(double min_weight) {
-    auto distance = grids_->distance->getAccessor();
+    const TsdfSampleCodec& codec = grids_->codec;
     std::vector<openvdb::Coord> drop;
-    for (auto it = grids_->weight->cbeginValueOn(); it.test(); ++it) {
-        if (*it < min_weight) drop.push_back(it.getCoord());
+    for (auto it = grids_->samples->cbeginValueOn(); it.test(); ++it) {
+        if (codec.weight(*it) < min_weight) drop.push_back(it.getCoord());
     }
-    auto weight = grids_->weight->getAccessor();
-    for (const openvdb::Coord& c : drop) {
-        distance.setValueOff(c, static_cast<float>(params_.truncation));
-        weight.setValueOff(c, 0.0F);
-    }
-    openvdb::tools::pruneInactive(grids_->distance->tree());
-    openvdb::tools::pruneInactive(grids_->weight->tree());
+    auto samples = grids_->samples->getAccessor();
+    for (const openvdb::Coord& c : drop) samples.setValueOff(c, codec.background());
+    openvdb::tools::pruneInactive(grids_->samples->tree());
 }
 
 std::optional<double> TsdfVolume::signedDistance(const Eigen::Vector3d& p,
@@ -437,30 +478,27 @@ std::optional<double> TsdfVolume::signedDistance(const Eigen::Vector3d& p,
     const Eigen::Vector3d t = x - f;
     const openvdb::Coord base(static_cast<int>(f.x()), static_cast<int>(f.y()),
                               static_cast<int>(f.z()));
-    auto distance = grids_->distance->getConstAccessor();
-    auto weight = grids_->weight->getConstAccessor();
+    const TsdfSampleCodec& codec = grids_->codec;
+    auto samples = grids_->samples->getConstAccessor();
     double value = 0.0;
     for (int k = 0; k < 8; ++k) {
         const int dx = k & 1, dy = (k >> 1) & 1, dz = (k >> 2) & 1;
         const openvdb::Coord c = base.offsetBy(dx, dy, dz);
-        if (weight.getValue(c) < min_weight) return std::nullopt;
+        const TsdfSampleCodec::Packed sample = samples.getValue(c);
+        if (codec.weight(sample) < min_weight) return std::nullopt;
         const double w =
             (dx ? t.x() : 1.0 - t.x()) * (dy ? t.y() : 1.0 - t.y()) * (dz ? t.z() : 1.0 - t.z());
-        value += w * distance.getValue(c);
+        value += w * codec.distance(sample);
     }
     return value;
 }
 
 std::size_t TsdfVolume::activeVoxels() const {
-    return static_cast<std::size_t>(grids_->distance->activeVoxelCount());
+    return static_cast<std::size_t>(grids_->samples->activeVoxelCount());
 }
 
-std::size_t TsdfVolume::distanceBytes() const {
-    return static_cast<std::size_t>(grids_->distance->memUsage());
-}
-
-std::size_t TsdfVolume::weightBytes() const {
-    return static_cast<std::size_t>(grids_->weight->memUsage());
+std::size_t TsdfVolume::gridBytes() const {
+    return static_cast<std::size_t>(grids_->samples->memUsage());
 }
 
 }  // namespace lidarmesh::maps_detail

@@ -1,8 +1,9 @@
 #pragma once
-// The truncated signed distance volume behind map: {type: tsdf}, on two OpenVDB float grids
-// (signed distance and weight), in the manner of VDBFusion (Vizzo et al., "VDBFusion: Flexible
-// and Efficient TSDF Integration of Range Sensor Data", Sensors 2022). OpenVDB stays inside
-// tsdf_volume.cpp: its headers are heavy, and nothing else needs them.
+// The truncated signed distance volume behind map: {type: tsdf}, on one OpenVDB grid whose
+// samples hold a signed distance and a weight in 32 bits (tsdf_sample.hpp), in the manner of
+// VDBFusion (Vizzo et al., "VDBFusion: Flexible and Efficient TSDF Integration of Range
+// Sensor Data", Sensors 2022). OpenVDB stays inside tsdf_volume.cpp: its headers are heavy,
+// and nothing else needs them.
 //
 // A sample (i, j, k) sits at world (i, j, k) * voxel_size. Unobserved samples hold the
 // background: distance +truncation, weight 0.
@@ -92,9 +93,8 @@ public:
     std::optional<double> signedDistance(const Eigen::Vector3d& p, double min_weight) const;
 
     std::size_t activeVoxels() const;
-    // The grids' own memory use (openvdb::Grid::memUsage()).
-    std::size_t distanceBytes() const;
-    std::size_t weightBytes() const;
+    // The grid's own memory use (openvdb::Grid::memUsage()): distances and weights.
+    std::size_t gridBytes() const;
 
 private:
     struct Grids;

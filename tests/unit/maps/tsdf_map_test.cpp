@@ -139,8 +139,9 @@ TEST_CASE("tsdf map: a mesh target with triangle normals, re-extracted every k s
     }
     CHECK(map->memoryBytes() > 0);
     const auto parts = map->memoryParts();
-    REQUIRE(parts.size() == 2);
-    CHECK(parts[0].second + parts[1].second == map->memoryBytes());
+    REQUIRE(parts.size() == 1);  // one grid of packed distances and weights
+    CHECK(parts[0].first == "tsdf_grid");
+    CHECK(parts[0].second == map->memoryBytes());
 }
 
 TEST_CASE("tsdf map: weight pruning removes the lightly observed samples", "[maps][tsdf]") {
