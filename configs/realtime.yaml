@@ -60,9 +60,11 @@ map:
   threads: 0
   async: false              # true: re-mesh in the background, latency 1 scan (see above)
   hit_normals: interpolated # vertex normals at the hit: ICP converges (facets: it dithers)
-  # Memory that follows the sensor, not the drive: blocks farther than 100 m (beyond
-  # max_range, target_range and two chunk diagonals) leave the TSDF for 32 m mesh tiles;
-  # tiles farther than 120 m are decimated within 1 cm and written to <out>/mesh_tiles/
-  # (README, "Compact maps"). The poses are those of a map that keeps every block.
-  evict_distance: 100.0
+  # Memory that follows the sensor, not the drive: blocks farther than 85 m (beyond
+  # max_range, target_range and two chunk diagonals: 81.4 m here) leave the TSDF for 32 m
+  # mesh tiles; tiles farther than 120 m are decimated within 1 cm and written to
+  # <out>/mesh_tiles/ (README, "Compact maps"). The poses are those of a map that keeps every
+  # block. 85 against 100 m: peak RSS 558 against 641 MB on city 300 (own poses), poses.txt
+  # identical, F@10cm the same (64.49 %, 90.44 % at ground-truth poses).
+  evict_distance: 85.0
   global_mesh: {tile: 32, final_distance: 120, max_error: 0.01, spill: true}
