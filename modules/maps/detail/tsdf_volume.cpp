@@ -380,8 +380,9 @@ void TsdfVolume::readBlock(const Eigen::Vector3i& block, int margin, float* dist
 
 TriangleMesh TsdfVolume::extractMesh(double min_weight,
                                      const std::optional<Eigen::AlignedBox3d>& region) const {
-    // volumeToMesh reads a float level set: the distances of the leaves that meet the region
-    // (all without one), which are then clipped to it exactly.
+    // volumeToMesh reads a float level set: the distances of the leaves that come within a
+    // voxel of the region (all without one; the voxel covers clip's rounding to whole
+    // samples), which are then clipped to it as before.
     using Leaf = openvdb::Int32Grid::TreeType::LeafNodeType;
     const TsdfSampleCodec& codec = grids_->codec;
     const double vs = params_.voxel_size;
@@ -393,7 +394,8 @@ TriangleMesh TsdfVolume::extractMesh(double min_weight,
         if (region) {
             const openvdb::Coord o = leaf->origin();
             const Eigen::Vector3d lo = Eigen::Vector3d(o.x(), o.y(), o.z()) * vs;
-            const Eigen::AlignedBox3d box(lo, lo + Eigen::Vector3d::Constant(Leaf::DIM * vs));
+            const Eigen::AlignedBox3d box(lo - Eigen::Vector3d::Constant(vs),
+                                          lo + Eigen::Vector3d::Constant((Leaf::DIM + 1) * vs));
             if (!box.intersects(*region)) continue;
         }
         auto* out = grid->tree().touchLeaf(leaf->origin());
