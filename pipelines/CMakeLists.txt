@@ -24,6 +24,15 @@ target_link_libraries(lidarmesh PRIVATE lidarmesh_pipeline CLI11::CLI11 benchmar
 # and code instead of carrying copies of their own (see modules/core/plugin.hpp).
 set_target_properties(lidarmesh PROPERTIES ENABLE_EXPORTS ON)
 lidarmesh_warnings(lidarmesh)
+# jemalloc with one arena behind the CLI (cli/allocator.cpp says why): a lower peak RSS than
+# glibc's malloc for the same output (README, "Compact maps"). The pipeline library and the
+# Python module keep the allocator of the program that loads them.
+option(LIDARMESH_JEMALLOC "Link the lidarmesh executable with jemalloc (libjemalloc-dev)" ON)
+if(LIDARMESH_JEMALLOC)
+  find_library(LIDARMESH_JEMALLOC_LIBRARY NAMES jemalloc REQUIRED)
+  target_link_libraries(lidarmesh PRIVATE ${LIDARMESH_JEMALLOC_LIBRARY})
+  target_compile_definitions(lidarmesh PRIVATE LIDARMESH_JEMALLOC)
+endif()
 
 # The git revision, regenerated at every build (see git_revision.cmake).
 set(revision_header ${CMAKE_BINARY_DIR}/generated/lidarmesh_git_revision.hpp)

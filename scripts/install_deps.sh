@@ -4,7 +4,8 @@
 # librosbag-storage-dev, libsensor-msgs-dev and libroscpp-core-dev: reading and writing ROS 1
 # bags of sensor_msgs/PointCloud2, modules/io/bag_*;
 # clang and libfuzzer-14-dev: the fuzz targets of scripts/fuzz.sh; libzstd-dev: final mesh tiles
-# compressed after meshoptimizer's codecs, modules/maps/detail/tile_codec).
+# compressed after meshoptimizer's codecs, modules/maps/detail/tile_codec; libjemalloc-dev:
+# the CLI's allocator, pipelines/cli/allocator.cpp).
 # Idempotent: when every package is present it returns in about a second without calling apt.
 # Run as root (or with sudo available).
 set -euo pipefail
@@ -15,7 +16,7 @@ PACKAGES=(
   libpcl-dev libflann-dev libnanoflann-dev
   libembree-dev libopen3d-dev libopenvdb-dev
   libcli11-dev catch2 libbenchmark-dev
-  libmeshoptimizer-dev libzstd-dev
+  libmeshoptimizer-dev libzstd-dev libjemalloc-dev
   librosbag-storage-dev libsensor-msgs-dev libroscpp-core-dev
   python3-matplotlib python3-numpy python3-scipy
   python3-dev pybind11-dev

@@ -1,7 +1,8 @@
 # Sourced by scripts/test.sh and scripts/fuzz.sh: the one clang tree with AddressSanitizer and
 # UndefinedBehaviorSanitizer that both use (default build-asan). Everything is built with
 #   -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
-# at -O1 with line tables; LIDARMESH_FUZZ adds libFuzzer's coverage instrumentation
+# at -O1 with line tables, the CLI without jemalloc (the sanitizer runtime owns malloc);
+# LIDARMESH_FUZZ adds libFuzzer's coverage instrumentation
 # (-fsanitize=fuzzer-no-link) to the libraries holding the parsers (core, io, pipeline) and
 # builds tests/fuzz as libFuzzer binaries too (linked with -fsanitize=fuzzer). One tree serves
 # the unit suite and the fuzz targets, so CI compiles the project with sanitizers once.
@@ -19,7 +20,7 @@ configure_asan_tree() {
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_CXX_FLAGS="$asan_flags" -DCMAKE_C_FLAGS="$asan_flags" \
     -DCMAKE_EXE_LINKER_FLAGS="$asan_flags" -DCMAKE_SHARED_LINKER_FLAGS="$asan_flags" \
-    -DLIDARMESH_FUZZ=ON -DLIDARMESH_BUILD_PYTHON=OFF
+    -DLIDARMESH_FUZZ=ON -DLIDARMESH_BUILD_PYTHON=OFF -DLIDARMESH_JEMALLOC=OFF
 }
 
 # Sanitizer reports end the process (and the test) with a non-zero exit.

@@ -53,7 +53,7 @@ case "$sanitize" in
       -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
       -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" \
-      -DLIDARMESH_BUILD_PYTHON=OFF
+      -DLIDARMESH_BUILD_PYTHON=OFF -DLIDARMESH_JEMALLOC=OFF
     targets=(lidarmesh_tests)
     # The concurrent parts: async meshing, parallel association, experiment workers.
     tests_regex="$(grep -v '^#' "$supp/tsan_tests.txt" | paste -sd '|')"
