@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "meshing/detail/point_support.hpp"
 #include "meshing/detail/poisson_backends.hpp"
@@ -65,20 +66,24 @@ void dropDegenerateTriangles(TriangleMesh& mesh) {
 
 TriangleMesh PoissonMesher::reconstruct(const PointCloud& input) const {
     Eigen::Vector3d centre;
-    const PointCloud points = usablePoints(input, centre);
-    if (points.size() < 10) return {};
+    PointCloud usable = usablePoints(input, centre);
+    if (usable.size() < 10) return {};
+    const double cell = meshing_detail::finestCell(usable, config_);
+    // The solver consumes its copy before it solves (poisson_backends.hpp); the density count
+    // and the trim take the same points anew (a pass over them, against seconds of solving).
+    TriangleMesh mesh = config_.backend == "pcl"
+                            ? meshing_detail::poissonPcl(std::move(usable), config_)
+                            : meshing_detail::poissonOpen3d(std::move(usable), config_);
+    const bool counts = config_.density == "support" || config_.max_distance > 0.0;
+    const PointCloud points = counts ? usablePoints(input, centre) : PointCloud{};
     // One kd-tree over the input serves the support density and the trimming.
     std::unique_ptr<meshing_detail::PointSupport> support;
     auto near_input = [&]() -> const meshing_detail::PointSupport& {
         if (!support) support = std::make_unique<meshing_detail::PointSupport>(points.points);
         return *support;
     };
-    TriangleMesh mesh = config_.backend == "pcl" ? meshing_detail::poissonPcl(points, config_)
-                                                 : meshing_detail::poissonOpen3d(points, config_);
     if (config_.density == "support") {
-        const double radius = config_.density_radius > 0.0
-                                  ? config_.density_radius
-                                  : 2.0 * meshing_detail::finestCell(points, config_);
+        const double radius = config_.density_radius > 0.0 ? config_.density_radius : 2.0 * cell;
         mesh.vertex_attributes["density"] = near_input().supportDensity(mesh.vertices, radius);
     }
     if (config_.max_distance > 0.0 && !mesh.vertices.empty()) {

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -118,8 +119,9 @@ TriangleMesh toMesh(pr::CoredVectorMeshData& solved, float scale,
 
 }  // namespace
 
-TriangleMesh poissonPcl(const PointCloud& points, const PoissonMesher::Config& config) {
-    const auto cloud = pclCloud(points);
+TriangleMesh poissonPcl(PointCloud&& points, const PoissonMesher::Config& config) {
+    auto cloud = pclCloud(points);
+    points = PointCloud{};
     const std::lock_guard<std::mutex> lock(solve_mutex);
     pr::CoredVectorMeshData solved;
     pr::Point3D<float> centre;
@@ -137,7 +139,8 @@ TriangleMesh poissonPcl(const PointCloud& points, const PoissonMesher::Config& c
         const int solver_divide = std::max(config.solver_divide, kMinDepth);
         const int iso_divide = std::max(config.iso_divide, kMinDepth);
         tree.setBSplineData(config.depth, pr::Real(1.0 / (1 << config.depth)), true);
-        tree.setTree<pcl::PointNormal>(cloud, config.depth, kMinDepth, config.depth - 2,
+        // The octree holds what it needs of the points: the cloud goes with this call.
+        tree.setTree<pcl::PointNormal>(std::move(cloud), config.depth, kMinDepth, config.depth - 2,
                                        kSamplesPerNode, static_cast<float>(config.scale), centre,
                                        scale, /*useConfidence=*/0, kPointWeight,
                                        /*adaptiveWeights=*/true);

@@ -102,7 +102,7 @@ TEST_CASE("poisson pcl: the mesh is pcl::Poisson's, bit for bit", "[meshing][poi
     const PointCloud& points = centredCity();
     const auto config = pclConfig(8, divide);
     const TriangleMesh expected = pclPoisson(points, config);
-    const TriangleMesh mesh = meshing_detail::poissonPcl(points, config);
+    const TriangleMesh mesh = meshing_detail::poissonPcl(PointCloud(points), config);
     REQUIRE(expected.triangles.size() > 10000);
     REQUIRE(mesh.vertices.size() == expected.vertices.size());
     REQUIRE(mesh.triangles.size() == expected.triangles.size());
@@ -118,11 +118,13 @@ TEST_CASE("poisson pcl: repeated solves return their memory", "[meshing][poisson
     // Depth 9: pcl::Poisson would lose 1023^2 floats (4.2 MB) a solve and keep the octree.
     const PointCloud& points = centredCity();
     const auto config = pclConfig(9, 8);
-    const std::size_t triangles = meshing_detail::poissonPcl(points, config).triangles.size();
+    const std::size_t triangles =
+        meshing_detail::poissonPcl(PointCloud(points), config).triangles.size();
     REQUIRE(triangles > 10000);
     for (int solve = 0; solve < 2; ++solve) {
         const std::size_t before = heapInUse();
-        REQUIRE(meshing_detail::poissonPcl(points, config).triangles.size() == triangles);
+        REQUIRE(meshing_detail::poissonPcl(PointCloud(points), config).triangles.size() ==
+                triangles);
         const std::size_t after = heapInUse();
         INFO("solve " << solve << ": " << before << " bytes in use before, " << after << " after");
         CHECK(after <= before + 64 * 1024);
