@@ -10,7 +10,8 @@
 //    next solve starts, so the last window's octree (about 100 MB at depth 10) stayed
 //    allocated between solves. It is reset as soon as the mesh is out.
 //  - pcl::Poisson (SurfaceReconstruction) builds a kd-tree of its input that the solver never
-//    reads, and hands triangles out as one heap-allocated vector each.
+//    reads, and keeps and hands out each triangle as a heap-allocated vector of its own
+//    (TriangleSink below keeps index triples).
 // It returns no densities: poisson_mesher.cpp counts the input points near each vertex
 // instead. Its diagnostics on stdout are silenced (silenced_stdout.hpp); its warnings on
 // stderr are left alone.
@@ -89,33 +90,66 @@ Eigen::Vector3d fromUnitCube(const pr::Point3D<float>& p, float scale,
     return {x, y, z};
 }
 
-TriangleMesh toMesh(pr::CoredVectorMeshData& solved, float scale,
-                    const pr::Point3D<float>& centre) {
-    TriangleMesh out;
-    const int in_core = static_cast<int>(solved.inCorePoints.size());
-    out.vertices.reserve(static_cast<std::size_t>(in_core + solved.outOfCorePointCount()));
-    for (const auto& p : solved.inCorePoints)
-        out.vertices.push_back(fromUnitCube(p, scale, centre));
-    for (int i = solved.outOfCorePointCount(); i > 0; --i) {
-        pr::Point3D<float> p;
-        solved.nextOutOfCorePoint(p);
-        out.vertices.push_back(fromUnitCube(p, scale, centre));
+// Where the solver puts its iso-surface. pcl::poisson::CoredVectorMeshData keeps each polygon
+// as a vector of its own (about 40 B and a heap allocation a triangle, and the outer vector's
+// growth on top); this keeps index triples, 12 B a triangle. A polygon is kept as its fan of
+// triangles (the solver makes triangles when asked for no polygons: addBarycenter splits the
+// rest). Indices as the solver gives them: an out-of-core vertex k as -(k + 1).
+class TriangleSink final : public pr::CoredMeshData {
+public:
+    void resetIterator() override { next_point_ = next_triangle_ = 0; }
+    int addOutOfCorePoint(const pr::Point3D<float>& p) override {
+        out_of_core_.push_back(p);
+        return static_cast<int>(out_of_core_.size()) - 1;
     }
-    const int polygons = solved.polygonCount();
-    out.triangles.reserve(static_cast<std::size_t>(polygons));
-    std::vector<pr::CoredVertexIndex> polygon;
-    std::vector<int> ids;
-    for (int k = 0; k < polygons; ++k) {
-        solved.nextPolygon(polygon);
-        ids.clear();
-        for (const auto& v : polygon) ids.push_back(v.inCore ? v.idx : v.idx + in_core);
-        // Triangles, unless the solver hands out a polygon: then a fan.
-        for (std::size_t j = 1; j + 1 < ids.size(); ++j) {
-            out.triangles.emplace_back(ids[0], ids[j], ids[j + 1]);
+    int addPolygon(const std::vector<pr::CoredVertexIndex>& polygon) override {
+        for (std::size_t j = 1; j + 1 < polygon.size(); ++j) {
+            triangles_.emplace_back(coded(polygon[0]), coded(polygon[j]), coded(polygon[j + 1]));
         }
+        return static_cast<int>(triangles_.size()) - 1;
     }
-    return out;
-}
+    int nextOutOfCorePoint(pr::Point3D<float>& p) override {
+        if (next_point_ >= out_of_core_.size()) return 0;
+        p = out_of_core_[next_point_++];
+        return 1;
+    }
+    int nextPolygon(std::vector<pr::CoredVertexIndex>& polygon) override {
+        if (next_triangle_ >= triangles_.size()) return 0;
+        const Eigen::Vector3i& t = triangles_[next_triangle_++];
+        polygon.resize(3);
+        for (int k = 0; k < 3; ++k) {
+            polygon[k].inCore = t[k] >= 0;
+            polygon[k].idx = t[k] >= 0 ? t[k] : -t[k] - 1;
+        }
+        return 1;
+    }
+    int outOfCorePointCount() override { return static_cast<int>(out_of_core_.size()); }
+    int polygonCount() override { return static_cast<int>(triangles_.size()); }
+
+    // The mesh, back from the solver's unit cube by its scale and centre; out-of-core vertices
+    // follow the in-core ones, as pcl::Poisson numbers them.
+    TriangleMesh mesh(float scale, const pr::Point3D<float>& centre) const {
+        TriangleMesh out;
+        const int in_core = static_cast<int>(inCorePoints.size());
+        out.vertices.reserve(inCorePoints.size() + out_of_core_.size());
+        for (const auto& p : inCorePoints) out.vertices.push_back(fromUnitCube(p, scale, centre));
+        for (const auto& p : out_of_core_) out.vertices.push_back(fromUnitCube(p, scale, centre));
+        out.triangles.reserve(triangles_.size());
+        for (const Eigen::Vector3i& t : triangles_) {
+            out.triangles.push_back(
+                t.unaryExpr([in_core](int i) { return i >= 0 ? i : in_core - i - 1; }));
+        }
+        return out;
+    }
+
+private:
+    static int coded(const pr::CoredVertexIndex& v) { return v.inCore ? v.idx : -v.idx - 1; }
+
+    std::vector<pr::Point3D<float>> out_of_core_;
+    std::vector<Eigen::Vector3i> triangles_;
+    std::size_t next_point_ = 0;
+    std::size_t next_triangle_ = 0;
+};
 
 }  // namespace
 
@@ -123,7 +157,7 @@ TriangleMesh poissonPcl(PointCloud&& points, const PoissonMesher::Config& config
     auto cloud = pclCloud(points);
     points = PointCloud{};
     const std::lock_guard<std::mutex> lock(solve_mutex);
-    pr::CoredVectorMeshData solved;
+    TriangleSink solved;
     pr::Point3D<float> centre;
     centre.coords[0] = centre.coords[1] = centre.coords[2] = 0.0f;
     float scale = 1.0f;
@@ -163,7 +197,7 @@ TriangleMesh poissonPcl(PointCloud&& points, const PoissonMesher::Config& config
     // nodes one by one again until the next solve sets the allocator up.
     pr::TreeOctNode::internalAllocator.reset();
     pr::TreeOctNode::SetAllocator(0);
-    return toMesh(solved, scale, centre);
+    return solved.mesh(scale, centre);
 }
 
 }  // namespace lidarmesh::meshing_detail
