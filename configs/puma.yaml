@@ -53,8 +53,11 @@ map:
   remesh_every: 1       # k: re-mesh after every scan, as the reference
   async: false          # true: re-mesh in the background, register on the latest mesh
   voxel: 0.1            # one point a 10 cm voxel in the window before Poisson
+  # solver_divide, iso_divide 6: PoissonRecon solves and extracts from depth 6 block by block,
+  # not from 8 (PCL's default): rural 300 at ground-truth poses, re-meshing every 30 scans,
+  # peak RSS 613 MB against 729, F@10cm 88.31 % both, accuracy 3.96 cm against 3.95.
   mesher: {type: poisson, backend: pcl, density: support, density_radius: 0.0, depth: 10,
-           scale: 1.1, threads: 0, max_distance: 1.0}
+           scale: 1.1, threads: 0, max_distance: 1.0, solver_divide: 6, iso_divide: 6}
   pruner: {type: density_quantile, quantile: 0.1}
   fuser: {type: mesh_window, every: 30, merge: nearest_view, distance: 0.1, normal_angle: 45.0}
   # The global mesh in 32 m tiles: one farther than 60 m from the window's sensor positions
