@@ -54,8 +54,9 @@ map:
   async: false          # true: re-mesh in the background, register on the latest mesh
   voxel: 0.1            # one point a 10 cm voxel in the window before Poisson
   # solver_divide, iso_divide 6: PoissonRecon solves and extracts from depth 6 block by block,
-  # not from 8 (PCL's default): rural 300 at ground-truth poses, re-meshing every 30 scans,
-  # peak RSS 613 MB against 729, F@10cm 88.31 % both, accuracy 3.96 cm against 3.95.
+  # not from 8 (PCL's default). At ground-truth poses, re-meshing every 30 scans: peak RSS on
+  # rural 300 613 MB against 729, F@10cm 88.31 % both, accuracy 3.96 cm against 3.95; on
+  # city 300 504 MB against 603, F 93.60 % against 93.61, accuracy 3.47 cm both.
   mesher: {type: poisson, backend: pcl, density: support, density_radius: 0.0, depth: 10,
            scale: 1.1, threads: 0, max_distance: 1.0, solver_divide: 6, iso_divide: 6}
   pruner: {type: density_quantile, quantile: 0.1}

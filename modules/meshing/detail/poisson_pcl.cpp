@@ -189,6 +189,7 @@ TriangleMesh poissonPcl(PointCloud&& points, const PoissonMesher::Config& config
         tree.LaplacianMatrixIteration(solver_divide, /*showResidual=*/false, kMinIterations,
                                       kSolverAccuracy);
         const pr::Real iso_value = tree.GetIsoValue();
+        // addBarycenter: pcl::Poisson's manifold_ (true); polygonMesh: its output_polygons_.
         tree.GetMCIsoTriangles(iso_value, iso_divide, &solved, /*fullDepthIso=*/0,
                                /*nonLinearFit=*/1, /*addBarycenter=*/true,
                                /*polygonMesh=*/false);
