@@ -53,12 +53,12 @@ map:
   remesh_every: 1       # k: re-mesh after every scan, as the reference
   async: false          # true: re-mesh in the background, register on the latest mesh
   voxel: 0.1            # one point a 10 cm voxel in the window before Poisson
-  # solver_divide, iso_divide 6: PoissonRecon solves and extracts from depth 6 block by block,
-  # not from 8 (PCL's default). At ground-truth poses, re-meshing every 30 scans: peak RSS on
-  # rural 300 613 MB against 729, F@10cm 88.31 % both, accuracy 3.96 cm against 3.95; on
-  # city 300 504 MB against 603, F 93.60 % against 93.61, accuracy 3.47 cm both.
+  # Lower memory, slower: mesher {solver_divide: 6, iso_divide: 6} (PoissonRecon's block solver
+  # and extraction from depth 6, not 8) took the peak RSS at ground-truth poses, re-meshing
+  # every 30 scans, from 603 to 504 MB on city 300 and from 729 to 613 MB on rural 300 at the
+  # same F@10cm, but each solve 1.4-1.5x as long (README, "Compact maps", PUMA's peak).
   mesher: {type: poisson, backend: pcl, density: support, density_radius: 0.0, depth: 10,
-           scale: 1.1, threads: 0, max_distance: 1.0, solver_divide: 6, iso_divide: 6}
+           scale: 1.1, threads: 0, max_distance: 1.0}
   pruner: {type: density_quantile, quantile: 0.1}
   fuser: {type: mesh_window, every: 30, merge: nearest_view, distance: 0.1, normal_angle: 45.0}
   # The global mesh in 32 m tiles: one farther than 60 m from the window's sensor positions
