@@ -58,7 +58,7 @@ void OdometryPipeline::replayFrame(std::size_t k, const Scan& input) {
     const SE3& pose = poses_.at(k);
     if (replay_map_)
         map_->integrate(config_.preprocess.map_points == "source" ? p.source : p.scan, pose);
-    if (replay_bootstrap_map_) previous_->integrate(p.scan, pose);
+    if (replay_bootstrap_map_ && !usesGroundTruthPoses()) previous_->integrate(p.scan, pose);
 }
 
 }  // namespace lidarmesh

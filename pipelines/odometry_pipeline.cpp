@@ -263,8 +263,11 @@ FrameResult OdometryPipeline::processFrame(const Scan& input,
     }
     {
         ScopedTimer t(out.timings, "map");
+        // The association's index of a target the map is about to replace (the ray caster's
+        // BVH of the last local mesh) would only sit beside the map's work on the next one.
+        if (map_->replacesTargetOnIntegrate()) association_->setTarget(RegistrationTarget{});
         map_->integrate(config_.preprocess.map_points == "source" ? source : scan, out.pose);
-        previous_->integrate(scan, out.pose);
+        if (!usesGroundTruthPoses()) previous_->integrate(scan, out.pose);
     }
     poses_.push_back(out.pose);
     return out;

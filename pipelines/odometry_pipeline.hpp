@@ -93,7 +93,9 @@ private:
     std::unique_ptr<Kernel> kernel_;
     std::unique_ptr<Map> map_;
     std::vector<SE3> poses_;
-    std::unique_ptr<Map> previous_;  // bootstrap.map: for frame-to-frame (or -map) ICP
+    // bootstrap.map: for frame-to-frame (or -map) ICP; left empty with ground-truth poses,
+    // where nothing registers (it held 45 MB at the peak of PUMA on the rural drive).
+    std::unique_ptr<Map> previous_;
     bool replay_map_ = false, replay_bootstrap_map_ = false;  // loaded without these maps
 };
 

@@ -29,6 +29,11 @@ public:
     // Adds a scan (sensor frame, with normals when the pipeline computes them) seen at `pose`.
     virtual void integrate(const Scan& scan, const SE3& pose) = 0;
     virtual RegistrationTarget target() const = 0;
+    // True when the next integrate() will replace target() before it returns (the mesh map's
+    // synchronous re-mesh). The caller can then let go of the current target first, so the
+    // old target (and whatever an association built on it) is not in memory beside the work
+    // that makes the new one. False by default: the target may outlive integrate().
+    virtual bool replacesTargetOnIntegrate() const { return false; }
     // Bytes of the map structure as stored (for the memory-over-time plots, PUMA Fig. 4).
     virtual std::size_t memoryBytes() const = 0;
     // memoryBytes() by part, adding up to it: e.g. the mesh map's window of scans, its local

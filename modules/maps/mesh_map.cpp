@@ -84,12 +84,23 @@ void MeshMap::integrate(const Scan& scan, const SE3& pose) {
     ++integrated_;
     ++since_remesh_;
     ++since_fusion_;
-    const int every = fuser_->every();
-    const bool fusion_due = every > 0 && since_fusion_ >= every;
-    const bool remesh_due = since_remesh_ >= config_.remesh_every &&
-                            window_.size() >= static_cast<std::size_t>(config_.min_scans);
-    if (fusion_due || remesh_due) submit(fusion_due);
+    const Due due = dueAfter(0);
+    if (due.remesh) submit(due.fusion);
 }
+
+MeshMap::Due MeshMap::dueAfter(int more_scans) const {
+    const int every = fuser_->every();
+    const std::size_t scans = std::min(window_.size() + static_cast<std::size_t>(more_scans),
+                                       static_cast<std::size_t>(config_.window));
+    Due due;
+    due.fusion = every > 0 && since_fusion_ + more_scans >= every;
+    // A fusion re-meshes too: the global mesh takes in the window's newest mesh.
+    due.remesh = due.fusion || (since_remesh_ + more_scans >= config_.remesh_every &&
+                                scans >= static_cast<std::size_t>(config_.min_scans));
+    return due;
+}
+
+bool MeshMap::replacesTargetOnIntegrate() const { return !worker_ && dueAfter(1).remesh; }
 
 void MeshMap::submit(bool then_fuse) {
     maps_detail::RemeshJob job{{window_.begin(), window_.end()}, then_fuse, integrated_};
@@ -108,6 +119,13 @@ MeshMap::Sizes MeshMap::sizesOf(const TriangleMesh& mesh) {
 }
 
 void MeshMap::run(const maps_detail::RemeshJob& job) {
+    if (!worker_) {
+        // Synchronous: nothing reads the previous mesh before this one replaces it, so it is
+        // not kept beside the mesher's working memory (Poisson's octree and matrices at
+        // depth 10: 30-60 MB less at the run's peak).
+        std::lock_guard<std::mutex> lock(mutex_);
+        local_.reset();
+    }
     const auto start = std::chrono::steady_clock::now();
     auto mesh = std::make_shared<TriangleMesh>(
         mesher_->reconstruct(maps_detail::windowCloud(job.scans, config_.voxel)));

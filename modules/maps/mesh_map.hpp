@@ -86,6 +86,8 @@ public:
     std::vector<TargetKind> provides() const override { return {TargetKind::Mesh}; }
     void integrate(const Scan& scan, const SE3& pose) override;
     RegistrationTarget target() const override;
+    // Without async, when the next scan makes a re-mesh (or a fusion) due.
+    bool replacesTargetOnIntegrate() const override;
     std::size_t memoryBytes() const override;
     // window_scans; local_mesh as PUMA counts a mesh (vertices x 3 x float64 + triangles x 3 x
     // int32, its Fig. 4) and local_mesh_attributes (normals, densities, view distances);
@@ -113,6 +115,11 @@ public:
     std::uint64_t localMeshCount() const;
 
 private:
+    struct Due {
+        bool remesh = false;
+        bool fusion = false;
+    };
+    Due dueAfter(int more_scans) const;  // what is due once `more_scans` more are integrated
     void submit(bool then_fuse);
     void run(const maps_detail::RemeshJob& job);  // mesh, prune, publish, maybe fuse
     void fuse(const TriangleMesh& local, const maps_detail::WindowSnapshot& scans);

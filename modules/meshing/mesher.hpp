@@ -19,6 +19,11 @@ public:
     // Vertex attributes the output carries, e.g. {"density"} (checked against the pruner).
     virtual std::vector<std::string> providedAttributes() const = 0;
     virtual TriangleMesh reconstruct(const PointCloud& points) const = 0;
+    // The same, from points the caller has no further use for: a mesher may free them before
+    // its own peak (Poisson's octree), where the caller's copy would otherwise sit too.
+    virtual TriangleMesh reconstruct(PointCloud&& points) const {
+        return reconstruct(static_cast<const PointCloud&>(points));
+    }
 };
 
 // The built-in meshers (poisson). PPM updates its mesh scan by scan, so it is a map stage:

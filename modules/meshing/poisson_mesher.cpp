@@ -67,19 +67,32 @@ void dropDegenerateTriangles(TriangleMesh& mesh) {
 TriangleMesh PoissonMesher::reconstruct(const PointCloud& input) const {
     Eigen::Vector3d centre;
     PointCloud usable = usablePoints(input, centre);
+    return reconstructUsable(std::move(usable), centre);
+}
+
+TriangleMesh PoissonMesher::reconstruct(PointCloud&& input) const {
+    Eigen::Vector3d centre;
+    PointCloud usable = usablePoints(input, centre);
+    input = PointCloud{};
+    return reconstructUsable(std::move(usable), centre);
+}
+
+TriangleMesh PoissonMesher::reconstructUsable(PointCloud&& usable,
+                                              const Eigen::Vector3d& centre) const {
     if (usable.size() < 10) return {};
     const double cell = meshing_detail::finestCell(usable, config_);
     // The solver consumes its copy before it solves (poisson_backends.hpp); the density count
-    // and the trim take the same points anew (a pass over them, against seconds of solving).
+    // and the trim need the positions after it (24 B a point under the solver's peak).
+    const bool counts = config_.density == "support" || config_.max_distance > 0.0;
+    const std::vector<Eigen::Vector3d> positions =
+        counts ? usable.points : std::vector<Eigen::Vector3d>{};
     TriangleMesh mesh = config_.backend == "pcl"
                             ? meshing_detail::poissonPcl(std::move(usable), config_)
                             : meshing_detail::poissonOpen3d(std::move(usable), config_);
-    const bool counts = config_.density == "support" || config_.max_distance > 0.0;
-    const PointCloud points = counts ? usablePoints(input, centre) : PointCloud{};
-    // One kd-tree over the input serves the support density and the trimming.
+    // One kd-tree over the usable points serves the support density and the trimming.
     std::unique_ptr<meshing_detail::PointSupport> support;
     auto near_input = [&]() -> const meshing_detail::PointSupport& {
-        if (!support) support = std::make_unique<meshing_detail::PointSupport>(points.points);
+        if (!support) support = std::make_unique<meshing_detail::PointSupport>(positions);
         return *support;
     };
     if (config_.density == "support") {

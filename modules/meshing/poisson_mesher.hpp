@@ -73,10 +73,15 @@ public:
     // Points without a valid (non-zero) normal are ignored. Fewer than 10 usable points give
     // an empty mesh.
     TriangleMesh reconstruct(const PointCloud& points) const override;
+    // Frees `points` before the solve.
+    TriangleMesh reconstruct(PointCloud&& points) const override;
 
     const Config& config() const { return config_; }
 
 private:
+    // The rest, from the usable points (unit normals, shifted by -centre).
+    TriangleMesh reconstructUsable(PointCloud&& usable, const Eigen::Vector3d& centre) const;
+
     Config config_;
 };
 
