@@ -1,7 +1,8 @@
 // map: {type: mesh}: its configuration refuses stages that do not fit; the target is empty
 // until the first mesh and then a mesh with triangle normals; a drifting wall seen by two
 // windows is one sheet in the global mesh; async re-meshing, once waited on, gives exactly the
-// synchronous map's meshes; the same configuration twice gives the same mesh.
+// synchronous map's meshes; the same configuration twice gives the same mesh; the map says
+// before which scan its target will be replaced, so the pipeline can let go of the old one.
 
 #include <catch2/catch.hpp>
 
@@ -203,6 +204,34 @@ TEST_CASE("mesh map: async re-meshing, waited on, gives the synchronous meshes",
         REQUIRE(sync.triangles.size() == async.triangles.size());
         CHECK(sync.vertices == async.vertices);
         CHECK(sync.triangles == async.triangles);
+    }
+}
+
+TEST_CASE("mesh map: it says which integrate() will replace its target, never when async",
+          "[maps][mesh]") {
+    // remesh_every 2 and fusion every 3: re-meshes after scans 2, 3, 5, 6, 8 and 9 (1-based).
+    const auto scans = walkAlongWall(9, 0.0, 9);
+    for (const bool async : {false, true}) {
+        INFO("async " << async);
+        std::string yaml = wallMap("nearest_view", 2);
+        yaml += std::string("async: ") + (async ? "true" : "false") + "\n";
+        const auto map = buildMap(yaml);
+        std::vector<int> predicted, replaced;
+        for (std::size_t i = 0; i < scans.size(); ++i) {
+            const bool says = map->replacesTargetOnIntegrate();
+            const std::uint64_t before = map->target().version;
+            map->integrate(scans[i], SE3::identity());
+            if (says) predicted.push_back(static_cast<int>(i) + 1);
+            if (!async && map->target().version != before)
+                replaced.push_back(static_cast<int>(i) + 1);
+        }
+        map->finish();
+        if (async) {
+            CHECK(predicted.empty());  // the target may change at any time: nothing to promise
+        } else {
+            CHECK(predicted == std::vector<int>{2, 3, 5, 6, 8, 9});
+            CHECK(replaced == predicted);
+        }
     }
 }
 

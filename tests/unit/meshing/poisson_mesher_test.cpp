@@ -1,6 +1,7 @@
 // mesher: {type: poisson} on a simulated city with ground-truth poses: the pruned mesh lies on
 // the world's surface and covers what the scans saw, with either backend; density pruning
-// drops the vertices that lie far from the input.
+// drops the vertices that lie far from the input; points handed over (the map's window) give
+// the mesh that points lent give.
 
 #include <catch2/catch.hpp>
 
@@ -107,4 +108,22 @@ TEST_CASE("poisson: points without normals are ignored, nothing gives nothing",
     cloud.normals = {{0, 0, 0}, {0, 0, 0}};
     CHECK(PoissonMesher(PoissonMesher::Config{}).reconstruct(cloud).empty());
     CHECK(PoissonMesher(PoissonMesher::Config{}).reconstruct(PointCloud{}).empty());
+}
+
+TEST_CASE("poisson: points handed over give the mesh that points lent give", "[meshing][poisson]") {
+    // The map hands its window over (Mesher::reconstruct(PointCloud&&)), so the mesher frees it
+    // before it solves; the density count and the trim must still see the same points.
+    const auto backend = GENERATE(as<std::string>{}, "pcl", "open3d_support");
+    INFO("backend " << backend);
+    const PointCloud cloud = test::worldCloud(cityWindow());
+    const PoissonMesher poisson(poissonConfig(backend, 7, 0.3));
+    const TriangleMesh lent = poisson.reconstruct(cloud);
+    PointCloud copy = cloud;
+    const Mesher& mesher = poisson;  // as the map calls it
+    const TriangleMesh handed = mesher.reconstruct(std::move(copy));
+    CHECK(copy.empty());  // taken
+    REQUIRE(lent.triangles.size() > 5000);
+    CHECK(handed.vertices == lent.vertices);
+    CHECK(handed.triangles == lent.triangles);
+    CHECK(handed.vertex_attributes == lent.vertex_attributes);
 }
