@@ -53,12 +53,14 @@ map:
   remesh_every: 1       # k: re-mesh after every scan, as the reference
   async: false          # true: re-mesh in the background, register on the latest mesh
   voxel: 0.1            # one point a 10 cm voxel in the window before Poisson
-  # Lower memory, slower: mesher {solver_divide: 6, iso_divide: 6} (PoissonRecon's block solver
-  # and extraction from depth 6, not 8) took the peak RSS at ground-truth poses, re-meshing
-  # every 30 scans, from 603 to 504 MB on city 300 and from 729 to 613 MB on rural 300 at the
-  # same F@10cm, but each solve 1.4-1.5x as long (README, "Compact maps", PUMA's peak).
+  # solver_divide: 6 solves PoissonRecon's finer depths in blocks from depth 6, not pcl's 8:
+  # smaller blocks, each with fewer conjugate-gradient iterations, so each solve takes 13 %
+  # less time and the peak RSS (ground-truth poses, re-meshing every 30 scans) falls from 619
+  # to 528 MB on rural 300 and from 603 to 452 MB on city 300, F@10cm within 0.01 points
+  # (README, "Compact maps", PUMA's peak). iso_divide stays at pcl's 8: both at 6 made each
+  # solve 1.4-1.5x as long.
   mesher: {type: poisson, backend: pcl, density: support, density_radius: 0.0, depth: 10,
-           scale: 1.1, threads: 0, max_distance: 1.0}
+           scale: 1.1, threads: 0, max_distance: 1.0, solver_divide: 6}
   pruner: {type: density_quantile, quantile: 0.1}
   fuser: {type: mesh_window, every: 30, merge: nearest_view, distance: 0.1, normal_angle: 45.0}
   # The global mesh in 32 m tiles: one farther than 60 m from the window's sensor positions
