@@ -54,11 +54,11 @@ map:
   async: false          # true: re-mesh in the background, register on the latest mesh
   voxel: 0.1            # one point a 10 cm voxel in the window before Poisson
   # solver_divide: 6 solves PoissonRecon's finer depths in blocks from depth 6, not pcl's 8:
-  # smaller blocks, each with fewer conjugate-gradient iterations, so each solve takes 13 %
-  # less time and the peak RSS (ground-truth poses, re-meshing every 30 scans) falls from 619
-  # to 528 MB on rural 300 and from 603 to 452 MB on city 300, F@10cm within 0.01 points
-  # (README, "Compact maps", PUMA's peak). iso_divide stays at pcl's 8: both at 6 made each
-  # solve 1.4-1.5x as long.
+  # smaller blocks, each with fewer conjugate-gradient iterations, so the city's solves take
+  # 13 % less time and the peak RSS (ground-truth poses, re-meshing every 30 scans) on rural
+  # 300 falls from 619 to 528 MB; city 300 452 MB (603 before the solve stopped keeping the
+  # old mesh beside it); F@10cm within 0.01 points (README, "Compact maps", PUMA's peak).
+  # iso_divide stays at pcl's 8: both at 6 made each solve 1.4-1.5x as long.
   mesher: {type: poisson, backend: pcl, density: support, density_radius: 0.0, depth: 10,
            scale: 1.1, threads: 0, max_distance: 1.0, solver_divide: 6}
   pruner: {type: density_quantile, quantile: 0.1}
