@@ -5,7 +5,8 @@
 # bags of sensor_msgs/PointCloud2, modules/io/bag_*;
 # clang and libfuzzer-14-dev: the fuzz targets of scripts/fuzz.sh; libzstd-dev: final mesh tiles
 # compressed after meshoptimizer's codecs, modules/maps/detail/tile_codec; libjemalloc-dev:
-# the CLI's allocator, pipelines/cli/allocator.cpp).
+# the CLI's allocator, pipelines/cli/allocator.cpp; dpkg-dev: dpkg-source, which unpacks
+# Debian's oneTBB source for the TSan build of scripts/onetbb_tsan.sh).
 # Idempotent: when every package is present it returns in about a second without calling apt.
 # Run as root (or with sudo available).
 set -euo pipefail
@@ -21,7 +22,7 @@ PACKAGES=(
   python3-matplotlib python3-numpy python3-scipy
   python3-dev pybind11-dev
   slurm-wlm munge
-  clang libfuzzer-14-dev
+  clang libfuzzer-14-dev dpkg-dev
 )
 
 missing=()

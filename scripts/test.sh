@@ -55,6 +55,16 @@ case "$sanitize" in
       -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" \
       -DLIDARMESH_BUILD_PYTHON=OFF -DLIDARMESH_JEMALLOC=OFF
     targets=(lidarmesh_tests)
+    # TSan sees TBB's synchronisation only in an instrumented oneTBB (scripts/onetbb_tsan.sh);
+    # it keeps libtbb12's soname, so it replaces Debian's in every library of the process.
+    # shellcheck source=scripts/onetbb_tsan.sh
+    source "$here/scripts/onetbb_tsan.sh"
+    tbb_lib="$(onetbb_tsan_libdir "$build/onetbb-tsan")"
+    export LD_LIBRARY_PATH="$tbb_lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+    # OpenMP (PoissonRecon's loops, Open3D) runs in Debian's libgomp, whose barriers TSan cannot
+    # see either. The mesher uses one OpenMP thread unless a config sets mesher.threads 0;
+    # OMP_NUM_THREADS=1 holds it there (async meshing still solves on its worker thread).
+    export OMP_NUM_THREADS=1
     # The concurrent parts: async meshing, parallel association, experiment workers.
     tests_regex="$(grep -v '^#' "$supp/tsan_tests.txt" | paste -sd '|')"
     exclude_regex=""
@@ -66,6 +76,24 @@ case "$sanitize" in
 esac
 
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
+if [ "$sanitize" = thread ]; then
+  if ! ldd "$build/tests/lidarmesh_tests" | grep -q "libtbb.so.12 => $tbb_lib/"; then
+    echo "test.sh: lidarmesh_tests does not load the TSan oneTBB of $tbb_lib:" >&2
+    ldd "$build/tests/lidarmesh_tests" | grep libtbb >&2
+    exit 1
+  fi
+  # A run that cannot fail proves nothing: TSan must pass a clean fork and join and report a
+  # race in a body (tests/sanitizers/tsan_canary.cpp).
+  g++ -std=c++17 -O1 -g -fsanitize=thread "$supp/tsan_canary.cpp" -ltbb -o "$build/tsan_canary"
+  "$build/tsan_canary" clean
+  if "$build/tsan_canary" race >"$build/tsan_canary_race.log" 2>&1 ||
+    ! grep -q "ThreadSanitizer: data race" "$build/tsan_canary_race.log"; then
+    cat "$build/tsan_canary_race.log" >&2
+    echo "test.sh: TSan did not report the canary's race" >&2
+    exit 1
+  fi
+  echo "test.sh: TSan canary: clean fork and join silent, the race reported"
+fi
 # Catch2 cases (label catch2) and fuzz replays (label fuzz); not the Python, plugin, Slurm and
 # plotting scripts.
 args=(--test-dir "$build" --output-on-failure -j "$jobs" -L "catch2|fuzz")
