@@ -4,6 +4,7 @@
 # and the sanitizer builds (a separate tree each, see README "Fuzzing and sanitizers"):
 #   scripts/test.sh --sanitize address,undefined [build-dir]   # default build-asan: unit suite
 #   scripts/test.sh --sanitize thread [build-dir]              # default build-tsan: concurrent parts
+#   TSAN_SUITE=all scripts/test.sh --sanitize thread             # ... the whole Catch2 suite
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
@@ -46,7 +47,9 @@ case "$sanitize" in
   thread)
     # gcc, as the normal build.
     build="${1:-$here/build-tsan}"
-    export TSAN_OPTIONS="suppressions=$supp/tsan.supp:halt_on_error=1:second_deadlock_stack=1${TSAN_OPTIONS:+:$TSAN_OPTIONS}"
+    # history_size 7 (the most): a suppression matches only a stack TSan could restore, and
+    # the scheduler's reads that tsan.supp names are often old by the time they are reported.
+    export TSAN_OPTIONS="suppressions=$supp/tsan.supp:halt_on_error=1:second_deadlock_stack=1:history_size=7${TSAN_OPTIONS:+:$TSAN_OPTIONS}"
     flags="-fsanitize=thread"
     cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
@@ -62,12 +65,18 @@ case "$sanitize" in
     tbb_lib="$(onetbb_tsan_libdir "$build/onetbb-tsan")"
     export LD_LIBRARY_PATH="$tbb_lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
     # OpenMP (PoissonRecon's loops, Open3D) runs in Debian's libgomp, whose barriers TSan cannot
-    # see either. The mesher uses one OpenMP thread unless a config sets mesher.threads 0;
-    # OMP_NUM_THREADS=1 holds it there (async meshing still solves on its worker thread).
+    # see either. mesher.threads 0 (puma.yaml) follows OMP_NUM_THREADS, which holds PoissonRecon
+    # on one thread here (async meshing still solves on its worker thread).
     export OMP_NUM_THREADS=1
-    # The concurrent parts: async meshing, parallel association, experiment workers.
-    tests_regex="$(grep -v '^#' "$supp/tsan_tests.txt" | paste -sd '|')"
-    exclude_regex=""
+    # The concurrent parts: async meshing, parallel association, experiment workers; with
+    # TSAN_SUITE=all the whole Catch2 suite, less the ASan run's one exclusion.
+    if [ "${TSAN_SUITE:-}" = all ]; then
+      tests_regex=""
+      exclude_regex="^real HDL-64E clip: every shipped odometry configuration"
+    else
+      tests_regex="$(grep -v '^#' "$supp/tsan_tests.txt" | paste -sd '|')"
+      exclude_regex=""
+    fi
     ;;
   *)
     echo "test.sh: --sanitize takes address,undefined or thread, not '$sanitize'" >&2
@@ -84,7 +93,8 @@ if [ "$sanitize" = thread ]; then
   fi
   # A run that cannot fail proves nothing: TSan must pass a clean fork and join and report a
   # race in a body (tests/sanitizers/tsan_canary.cpp).
-  g++ -std=c++17 -O1 -g -fsanitize=thread "$supp/tsan_canary.cpp" -ltbb -o "$build/tsan_canary"
+  g++ -std=c++17 -O1 -g -fsanitize=thread "$supp/tsan_canary.cpp" -lembree3 -ltbb \
+    -o "$build/tsan_canary"
   "$build/tsan_canary" clean
   if "$build/tsan_canary" race >"$build/tsan_canary_race.log" 2>&1 ||
     ! grep -q "ThreadSanitizer: data race" "$build/tsan_canary_race.log"; then
@@ -94,9 +104,11 @@ if [ "$sanitize" = thread ]; then
   fi
   echo "test.sh: TSan canary: clean fork and join silent, the race reported"
 fi
-# Catch2 cases (label catch2) and fuzz replays (label fuzz); not the Python, plugin, Slurm and
-# plotting scripts.
-args=(--test-dir "$build" --output-on-failure -j "$jobs" -L "catch2|fuzz")
+# Catch2 cases (label catch2) and, in the ASan tree, the fuzz replays (label fuzz); not the
+# Python, plugin, Slurm and plotting scripts.
+labels="catch2|fuzz"
+[ "$sanitize" = thread ] && labels="catch2"
+args=(--test-dir "$build" --output-on-failure -j "$jobs" -L "$labels")
 [ -n "$tests_regex" ] && args+=(-R "$tests_regex")
 [ -n "$exclude_regex" ] && args+=(-E "$exclude_regex")
 ctest "${args[@]}"

@@ -26,7 +26,8 @@ public:
         bool linear_fit = false;  // open3d: place iso-vertices by linear interpolation
         // 1 by default: bit-reproducible meshes (Open3D's multi-threaded solver differs by a
         // triangle or two from run to run), and no OpenMP threads spinning against the
-        // odometry's TBB threads when meshing runs in the background. 0 = all cores.
+        // odometry's TBB threads when meshing runs in the background. 0 = OpenMP's default:
+        // all cores, or OMP_NUM_THREADS.
         int threads = 1;
         // density support: radius of the count [m]; 0 = two cells of the finest octree level.
         double density_radius = 0.0;
@@ -46,7 +47,7 @@ public:
             v("depth", depth, "octree depth (PUMA: 10)");
             v("scale", scale, "reconstruction cube / bounding cube of the points");
             v("linear_fit", linear_fit, "open3d: linear interpolation of iso-vertices");
-            v("threads", threads, "OpenMP threads, 0 = all cores (not bit-reproducible)");
+            v("threads", threads, "OpenMP threads, 0 = all cores or OMP_NUM_THREADS (not bit-reproducible)");
             v("density_radius", density_radius,
               "density support: count radius [m], 0 = 2 finest cells");
             v("max_distance", max_distance,

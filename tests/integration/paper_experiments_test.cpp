@@ -137,8 +137,9 @@ TEST_CASE("the papers' experiments in CI size tabulate as the papers do, twice a
         const std::string cmd = command(name);
         std::string log;
         INFO(name);
-        REQUIRE(runCli(cmd, &log) == 0);
+        const int status = runCli(cmd, &log);
         INFO(log);
+        REQUIRE(status == 0);
         for (const auto& f : outputsOf(out / name)) first[name][f] = readText(out / name / f);
     }
 

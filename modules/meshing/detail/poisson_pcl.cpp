@@ -25,9 +25,9 @@
 
 #include <algorithm>
 #include <mutex>
-#include <thread>
 #include <utility>
 
+#include <omp.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 // PoissonRecon's headers need one another in this order (pcl/surface/impl/poisson.hpp's).
@@ -166,9 +166,9 @@ TriangleMesh poissonPcl(PointCloud&& points, const PoissonMesher::Config& config
         pr::TreeNodeData::UseIndex = 1;
         pr::TreeOctNode::SetAllocator(kAllocatorBlock);
         pr::Octree<kDegree> tree;
-        tree.threads = config.threads > 0
-                           ? config.threads
-                           : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+        // 0: OpenMP's own default, all cores unless OMP_NUM_THREADS says otherwise (as Open3D's
+        // backend does with its -1).
+        tree.threads = config.threads > 0 ? config.threads : std::max(1, omp_get_max_threads());
         // pcl::Poisson raises both divides to the minimum depth (with a warning).
         const int solver_divide = std::max(config.solver_divide, kMinDepth);
         const int iso_divide = std::max(config.iso_divide, kMinDepth);
