@@ -14,7 +14,10 @@
 # download and 25 s of build on 2 cores.
 
 onetbb_tsan_libdir() {
-  local dir="$1"
+  # Absolute: apt reads relative Dir:: paths from /etc/apt, and the fetch runs in DIR.
+  mkdir -p "$1"
+  local dir
+  dir="$(cd "$1" && pwd)"
   local package version
   package="$(dpkg-query -W -f='${source:Package}' libtbb12)"
   version="$(dpkg-query -W -f='${source:Version}' libtbb12)"

@@ -95,7 +95,8 @@ if [ "$sanitize" = thread ]; then
   # race in a body (tests/sanitizers/tsan_canary.cpp).
   g++ -std=c++17 -O1 -g -fsanitize=thread "$supp/tsan_canary.cpp" -lembree3 -ltbb \
     -o "$build/tsan_canary"
-  "$build/tsan_canary" clean
+  "$build/tsan_canary" clean ||
+    { echo "test.sh: TSan reported the canary's clean fork and join (above)" >&2; exit 1; }
   if "$build/tsan_canary" race >"$build/tsan_canary_race.log" 2>&1 ||
     ! grep -q "ThreadSanitizer: data race" "$build/tsan_canary_race.log"; then
     cat "$build/tsan_canary_race.log" >&2
