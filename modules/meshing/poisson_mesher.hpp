@@ -47,7 +47,8 @@ public:
             v("depth", depth, "octree depth (PUMA: 10)");
             v("scale", scale, "reconstruction cube / bounding cube of the points");
             v("linear_fit", linear_fit, "open3d: linear interpolation of iso-vertices");
-            v("threads", threads, "OpenMP threads, 0 = all cores or OMP_NUM_THREADS (not bit-reproducible)");
+            v("threads", threads,
+              "OpenMP threads, 0 = all cores or OMP_NUM_THREADS (not bit-reproducible)");
             v("density_radius", density_radius,
               "density support: count radius [m], 0 = 2 finest cells");
             v("max_distance", max_distance,
