@@ -13,6 +13,13 @@
 # apt state under DIR: the system's sources and lists are left as they are. About 2 MB of
 # download and 25 s of build on 2 cores.
 
+# Prints the tail of log $1 and message $2 on stderr; fails.
+onetbb_tsan_fail() {
+  tail -30 "$1" >&2
+  echo "onetbb_tsan: $2 (log $1)" >&2
+  return 1
+}
+
 onetbb_tsan_libdir() {
   # Absolute: apt reads relative Dir:: paths from /etc/apt, and the fetch runs in DIR.
   mkdir -p "$1"
@@ -31,13 +38,9 @@ onetbb_tsan_libdir() {
   mkdir -p "$dir/apt/parts" "$dir/apt/lists/partial" "$dir/apt/cache/archives/partial"
 
   # deb-src twins of the machine's deb entries (one-line and deb822 formats).
-  if [ -f /etc/apt/sources.list ]; then
-    sed -n 's/^[[:space:]]*deb[[:space:]]/deb-src /p' /etc/apt/sources.list >"$dir/apt/src.list"
-  else
-    : >"$dir/apt/src.list"
-  fi
+  : >"$dir/apt/src.list"
   local f
-  for f in /etc/apt/sources.list.d/*.list; do
+  for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
     [ -f "$f" ] && sed -n 's/^[[:space:]]*deb[[:space:]]/deb-src /p' "$f" >>"$dir/apt/src.list"
   done
   for f in /etc/apt/sources.list.d/*.sources; do
@@ -46,12 +49,14 @@ onetbb_tsan_libdir() {
   local apt_opts=(-q -o "Dir::Etc::SourceList=$dir/apt/src.list"
     -o "Dir::Etc::SourceParts=$dir/apt/parts" -o "Dir::State::Lists=$dir/apt/lists"
     -o "Dir::Cache=$dir/apt/cache" -o "APT::Sandbox::User=$(id -un)")
-  apt-get "${apt_opts[@]}" update >"$dir/apt.log" 2>&1 ||
-    { cat "$dir/apt.log" >&2; echo "onetbb_tsan: apt-get update of deb-src failed" >&2; return 1; }
-  (cd "$dir" && apt-get "${apt_opts[@]}" source --download-only "$package=$version" >>"$dir/apt.log" 2>&1) ||
-    { cat "$dir/apt.log" >&2; echo "onetbb_tsan: no source package $package=$version" >&2; return 1; }
-  dpkg-source -x "$dir"/"${package}"_*.dsc "$dir/src" >>"$dir/apt.log" 2>&1 ||
-    { cat "$dir/apt.log" >&2; echo "onetbb_tsan: dpkg-source -x failed" >&2; return 1; }
+  local log="$dir/apt.log"
+  apt-get "${apt_opts[@]}" update >"$log" 2>&1 ||
+    { onetbb_tsan_fail "$log" "apt-get update of deb-src failed"; return 1; }
+  (cd "$dir" && apt-get "${apt_opts[@]}" source --download-only "$package=$version") \
+    >>"$log" 2>&1 ||
+    { onetbb_tsan_fail "$log" "no source package $package=$version"; return 1; }
+  dpkg-source -x "$dir"/"${package}"_*.dsc "$dir/src" >>"$log" 2>&1 ||
+    { onetbb_tsan_fail "$log" "dpkg-source -x failed"; return 1; }
 
   # TBB_SANITIZE is oneTBB's own switch (cmake/sanitize.cmake); tbbmalloc stays Debian's.
   cmake -S "$dir/src" -B "$dir/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBB_SANITIZE=thread \
@@ -59,7 +64,7 @@ onetbb_tsan_libdir() {
     -DCMAKE_INSTALL_PREFIX="$prefix" >"$dir/build.log" 2>&1 &&
     cmake --build "$dir/build" -j "$(nproc)" >>"$dir/build.log" 2>&1 &&
     cmake --install "$dir/build" >>"$dir/build.log" 2>&1 ||
-    { tail -30 "$dir/build.log" >&2; echo "onetbb_tsan: build failed, log $dir/build.log" >&2; return 1; }
+    { onetbb_tsan_fail "$dir/build.log" "build failed"; return 1; }
   echo "$version" >"$dir/version"
   echo "$prefix/lib"
 }

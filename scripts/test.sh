@@ -4,7 +4,7 @@
 # and the sanitizer builds (a separate tree each, see README "Fuzzing and sanitizers"):
 #   scripts/test.sh --sanitize address,undefined [build-dir]   # default build-asan: unit suite
 #   scripts/test.sh --sanitize thread [build-dir]              # default build-tsan: concurrent parts
-#   TSAN_SUITE=all scripts/test.sh --sanitize thread             # ... the whole Catch2 suite
+#   TSAN_SUITE=all scripts/test.sh --sanitize thread           # ... the whole Catch2 suite
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
@@ -29,6 +29,10 @@ fi
 # and the CLI it runs) and the fuzz replays are built and run: the Python module and the plugin
 # test load our code into uninstrumented processes (python3, an installed prefix).
 supp="$here/tests/sanitizers"
+# The real HDL-64E clip through all 27 shipped configurations (9 min in Release, needs
+# ../shared/data) is the one test the whole-suite sanitizer runs leave out: it repeats, on real
+# scans, what the rest of the suite runs on simulated ones.
+real_clip_test="^real HDL-64E clip: every shipped odometry configuration"
 case "$sanitize" in
   address,undefined | undefined,address)
     # clang, shared with scripts/fuzz.sh (scripts/sanitize_tree.sh).
@@ -38,11 +42,10 @@ case "$sanitize" in
     export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
     configure_asan_tree "$here" "$build"
     targets=(lidarmesh_tests lidarmesh_fuzz_replay)
-    # The real HDL-64E clip through all 27 shipped configurations (9 min in Release, needs
-    # ../shared/data) is the one test left out: it repeats, on real scans, what the rest of the
-    # suite runs on simulated ones.
+    # Catch2 cases and the fuzz replays.
+    labels="catch2|fuzz"
     tests_regex=""
-    exclude_regex="^real HDL-64E clip: every shipped odometry configuration"
+    exclude_regex="$real_clip_test"
     ;;
   thread)
     # gcc, as the normal build.
@@ -58,6 +61,7 @@ case "$sanitize" in
       -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" \
       -DLIDARMESH_BUILD_PYTHON=OFF -DLIDARMESH_JEMALLOC=OFF
     targets=(lidarmesh_tests)
+    labels="catch2"  # the fuzz replays are built in the ASan tree
     # TSan sees TBB's synchronisation only in an instrumented oneTBB (scripts/onetbb_tsan.sh);
     # it keeps libtbb12's soname, so it replaces Debian's in every library of the process.
     # shellcheck source=scripts/onetbb_tsan.sh
@@ -72,7 +76,7 @@ case "$sanitize" in
     # TSAN_SUITE=all the whole Catch2 suite, less the ASan run's one exclusion.
     if [ "${TSAN_SUITE:-}" = all ]; then
       tests_regex=""
-      exclude_regex="^real HDL-64E clip: every shipped odometry configuration"
+      exclude_regex="$real_clip_test"
     else
       tests_regex="$(grep -v '^#' "$supp/tsan_tests.txt" | paste -sd '|')"
       exclude_regex=""
@@ -105,10 +109,7 @@ if [ "$sanitize" = thread ]; then
   fi
   echo "test.sh: TSan canary: clean fork and join silent, the race reported"
 fi
-# Catch2 cases (label catch2) and, in the ASan tree, the fuzz replays (label fuzz); not the
-# Python, plugin, Slurm and plotting scripts.
-labels="catch2|fuzz"
-[ "$sanitize" = thread ] && labels="catch2"
+# Not the Python, plugin, Slurm and plotting scripts.
 args=(--test-dir "$build" --output-on-failure -j "$jobs" -L "$labels")
 [ -n "$tests_regex" ] && args+=(-R "$tests_regex")
 [ -n "$exclude_regex" ] && args+=(-E "$exclude_regex")
