@@ -1,9 +1,9 @@
 #include "pipelines/process_memory.hpp"
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <fstream>
+#include <string>
 
 namespace lidarmesh {
 
@@ -15,9 +15,21 @@ std::size_t currentRssBytes() {
 }
 
 std::size_t peakRssBytes() {
-    rusage usage{};
-    if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
-    return static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // kilobytes on Linux
+    // VmHWM, not getrusage's ru_maxrss: Linux carries ru_maxrss across fork and execve (the
+    // larger of the parent's and the new image's high-water marks), so a run started by a
+    // larger process (lidarmesh experiment --backend local) would report that process's
+    // peak as its own. VmHWM belongs to the address space, which execve replaces.
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    while (status >> key) {
+        if (key == "VmHWM:") {
+            std::size_t kilobytes = 0;
+            if (status >> kilobytes) return kilobytes * 1024;
+            return 0;
+        }
+        status.ignore(4096, '\n');
+    }
+    return 0;
 }
 
 }  // namespace lidarmesh

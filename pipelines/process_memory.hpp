@@ -8,7 +8,8 @@ namespace lidarmesh {
 
 // Resident set size now (Linux /proc/self/statm), in bytes; 0 where unavailable.
 std::size_t currentRssBytes();
-// The largest resident set size so far (getrusage ru_maxrss), in bytes.
+// The largest resident set size of this process image so far (VmHWM of /proc/self/status,
+// which execve resets), in bytes; 0 where unavailable.
 std::size_t peakRssBytes();
 
 }  // namespace lidarmesh
