@@ -160,10 +160,11 @@ bool OdometryPipeline::lost(const RegistrationResult& r, const SE3& prediction) 
            (r.pose.translation() - prediction.translation()).norm() > config_.tracking.max_jump;
 }
 
-RegistrationResult OdometryPipeline::registerFrameToFrame(const Scan& source, const SE3& initial) {
+RegistrationResult OdometryPipeline::registerFrameToFrame(const Scan& source, const SE3& initial,
+                                                          SolverTrace* trace) {
     frame_to_frame_->setTarget(previous_->target());
     return registerScan(source.points, source.normals, source.origin, initial,
-                        {*frame_to_frame_, *metric_, *kernel_}, config_.solver);
+                        {*frame_to_frame_, *metric_, *kernel_}, config_.solver, trace);
 }
 
 Scan OdometryPipeline::deskewed(const Scan& scan, const SE3& motion, std::size_t previous) const {
@@ -234,15 +235,16 @@ FrameResult OdometryPipeline::processFrame(const Scan& input,
                 std::none_of(kinds.begin(), kinds.end(),
                              [&](TargetKind k) { return target.has(k); });
             RegistrationResult r;
+            SolverTrace* trace = trace_ ? &out.trace : nullptr;
             if (bootstrap) {
-                r = registerFrameToFrame(source, prediction);
+                r = registerFrameToFrame(source, prediction, trace);
                 out.status = TrackStatus::Bootstrap;
             } else {
                 association_->setTarget(target);
                 if (gate_) association_->setMaxDistance(gate_->gate());
                 out.gate = association_->maxDistance();
                 r = registerScan(source.points, source.normals, source.origin, prediction,
-                                 {*association_, *metric_, *kernel_}, config_.solver);
+                                 {*association_, *metric_, *kernel_}, config_.solver, trace);
                 out.status = TrackStatus::Tracked;
                 if (lost(r, prediction)) {
                     r = registerFrameToFrame(source, prediction);

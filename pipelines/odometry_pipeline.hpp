@@ -39,6 +39,9 @@ struct FrameResult {
     int iterations = 0;
     double gate = 0.0;     // the association's outlier gate [m] (0 without registration)
     FrameTimings timings;  // preprocess, normals, registration, map
+    // With traceRegistration(true): the iterations of the frame's first registration (against
+    // the map's target, or the bootstrap's), before any fallback.
+    SolverTrace trace;
 };
 
 class OdometryPipeline {
@@ -52,6 +55,8 @@ public:
     // missing one is a DataError.
     FrameResult processFrame(const Scan& scan, const std::optional<SE3>& ground_truth = {});
     bool usesGroundTruthPoses() const { return config_.poses.groundTruth(); }
+    // Whether processFrame fills FrameResult::trace (`lidarmesh run --icp-trace`).
+    void traceRegistration(bool on) { trace_ = on; }
 
     // The configuration with every default filled in, as it ran.
     const YAML::Node& resolvedConfig() const { return resolved_; }
@@ -78,7 +83,8 @@ private:
     };
     // Preprocessing and normals of a scan that comes after `previous` poses.
     Prepared prepare(const Scan& input, std::size_t previous, FrameTimings& timings);
-    RegistrationResult registerFrameToFrame(const Scan& source, const SE3& initial);
+    RegistrationResult registerFrameToFrame(const Scan& source, const SE3& initial,
+                                            SolverTrace* trace = nullptr);
     // The scan motion-compensated as preprocess.deskew says, under `motion` per sweep.
     Scan deskewed(const Scan& scan, const SE3& motion, std::size_t previous) const;
     bool lost(const RegistrationResult& r, const SE3& prediction) const;
@@ -97,6 +103,7 @@ private:
     // where nothing registers (it held 45 MB at the peak of PUMA on the rural drive).
     std::unique_ptr<Map> previous_;
     bool replay_map_ = false, replay_bootstrap_map_ = false;  // loaded without these maps
+    bool trace_ = false;
 };
 
 }  // namespace lidarmesh

@@ -15,6 +15,7 @@
 #include "io/point_cloud_io.hpp"
 #include "io/scan_source.hpp"
 #include "io/trajectory_io.hpp"
+#include "pipelines/icp_trace_file.hpp"
 #include "pipelines/odometry_pipeline.hpp"
 #include "pipelines/process_memory.hpp"
 #include "pipelines/progress.hpp"
@@ -87,6 +88,10 @@ RunSummary runSequence(const RunOptions& options) {
     // Everything that can be checked without data is checked first.
     const PipelineConfig config = PipelineConfig::load(options.config_file);
     OdometryPipeline pipeline(config);
+    if (options.icp_trace && options.resume) {
+        // The trace is a diagnosis of whole runs: a resumed run would trace only its tail.
+        throw ConfigError("--icp-trace cannot be combined with --resume; run without --resume");
+    }
 
     const auto source =
         openScanSource(options.data, options.sequence, options.poses_file, options.topic);
@@ -154,6 +159,11 @@ RunSummary runSequence(const RunOptions& options) {
     Trajectory estimate;
     LocalMeshSaver local_meshes(writer.stagedFolder("local_meshes", options.resume),
                                 options.save_local_meshes);
+    std::optional<IcpTraceFile> icp_trace;
+    if (options.icp_trace) {
+        icp_trace.emplace(writer.staged("icp_trace.csv"));
+        pipeline.traceRegistration(true);
+    }
 
     // Checkpoints: what the run has done so far, written every checkpoint_every frames.
     std::size_t next = options.frames.first;
@@ -236,6 +246,7 @@ RunSummary runSequence(const RunOptions& options) {
             {toString(result.status), result.iterations, result.correspondences, result.gate},
             {map.memoryBytes(), map.memoryParts(), map.statistics(), currentRssBytes()});
         local_meshes.update(map.target(), i);
+        if (icp_trace) icp_trace->add(i, toString(result.status), result.trace);
         estimate.poses.push_back(result.pose);
         if (result.status == TrackStatus::Lost) ++summary.lost_frames;
         if (const std::size_t dropped = frame.scan.non_finite_dropped; dropped > 0) {
@@ -257,7 +268,10 @@ RunSummary runSequence(const RunOptions& options) {
             saveCheckpoint(i + 1);
         }
     }
+    const auto finish_start = std::chrono::steady_clock::now();
     pipeline.map().finish();
+    const double finish_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - finish_start).count();
     progress.finish();
     summary.wall_seconds =
         earlier_seconds +
@@ -279,6 +293,7 @@ RunSummary runSequence(const RunOptions& options) {
     info["frames"] = {options.frames.first, end};
     info["num_frames"] = summary.frames;
     info["wall_time_s"] = summary.wall_seconds;
+    info["finish_s"] = finish_seconds;  // the map's work once the last frame is in
     info["peak_rss_bytes"] = peakRssBytes();
     {
         // After finish(): what the map holds once the drive is over (e.g. its decimated tiles).

@@ -33,6 +33,8 @@ struct RunOptions {
     // Continue from out_dir/checkpoint/state.bin; ConfigError if there is none, or if the
     // configuration, data, frames or revision differ from the checkpoint's.
     bool resume = false;
+    // Write icp_trace.csv: every ICP iteration of every frame (pipelines/icp_trace_file.hpp).
+    bool icp_trace = false;
     bool progress = true;  // a progress line on an interactive terminal
     std::string command_line;
 };

@@ -9,7 +9,8 @@ namespace lidarmesh {
 RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
                                 const std::vector<Eigen::Vector3d>& normals,
                                 const Eigen::Vector3d& origin, const SE3& initial,
-                                const RegistrationStages& stages, const SolverConfig& config) {
+                                const RegistrationStages& stages, const SolverConfig& config,
+                                SolverTrace* trace) {
     RegistrationResult result;
     result.pose = initial;
     const bool with_normals = stages.metric.needsSourceNormals() && !normals.empty();
@@ -27,11 +28,18 @@ RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
         stages.association.associate(world, T * origin, pairs);
         result.correspondences = pairs.size();
         result.iterations = it + 1;
+        SolverIteration* row = trace ? &trace->begin(pairs, points.size()) : nullptr;
         if (pairs.size() < 6) break;  // not enough constraints for 6 DoF
         const LinearSystem sys =
             stages.metric.linearize(world, world_normals, pairs, stages.kernel);
         result.rmse = std::sqrt(sys.cost / static_cast<double>(pairs.size()));
         const Vector6d dx = sys.H.ldlt().solve(-sys.b);
+        if (row) {
+            row->cost = sys.cost;
+            row->rmse = result.rmse;
+            row->step_m = dx.head<3>().norm();
+            row->step_deg = dx.tail<3>().norm() * 180.0 / M_PI;
+        }
         if (!dx.allFinite()) break;
         result.pose = SE3::exp(dx) * result.pose;
         if (dx.norm() < config.convergence) {

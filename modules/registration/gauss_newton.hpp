@@ -11,6 +11,7 @@
 #include "core/se3.hpp"
 #include "registration/kernel.hpp"
 #include "registration/metric.hpp"
+#include "registration/solver_trace.hpp"
 
 namespace lidarmesh {
 
@@ -44,9 +45,11 @@ struct RegistrationStages {
 
 // Aligns `points` (sensor frame, with `normals` when the metric needs them; `origin` the
 // sensor centre in that frame) to the association's current target, starting at `initial`.
+// With `trace`, each iteration's pairs, cost and step are appended to it.
 RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
                                 const std::vector<Eigen::Vector3d>& normals,
                                 const Eigen::Vector3d& origin, const SE3& initial,
-                                const RegistrationStages& stages, const SolverConfig& config);
+                                const RegistrationStages& stages, const SolverConfig& config,
+                                SolverTrace* trace = nullptr);
 
 }  // namespace lidarmesh

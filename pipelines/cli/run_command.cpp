@@ -53,6 +53,9 @@ void addRunCommand(CLI::App& app, Action& action) {
                     "write a checkpoint every K frames into OUT/checkpoint/ (0: none)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
+    cmd->add_flag("--icp-trace", options->icp_trace,
+                  "also write icp_trace.csv: every ICP iteration of every frame (pairs kept, "
+                  "moved, added, dropped; cost; step)");
     cmd->add_flag("--resume", options->resume,
                   "continue the run in --out from its checkpoint (same config, data, frames)");
     cmd->footer(
