@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -118,28 +119,39 @@ double sampledDistance(const TriangleMesh& from, const TriangleMesh& to, double 
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
     }
+    // Cells about as large as the triangles of `to` (the median extent of their boxes), or
+    // twice the limit if that is larger: a 10 cm mesh then tests a few triangles a sample
+    // instead of the ~100 of a 0.5 m cell, and a decimated one with metre-long triangles is
+    // not filed under hundreds of cells each.
+    std::vector<double> extents(to.triangles.size());
+    for (std::size_t i = 0; i < extents.size(); ++i) {
+        const auto& t = to.triangles[i];
+        const Eigen::Vector3d a = to.vertices[t[0]], b = to.vertices[t[1]], c = to.vertices[t[2]];
+        extents[i] = (a.cwiseMax(b).cwiseMax(c) - a.cwiseMin(b).cwiseMin(c)).maxCoeff();
+    }
+    std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
+    const double cell = std::max(2.0 * limit, extents[extents.size() / 2]);
     std::vector<int> ids(to.triangles.size());
     for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
-    const fusion_detail::SurfaceIndex index(to, ids, limit, lo, hi);
-    const double limit2 = limit * limit;
-    return tbb::parallel_reduce(
+    const fusion_detail::SurfaceIndex index(to, ids, limit, lo, hi, cell);
+    // Once one sample is beyond the limit the answer is +infinity: every task stops.
+    std::atomic<bool> beyond{false};
+    const double worst = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, samples.size(), 4096), 0.0,
         [&](const tbb::blocked_range<std::size_t>& range, double worst) {
+            if (beyond.load(std::memory_order_relaxed)) return worst;
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                const Eigen::Vector3d& p = samples[i];
-                double best = std::numeric_limits<double>::infinity();
-                index.forEachNear(p, [&](int tri) {
-                    const auto& t = to.triangles[tri];
-                    const Eigen::Vector3d q = fusion_detail::closestPointOnTriangle(
-                        p, to.vertices[t[0]], to.vertices[t[1]], to.vertices[t[2]]);
-                    best = std::min(best, (q - p).squaredNorm());
-                });
-                if (best > limit2) return std::numeric_limits<double>::infinity();
-                worst = std::max(worst, std::sqrt(best));
+                const double best = index.nearestSquaredDistance(samples[i]);
+                if (!std::isfinite(best)) {
+                    beyond.store(true, std::memory_order_relaxed);
+                    return worst;
+                }
+                worst = std::max(worst, best);
             }
             return worst;
         },
         [](double a, double b) { return std::max(a, b); });
+    return beyond.load() ? std::numeric_limits<double>::infinity() : std::sqrt(worst);
 }
 
 namespace {
@@ -205,9 +217,10 @@ TileResult decimateSingleTile(const TriangleMesh& mesh, const std::vector<int>& 
             candidate.triangles.emplace_back(static_cast<int>(out[i]), static_cast<int>(out[i + 1]),
                                              static_cast<int>(out[i + 2]));
         }
-        const double limit = 2.0 * max_error;
-        const double error = std::max(sampledDistance(local, candidate, limit),
-                                      sampledDistance(candidate, local, limit));
+        // A sample beyond max_error rejects the candidate, so the search stops there.
+        const double there = sampledDistance(local, candidate, max_error);
+        if (there > max_error) continue;
+        const double error = std::max(there, sampledDistance(candidate, local, max_error));
         if (error > max_error) continue;
         result.triangles.clear();
         for (const auto& t : candidate.triangles) {

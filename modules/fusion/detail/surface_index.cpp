@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lidarmesh::fusion_detail {
 
@@ -44,8 +45,8 @@ Eigen::Vector3i SurfaceIndex::cellOf(const Eigen::Vector3d& p) const {
 }
 
 SurfaceIndex::SurfaceIndex(const TriangleMesh& mesh, const std::vector<int>& ids, double distance,
-                           const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
-    : mesh_(mesh), distance_(distance), cell_(std::max(2.0 * distance, 0.5)) {
+                           const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double cell)
+    : mesh_(mesh), distance_(distance), cell_(cell > 0.0 ? cell : std::max(2.0 * distance, 0.5)) {
     const Eigen::Vector3i box_lo = cellOf(lo), box_hi = cellOf(hi);
     for (const int id : ids) {
         const auto& t = mesh.triangles[id];
@@ -75,6 +76,19 @@ void SurfaceIndex::forEachNear(const Eigen::Vector3d& p,
             p, mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]]);
         if ((q - p).squaredNorm() <= d2) visit(id);
     }
+}
+
+double SurfaceIndex::nearestSquaredDistance(const Eigen::Vector3d& p) const {
+    double best = std::numeric_limits<double>::infinity();
+    const auto it = cells_.find(cellOf(p));
+    if (it == cells_.end()) return best;
+    for (const int id : it->second) {
+        const auto& t = mesh_.triangles[id];
+        const Eigen::Vector3d q = closestPointOnTriangle(
+            p, mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]]);
+        best = std::min(best, (q - p).squaredNorm());
+    }
+    return best <= distance_ * distance_ ? best : std::numeric_limits<double>::infinity();
 }
 
 int SurfaceIndex::nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& normal, double min_cos,

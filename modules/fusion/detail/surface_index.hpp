@@ -22,12 +22,18 @@ class SurfaceIndex {
 public:
     // Files the triangles `ids` of `mesh`, which must outlive the index (and, for nearest(),
     // have triangle normals). Only queries inside the box [lo, hi] will be made: cells outside
-    // it stay empty (a large triangle is not filed across kilometres).
+    // it stay empty (a large triangle is not filed across kilometres). `cell` is the edge of
+    // the hash cells, 0 for max(2 distance, 0.5 m): any size gives the same answers, as each
+    // triangle is filed under every cell within `distance` of its box; small cells hold fewer
+    // triangles to test, large ones file each triangle fewer times.
     SurfaceIndex(const TriangleMesh& mesh, const std::vector<int>& ids, double distance,
-                 const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+                 const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double cell = 0.0);
 
     // Calls visit(triangle) for each filed triangle within `distance` of p.
     void forEachNear(const Eigen::Vector3d& p, const std::function<void(int)>& visit) const;
+    // The squared distance from p to the nearest filed triangle if it is within `distance`,
+    // +infinity otherwise.
+    double nearestSquaredDistance(const Eigen::Vector3d& p) const;
     // The filed triangle nearest to p within `distance` whose unit normal has a dot product of
     // at least `min_cos` with `normal`, and whose closest point to p is off p by at most
     // `max_lateral` across its normal (p lies over the triangle, not beyond its edge); -1 if
