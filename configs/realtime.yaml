@@ -38,9 +38,14 @@
 preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.5}
 normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0}
 registration:
+  # Rays cast onto the block mesh (PUMA's association, its 1 m gate); plane-to-plane with the
+  # scan's own range-image normals, and a redescending Geman-McClure kernel at 0.1 m. With
+  # PUMA's Huber at 0.5 m, pairs near the gate kept up to half their pull: the few dozen that
+  # enter and leave the gate between two poses each pulled the estimate back to the other,
+  # a two-pose cycle of 2-5 mm steps until the cap (lidarmesh run --icp-trace, icp_trace.csv).
   association: {type: ray_cast, max_distance: 1.0}
-  metric: {type: point_to_plane}
-  kernel: {type: huber, scale: 0.5}
+  metric: {type: plane_to_plane}
+  kernel: {type: geman_mcclure, scale: 0.1}
   solver: {max_iterations: 15, convergence: 1.0e-3}
 bootstrap: {scans: 0, association: {type: point_map, max_distance: 1.0}}
 tracking: {min_correspondences: 500, max_jump: 0.4}
