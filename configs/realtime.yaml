@@ -54,9 +54,13 @@ map:
   voxel_size: 0.1
   truncation: 3.0           # voxels
   weighting: constant
-  min_cosine: 0.3           # distances along the normals, rays followed up to 1 m each way
+  # Distances along the point normals, rays followed up to 0.6 m each way: the road is meshed
+  # beyond a few metres, where the projective band is centimetres thick across it. At 0.3
+  # (1 m each way) the grazing rays meshed more road but biased the surfaces they pass near,
+  # and the odometry on them drifted 2-3x more; at 1.0 (projective) the road goes.
+  min_cosine: 0.5
   min_weight: 0.5
-  fill_holes: 1             # interpolate one-sample gaps (far-range rings)
+  fill_holes: 0             # 1 interpolated one-sample gaps: 0.2 points of precision lost
   integration_voxel: 0.1    # one ray per 10 cm voxel of the scan (53k of 125k points)
   max_range: 70.0
   remesh_tolerance: 0.03
