@@ -141,7 +141,9 @@ double sampledDistance(const TriangleMesh& from, const TriangleMesh& to, double 
         [&](const tbb::blocked_range<std::size_t>& range, double worst) {
             if (beyond.load(std::memory_order_relaxed)) return worst;
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                const double best = index.nearestSquaredDistance(samples[i]);
+                // A sample nearer than the worst so far cannot change the result, so its
+                // search may stop at the first triangle that near (the result stays exact).
+                const double best = index.nearestSquaredDistance(samples[i], worst);
                 if (!std::isfinite(best)) {
                     beyond.store(true, std::memory_order_relaxed);
                     return worst;

@@ -48,8 +48,14 @@ SurfaceIndex::SurfaceIndex(const TriangleMesh& mesh, const std::vector<int>& ids
                            const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double cell)
     : mesh_(mesh), distance_(distance), cell_(cell > 0.0 ? cell : std::max(2.0 * distance, 0.5)) {
     const Eigen::Vector3i box_lo = cellOf(lo), box_hi = cellOf(hi);
+    spheres_.resize(mesh.triangles.size());
     for (const int id : ids) {
         const auto& t = mesh.triangles[id];
+        const Eigen::Vector3d centre =
+            (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0;
+        double radius = 0.0;
+        for (int k = 0; k < 3; ++k) radius = std::max(radius, (mesh.vertices[t[k]] - centre).norm());
+        spheres_[id] << centre, radius;
         Eigen::Vector3d t_lo = mesh.vertices[t[0]], t_hi = t_lo;
         for (int k = 1; k < 3; ++k) {
             t_lo = t_lo.cwiseMin(mesh.vertices[t[k]]);
@@ -78,17 +84,23 @@ void SurfaceIndex::forEachNear(const Eigen::Vector3d& p,
     }
 }
 
-double SurfaceIndex::nearestSquaredDistance(const Eigen::Vector3d& p) const {
+double SurfaceIndex::nearestSquaredDistance(const Eigen::Vector3d& p, double good_enough) const {
+    const double limit = distance_ * distance_;
     double best = std::numeric_limits<double>::infinity();
     const auto it = cells_.find(cellOf(p));
     if (it == cells_.end()) return best;
     for (const int id : it->second) {
+        // The sphere's distance bounds the triangle's from below: skip what cannot be nearer.
+        const Eigen::Vector4d& sphere = spheres_[id];
+        const double gap = (p - sphere.head<3>()).norm() - sphere[3];
+        if (gap > 0.0 && gap * gap >= std::min(best, limit)) continue;
         const auto& t = mesh_.triangles[id];
         const Eigen::Vector3d q = closestPointOnTriangle(
             p, mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]]);
         best = std::min(best, (q - p).squaredNorm());
+        if (best <= good_enough) return best;
     }
-    return best <= distance_ * distance_ ? best : std::numeric_limits<double>::infinity();
+    return best <= limit ? best : std::numeric_limits<double>::infinity();
 }
 
 int SurfaceIndex::nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& normal, double min_cos,

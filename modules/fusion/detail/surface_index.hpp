@@ -32,8 +32,10 @@ public:
     // Calls visit(triangle) for each filed triangle within `distance` of p.
     void forEachNear(const Eigen::Vector3d& p, const std::function<void(int)>& visit) const;
     // The squared distance from p to the nearest filed triangle if it is within `distance`,
-    // +infinity otherwise.
-    double nearestSquaredDistance(const Eigen::Vector3d& p) const;
+    // +infinity otherwise. With `good_enough` (a squared distance), the search may stop at the
+    // first triangle at most that far and return its distance: a result above good_enough is
+    // always the exact nearest one.
+    double nearestSquaredDistance(const Eigen::Vector3d& p, double good_enough = -1.0) const;
     // The filed triangle nearest to p within `distance` whose unit normal has a dot product of
     // at least `min_cos` with `normal`, and whose closest point to p is off p by at most
     // `max_lateral` across its normal (p lies over the triangle, not beyond its edge); -1 if
@@ -50,6 +52,9 @@ private:
     const TriangleMesh& mesh_;
     double distance_;
     double cell_;
+    // Per triangle of the mesh (filed or not): the centre and radius of a sphere holding it,
+    // a lower bound on its distance that is cheaper than the exact one.
+    std::vector<Eigen::Vector4d> spheres_;
     std::unordered_map<Eigen::Vector3i, std::vector<int>, KeyHash> cells_;
 };
 
