@@ -81,6 +81,7 @@ public:
         }
         addRoutes();
         addMovingCars();
+        world_.alignFoliage();
         return std::move(world_);
     }
 
@@ -183,7 +184,8 @@ private:
                 const bool by_lamp = std::any_of(lamps.begin(), lamps.end(),
                                                  [&](double l) { return std::abs(l - ut) < 2.0; });
                 if (by_lamp || rng_.chance(0.2)) continue;
-                addTree(b_, onGround(side.at(ut, -1.3), z), rng_.uniform(5.0, 9.0), 2.0, rng_);
+                world_.markFoliage(
+                    addTree(b_, onGround(side.at(ut, -1.3), z), rng_.uniform(5.0, 9.0), 2.0, rng_));
             }
         }
         // Street signs by the corners, facing the traffic that approaches them.

@@ -4,12 +4,19 @@
 // rest on the ground or against another solid can be left out (`bottom = false`): nobody can
 // see them, and they would only add hidden triangles.
 
+#include <cstddef>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "core/triangle_mesh.hpp"
 
 namespace lidarmesh::sim {
+
+// The triangles [first, end) that some builder calls appended.
+struct TriangleRange {
+    std::size_t first = 0, end = 0;
+};
 
 class MeshBuilder {
 public:
@@ -46,6 +53,7 @@ public:
     void addMesh(const TriangleMesh& local, const Eigen::Isometry3d& pose);
 
     TriangleMesh& mesh() { return mesh_; }
+    std::size_t numTriangles() const { return mesh_.triangles.size(); }
 
 private:
     TriangleMesh& mesh_;

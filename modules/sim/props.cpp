@@ -37,8 +37,8 @@ TriangleMesh makeCar(Rng& rng) {
     return car;
 }
 
-void addTree(MeshBuilder& b, const Eigen::Vector3d& ground, double height, double max_radius,
-             Rng& rng) {
+TriangleRange addTree(MeshBuilder& b, const Eigen::Vector3d& ground, double height,
+                      double max_radius, Rng& rng) {
     const double trunk_height = height * rng.uniform(0.35, 0.5);
     const double trunk_radius = 0.08 + 0.03 * height;
     // The trunk starts below the ground so that it meets sloped terrain without a gap.
@@ -47,18 +47,23 @@ void addTree(MeshBuilder& b, const Eigen::Vector3d& ground, double height, doubl
     const double crown_h = std::min(crown_v * rng.uniform(0.7, 1.3), max_radius / 1.15);
     const int first = static_cast<int>(b.mesh().vertices.size());
     const Eigen::Vector3d centre = ground + Eigen::Vector3d(0, 0, trunk_height + crown_v);
+    const std::size_t first_leaf = b.numTriangles();
     b.addEllipsoid(centre, {crown_h, crown_h, crown_v}, 1);
+    const TriangleRange crown = {first_leaf, b.numTriangles()};
     // Jitter the crown radially so that no two trees look alike.
     for (std::size_t i = first; i < b.mesh().vertices.size(); ++i) {
         Eigen::Vector3d& v = b.mesh().vertices[i];
         v = centre + (v - centre) * rng.uniform(0.85, 1.15);
     }
+    return crown;
 }
 
-void addBush(MeshBuilder& b, const Eigen::Vector3d& ground, double radius, Rng& rng) {
+TriangleRange addBush(MeshBuilder& b, const Eigen::Vector3d& ground, double radius, Rng& rng) {
     const double squash = rng.uniform(0.5, 0.8);
+    const std::size_t first = b.numTriangles();
     b.addEllipsoid(ground + Eigen::Vector3d(0, 0, 0.4 * radius * squash),
                    {radius, radius * rng.uniform(0.7, 1.0), radius * squash}, 1);
+    return {first, b.numTriangles()};
 }
 
 void addStreetLamp(MeshBuilder& b, const Eigen::Vector3d& ground, double heading, double height,

@@ -16,9 +16,10 @@ namespace lidarmesh::sim {
 TriangleMesh makeCar(Rng& rng);
 
 // Trunk and a jittered ellipsoid crown, `height` overall, the crown at most `max_radius` wide.
-void addTree(MeshBuilder& b, const Eigen::Vector3d& ground, double height, double max_radius,
-             Rng& rng);
-void addBush(MeshBuilder& b, const Eigen::Vector3d& ground, double radius, Rng& rng);
+// Trees and bushes return the triangles of their leaves (World::markFoliage).
+TriangleRange addTree(MeshBuilder& b, const Eigen::Vector3d& ground, double height,
+                      double max_radius, Rng& rng);
+TriangleRange addBush(MeshBuilder& b, const Eigen::Vector3d& ground, double radius, Rng& rng);
 // A pole with an arm reaching `reach` metres towards `heading` and a lamp head on it.
 void addStreetLamp(MeshBuilder& b, const Eigen::Vector3d& ground, double heading, double height,
                    double reach);

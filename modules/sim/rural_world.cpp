@@ -139,6 +139,7 @@ public:
         addPoles();
         addGuardRails();
         addRoute();
+        world_.alignFoliage();
         return std::move(world_);
     }
 
@@ -192,13 +193,14 @@ private:
         for (int i = 0; i < candidates; ++i) {
             const Eigen::Vector2d p = spot(r + 6.0, c_.corridor_half_width - 6.0);
             if (!rng_.chance(0.5 * woods(p.x()))) continue;
-            addTree(b_, terrain_.point(p.x(), p.y()), rng_.uniform(5.0, 14.0), 3.5, rng_);
+            world_.markFoliage(
+                addTree(b_, terrain_.point(p.x(), p.y()), rng_.uniform(5.0, 14.0), 3.5, rng_));
         }
         const int bushes = static_cast<int>(c_.bushes * c_.length / 100.0);
         for (int i = 0; i < bushes; ++i) {
             const Eigen::Vector2d p = spot(r + 3.0, r + 14.0);
             const Eigen::Vector3d g = terrain_.point(p.x(), p.y()) - Eigen::Vector3d(0, 0, 0.2);
-            addBush(b_, g, rng_.uniform(0.5, 1.4), rng_);
+            world_.markFoliage(addBush(b_, g, rng_.uniform(0.5, 1.4), rng_));
         }
     }
 

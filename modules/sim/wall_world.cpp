@@ -27,6 +27,7 @@ World buildWallWorld(const WallConfig& c, std::uint64_t /*seed: the wall is the 
     MeshBuilder builder(world.static_mesh);
     // Seen from the sensor, +y is to the left: a (left) -> b (right) -> up is counter-clockwise.
     builder.addQuad(a, b, b + c.height * up, a + c.height * up);
+    world.alignFoliage();
     world.static_sensor_pose = SE3::identity();
     return world;
 }

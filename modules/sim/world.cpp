@@ -1,5 +1,6 @@
 #include "sim/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/mesh_builder.hpp"
@@ -29,5 +30,13 @@ TriangleMesh World::movingMeshAt(double t) const {
     }
     return mesh;
 }
+
+void World::markFoliage(const TriangleRange& leaves) {
+    alignFoliage();
+    std::fill(foliage.begin() + static_cast<std::ptrdiff_t>(leaves.first),
+              foliage.begin() + static_cast<std::ptrdiff_t>(leaves.end), std::uint8_t{1});
+}
+
+void World::alignFoliage() { foliage.resize(static_mesh.triangles.size(), 0); }
 
 }  // namespace lidarmesh::sim

@@ -2,12 +2,14 @@
 // A simulated world: the static scene as one triangle mesh, the objects that move through it,
 // and the road the sensor vehicle follows.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/se3.hpp"
 #include "core/triangle_mesh.hpp"
+#include "sim/mesh_builder.hpp"
 #include "sim/road_path.hpp"
 
 namespace lidarmesh::sim {
@@ -26,6 +28,10 @@ struct MovingObject {
 struct World {
     std::string name;
     TriangleMesh static_mesh;
+    // One flag per triangle of static_mesh: 1 on foliage (tree crowns, bushes), whose LiDAR
+    // returns come from leaves at some depth inside the surface, or from nothing at all
+    // (LidarConfig::foliage_depth, foliage_pass). The mesh is the crown's envelope.
+    std::vector<std::uint8_t> foliage;
     std::vector<MovingObject> moving;
     // The lane the sensor vehicle drives, and the arc length to start from (mid-straight);
     // null for a static sensor, which then sits at `static_sensor_pose`.
@@ -35,6 +41,11 @@ struct World {
 
     // All moving objects at time t, in world coordinates (empty if there are none).
     TriangleMesh movingMeshAt(double t) const;
+
+    // Flags the static triangles `leaves` as foliage.
+    void markFoliage(const TriangleRange& leaves);
+    // Pads `foliage` with 0 to one flag per static triangle: a world builder's last step.
+    void alignFoliage();
 };
 
 }  // namespace lidarmesh::sim
