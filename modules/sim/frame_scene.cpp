@@ -7,6 +7,7 @@ FrameScene::FrameScene(const EmbreeScene& static_scene) : static_(static_scene) 
 FrameScene::FrameScene(const EmbreeScene& static_scene, const World& world, double t)
     : static_(static_scene) {
     if (!world.moving.empty()) moving_ = std::make_unique<EmbreeScene>(world.movingMeshAt(t));
+    if (!world.foliage.empty()) foliage_ = &world.foliage;
 }
 
 void FrameScene::intersect(RayBatch& batch, double t_near, double t_far) const {

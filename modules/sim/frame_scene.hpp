@@ -1,7 +1,8 @@
 #pragma once
 // The world as a sensor sees it during one frame: the static BVH, built once, and the moving
 // objects at the frame's time, in a small BVH rebuilt per frame. A ray's hit is the nearer of
-// the two, flagged when it is on a moving object (those stay out of the ground truth).
+// the two, flagged when it is on a moving object (those stay out of the ground truth). It also
+// says which static triangles are foliage (World::foliage).
 
 #include <cstdint>
 #include <memory>
@@ -39,10 +40,15 @@ public:
     void intersect(RayBatch& batch, double t_near, double t_far) const;
 
     const EmbreeScene& staticScene() const { return static_; }
+    // Whether a triangle of the static mesh is foliage (never, without a world).
+    bool isFoliage(int static_triangle) const {
+        return foliage_ && (*foliage_)[static_cast<std::size_t>(static_triangle)] != 0;
+    }
 
 private:
     const EmbreeScene& static_;
-    std::unique_ptr<EmbreeScene> moving_;  // null when nothing moves
+    std::unique_ptr<EmbreeScene> moving_;                 // null when nothing moves
+    const std::vector<std::uint8_t>* foliage_ = nullptr;  // World::foliage, or null
 };
 
 }  // namespace lidarmesh::sim

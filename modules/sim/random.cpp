@@ -27,6 +27,10 @@ int Rng::uniformInt(int lo, int hi) {
 
 bool Rng::chance(double probability) { return uniform() < probability; }
 
+double Rng::exponential(double mean) {
+    return -mean * std::log(1.0 - uniform());  // 1 - u is in (0, 1], so the log is finite
+}
+
 double Rng::normal() {
     // Box and Muller (1958): two uniforms give two independent standard normals.
     if (has_spare_) {

@@ -31,6 +31,7 @@ public:
     bool chance(double probability);       // true with the given probability
     double normal();                       // standard normal (Box-Muller)
     double normal(double sigma) { return sigma * normal(); }
+    double exponential(double mean);  // with the given mean (inverse transform)
 
 private:
     std::mt19937_64 engine_;

@@ -19,6 +19,10 @@ void LidarConfig::validate(const ConfigNode& node) const {
     require(range_noise >= 0.0 && range_noise <= 1.0, node, "range_noise", "in [0, 1] m",
             range_noise);
     require(dropout >= 0.0 && dropout < 1.0, node, "dropout", "in [0, 1)", dropout);
+    require(foliage_depth >= 0.0 && foliage_depth <= 5.0, node, "foliage_depth", "in [0, 5] m",
+            foliage_depth);
+    require(foliage_pass >= 0.0 && foliage_pass < 1.0, node, "foliage_pass", "in [0, 1)",
+            foliage_pass);
 }
 
 std::vector<double> SpinningLidar::hdl64Elevations() {
@@ -54,6 +58,7 @@ void SpinningLidar::measure(const FrameScene& scene, const PoseAtTime& pose_at, 
     const std::size_t beams = elevations_.size();
     const int steps = config_.azimuth_steps;
     const bool distort = config_.motion_distortion;
+    const bool leaves = config_.foliage_depth > 0.0 || config_.foliage_pass > 0.0;
     const SE3 start_pose = pose_at(t0);
 
     // World-frame rays: one origin for the sweep, or one per firing.
@@ -79,11 +84,19 @@ void SpinningLidar::measure(const FrameScene& scene, const PoseAtTime& pose_at, 
         if (!h.hit() || h.t < config_.min_range) continue;
         const Eigen::Vector3d& o = rays.origin(k);
         const Eigen::Vector3d& d = rays.directions[k];
+        // The ground truth is the surface hit; on foliage that is the crown's envelope, which
+        // is what a map of the tree should converge to, while the returns scatter behind it.
         if (!rays.moving[k]) m.observed.push_back({o + h.t * d, o, h.triangle});
         if (observed_only_) continue;
         if (config_.dropout > 0.0 && rng.chance(config_.dropout)) continue;
-        const double range =
-            config_.range_noise > 0.0 ? h.t + rng.normal(config_.range_noise) : h.t;
+        double range = h.t;
+        if (leaves && !rays.moving[k] && scene.isFoliage(h.triangle)) {
+            // In a canopy of uniform leaf density the first leaf along a ray lies at an
+            // exponential depth (Beer-Lambert; Monsi and Saeki 1953), and some rays find a gap.
+            if (config_.foliage_pass > 0.0 && rng.chance(config_.foliage_pass)) continue;
+            if (config_.foliage_depth > 0.0) range += rng.exponential(config_.foliage_depth);
+        }
+        if (config_.range_noise > 0.0) range += rng.normal(config_.range_noise);
         if (range <= 0.0) continue;
         // range * direction in the sensor frame at the firing's time, as a LiDAR driver
         // reports it: with motion, a sweep's points are then in as many frames as firings.
@@ -99,6 +112,8 @@ std::unique_ptr<SensorModel> SpinningLidar::densePass(int factor) const {
     dense.azimuth_steps *= factor;
     dense.range_noise = 0.0;
     dense.dropout = 0.0;
+    dense.foliage_depth = 0.0;
+    dense.foliage_pass = 0.0;
     dense.motion_distortion = false;
     const auto [lo, hi] = std::minmax_element(elevations_.begin(), elevations_.end());
     const int beams = static_cast<int>(elevations_.size()) * factor;

@@ -5,6 +5,8 @@
 // every firing is cast from the pose at its own time and its points are reported in the sensor
 // frame at that time, as a LiDAR driver does (the skew a deskewing stage must undo); Scan::times
 // then holds each point's time since the sweep start, whose pose is the frame's ground truth.
+// On foliage (World::foliage) a return comes from a leaf inside the crown, or, through a gap,
+// not at all.
 
 #include <memory>
 #include <vector>
@@ -25,6 +27,8 @@ struct LidarConfig : lidarmesh::Config<LidarConfig> {
     double range_noise = 0.02;  // m, Gaussian, along the beam
     double dropout = 0.01;      // probability that a return is lost
     bool motion_distortion = false;
+    double foliage_depth = 0.0;  // m, mean depth of a return inside foliage (0 = on its surface)
+    double foliage_pass = 0.0;   // probability that a ray into foliage returns nothing
 
     template <class V>
     void fields(V& v) {
@@ -39,6 +43,10 @@ struct LidarConfig : lidarmesh::Config<LidarConfig> {
         v("dropout", dropout, "probability that a return is lost");
         v("motion_distortion", motion_distortion,
           "cast each firing from the pose at its time; stamps points (Scan::times)");
+        v("foliage_depth", foliage_depth,
+          "mean of the exponential depth of a return inside a tree crown or bush [m], 0 = none");
+        v("foliage_pass", foliage_pass,
+          "probability that a ray into a tree crown or bush passes through (no return)");
     }
     void validate(const ConfigNode& node) const;
 };
