@@ -4,12 +4,14 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "sim/building.hpp"
 #include "sim/mesh_builder.hpp"
 #include "sim/props.hpp"
 #include "sim/random.hpp"
+#include "sim/street_clutter.hpp"
 
 namespace lidarmesh::sim {
 
@@ -39,12 +41,14 @@ void CityConfig::validate(const ConfigNode& node) const {
     require(moving_cars >= 0 && moving_cars <= 60, node, "moving_cars", "in [0, 60]", moving_cars);
     require(moving_car_speed > 0.0 && moving_car_speed <= 30.0, node, "moving_car_speed",
             "in (0, 30]", moving_car_speed);
+    require(clutter >= 0.0 && clutter <= 40.0, node, "clutter", "in [0, 40] per 100 m", clutter);
 }
 
 namespace {
 
 constexpr int kFirstLine = -1, kLastLine = 4;  // street lines; blocks lie between them
 constexpr double kParkingLane = 2.5;           // m, each side of the street
+constexpr double kSideEndMargin = 3.0;         // m of a block side's ends kept free of furniture
 
 // One side of a block as seen from its street: u runs along the curb from left to right,
 // d away from the curb into the street (negative: onto the sidewalk).
@@ -68,10 +72,19 @@ std::array<BlockSide, 4> sidesOf(const Eigen::Vector2d& lo, const Eigen::Vector2
 
 Eigen::Vector3d onGround(const Eigen::Vector2d& p, double z) { return {p.x(), p.y(), z}; }
 
+// What stands on a sidewalk, as a circle around its foot.
+struct Footprint {
+    Eigen::Vector2d centre;
+    double radius;
+};
+
 class CityBuilder {
 public:
     CityBuilder(const CityConfig& c, std::uint64_t seed)
-        : c_(c), rng_(deriveSeed(seed, kWorldStream)), b_(world_.static_mesh) {}
+        : c_(c),
+          rng_(deriveSeed(seed, kWorldStream)),
+          clutter_rng_(deriveSeed(seed, kClutterStream)),
+          b_(world_.static_mesh) {}
 
     World build() {
         world_.name = "city";
@@ -81,6 +94,8 @@ public:
         }
         addRoutes();
         addMovingCars();
+        // Clutter last and from its own stream: with or without it, the rest is the same mesh.
+        addSidewalkClutter();
         world_.alignFoliage();
         return std::move(world_);
     }
@@ -109,10 +124,15 @@ private:
                p.y() < lineY(3) + m;
     }
 
+    // The curbs of block (i, j): its lower and upper corner.
+    std::pair<Eigen::Vector2d, Eigen::Vector2d> blockCurbs(int i, int j) const {
+        const double half = 0.5 * c_.street_width;
+        return {{lineX(i) + half, lineY(j) + half}, {lineX(i + 1) - half, lineY(j + 1) - half}};
+    }
+
     void addBlock(int i, int j) {
         const double half = 0.5 * c_.street_width;
-        const Eigen::Vector2d lo(lineX(i) + half, lineY(j) + half);
-        const Eigen::Vector2d hi(lineX(i + 1) - half, lineY(j + 1) - half);
+        const auto [lo, hi] = blockCurbs(i, j);
         // The sidewalk slab; its sides are the curbs.
         b_.addBox(onGround(0.5 * (lo + hi), 0.0),
                   {hi.x() - lo.x(), hi.y() - lo.y(), c_.curb_height}, 0.0);
@@ -168,33 +188,78 @@ private:
 
     void addStreetFurniture(const BlockSide& side) {
         const double z = c_.curb_height;
-        const double end_margin = 3.0;
         std::vector<double> lamps;
         if (c_.lamp_spacing > 0.0) {
-            for (double u = 0.5 * c_.lamp_spacing; u < side.length - end_margin;
+            for (double u = 0.5 * c_.lamp_spacing; u < side.length - kSideEndMargin;
                  u += c_.lamp_spacing) {
                 lamps.push_back(u);
                 addStreetLamp(b_, onGround(side.at(u, -0.4), z), side.heading(side.outward), 6.5,
                               1.8);
+                furniture_.push_back({side.at(u, -0.4), 0.1});
             }
         }
         if (c_.tree_spacing > 0.0) {
-            for (double u = c_.tree_spacing; u < side.length - end_margin; u += c_.tree_spacing) {
+            for (double u = c_.tree_spacing; u < side.length - kSideEndMargin;
+                 u += c_.tree_spacing) {
                 const double ut = u + rng_.uniform(-1.5, 1.5);
                 const bool by_lamp = std::any_of(lamps.begin(), lamps.end(),
                                                  [&](double l) { return std::abs(l - ut) < 2.0; });
                 if (by_lamp || rng_.chance(0.2)) continue;
                 world_.markFoliage(
                     addTree(b_, onGround(side.at(ut, -1.3), z), rng_.uniform(5.0, 9.0), 2.0, rng_));
+                furniture_.push_back({side.at(ut, -1.3), 0.4});  // the trunk, at most 0.35 m
             }
         }
         // Street signs by the corners, facing the traffic that approaches them.
         if (rng_.chance(0.35)) {
             addSign(b_, onGround(side.at(side.length - 2.5, -0.5), z), side.heading(-side.along));
+            furniture_.push_back({side.at(side.length - 2.5, -0.5), 0.05});
         }
         if (rng_.chance(0.35)) {
             addSign(b_, onGround(side.at(2.5, -0.5), z), side.heading(side.along));
+            furniture_.push_back({side.at(2.5, -0.5), 0.05});
         }
+    }
+
+    // city.clutter objects per 100 m of every block side.
+    void addSidewalkClutter() {
+        if (c_.clutter <= 0.0) return;
+        for (int i = kFirstLine; i < kLastLine; ++i) {
+            for (int j = kFirstLine; j < kLastLine; ++j) {
+                const auto [lo, hi] = blockCurbs(i, j);
+                for (const BlockSide& side : sidesOf(lo, hi)) {
+                    const int n = static_cast<int>(std::lround(c_.clutter * side.length / 100.0));
+                    for (int k = 0; k < n; ++k) placeClutter(side, randomClutter(clutter_rng_));
+                }
+            }
+        }
+    }
+
+    // `object` somewhere on the strip of sidewalk within 2 m of the curb, kClearance from the
+    // furniture and the other clutter; left out if a few tries find no free spot.
+    void placeClutter(const BlockSide& side, const ClutterObject& object) {
+        constexpr double kClearance = 0.3, kNearCurb = 0.3;
+        constexpr int kTries = 8;
+        const double strip = std::min(2.0, c_.sidewalk_width - 1.0);
+        const double r = object.radius(), half_depth = 0.5 * object.size.y();
+        for (int attempt = 0; attempt < kTries; ++attempt) {
+            const double u =
+                clutter_rng_.uniform(kSideEndMargin + r, side.length - kSideEndMargin - r);
+            const double d = -clutter_rng_.uniform(kNearCurb + half_depth, strip - half_depth);
+            const Eigen::Vector2d p = side.at(u, d);
+            if (!clearOfFurniture(p, r + kClearance)) continue;
+            const std::size_t first = b_.numTriangles();
+            addClutter(b_, object, onGround(p, c_.curb_height), side.heading(side.along));
+            world_.clutter.push_back({first, b_.numTriangles()});
+            furniture_.push_back({p, r});
+            return;
+        }
+    }
+
+    bool clearOfFurniture(const Eigen::Vector2d& p, double distance) const {
+        return std::none_of(furniture_.begin(), furniture_.end(), [&](const Footprint& f) {
+            return (f.centre - p).norm() < f.radius + distance;
+        });
     }
 
     void addParkedCars(const BlockSide& side) {
@@ -251,9 +316,11 @@ private:
 
     const CityConfig& c_;
     Rng rng_;
+    Rng clutter_rng_;
     World world_;
     MeshBuilder b_;
     std::shared_ptr<const RoadPath> opposite_lane_;
+    std::vector<Footprint> furniture_;  // on the sidewalks, for keeping clutter clear of it
 };
 
 }  // namespace

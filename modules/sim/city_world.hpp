@@ -4,7 +4,8 @@
 // doors and balconies, street lamps, signs, trees, fences and parked cars. The vehicle drives an
 // L-shaped loop around 8 of the blocks, 2 (block_length + block_depth) x 3 long (1.2 km by
 // default: every KITTI segment length from 100 to 800 m fits), counter-clockwise on the right
-// lane. Moving cars, if any, drive the opposite lane.
+// lane. Moving cars, if any, drive the opposite lane; clutter, if any, stands on the sidewalks
+// by the curbs (sim/street_clutter.hpp).
 
 #include <cstdint>
 
@@ -28,6 +29,7 @@ struct CityConfig : lidarmesh::Config<CityConfig> {
     double corner_radius = 7.0;  // of the vehicle's path through the turns
     int moving_cars = 0;         // cars driving the opposite lane (dynamic objects)
     double moving_car_speed = 8.0;
+    double clutter = 0.0;  // small objects by the curb per 100 m of street side (0 = none)
 
     template <class V>
     void fields(V& v) {
@@ -45,6 +47,7 @@ struct CityConfig : lidarmesh::Config<CityConfig> {
         v("corner_radius", corner_radius, "radius of the vehicle's turns [m]");
         v("moving_cars", moving_cars, "cars driving the opposite lane (dynamic objects)");
         v("moving_car_speed", moving_car_speed, "[m/s]");
+        v("clutter", clutter, "small objects by the curb per 100 m of street side, 0 = none");
     }
     void validate(const ConfigNode& node) const;
 };

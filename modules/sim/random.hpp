@@ -14,6 +14,7 @@ enum Stream : std::uint64_t {
     kWorldStream = 1,
     kTrajectoryStream = 2,
     kSensorNoiseStream = 3,
+    kClutterStream = 4,  // city.clutter: with or without it, the rest of the city is the same
 };
 
 // A well-mixed seed for stream `stream`, item `index` (SplitMix64 finaliser; Steele et al.,

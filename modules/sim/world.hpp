@@ -32,6 +32,8 @@ struct World {
     // returns come from leaves at some depth inside the surface, or from nothing at all
     // (LidarConfig::foliage_depth, foliage_pass). The mesh is the crown's envelope.
     std::vector<std::uint8_t> foliage;
+    // The static triangles of each small object by the curb (CityConfig::clutter).
+    std::vector<TriangleRange> clutter;
     std::vector<MovingObject> moving;
     // The lane the sensor vehicle drives, and the arc length to start from (mid-straight);
     // null for a static sensor, which then sits at `static_sensor_pose`.
