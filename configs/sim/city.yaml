@@ -16,6 +16,7 @@ city:
   tree_spacing: 16.0
   lamp_spacing: 30.0
   moving_cars: 0           # > 0: cars on the opposite lane (dynamic, not in the ground truth)
+  clutter: 0.0             # bins, bollards, posts, benches by the curb per 100 m of street side
 lidar:
   azimuth_steps: 2000      # 0.18 deg at 10 Hz
   rate: 10.0
@@ -23,6 +24,8 @@ lidar:
   range_noise: 0.02        # m, Gaussian
   dropout: 0.01
   motion_distortion: false # true: each firing from its own pose, per-point times (deskew them)
+  foliage_depth: 0.0       # m, mean (exponential) depth of a return inside a tree crown or bush
+  foliage_pass: 0.0        # probability that a ray into a crown or bush returns nothing (a gap)
 trajectory:
   max_speed: 12.0          # m/s
   start_speed: 8.0
