@@ -46,7 +46,9 @@ registration:
   association: {type: ray_cast, max_distance: 1.0}
   metric: {type: plane_to_plane}
   kernel: {type: geman_mcclure, scale: 0.1}
-  solver: {max_iterations: 15, convergence: 1.0e-3}
+  # kernel_start 8: the kernel at 0.8 m in the first iteration, halved down to 0.1 m by the
+  # fourth, so a poor prediction (a standing start: 1 m off) is pulled in too.
+  solver: {max_iterations: 15, convergence: 1.0e-3, kernel_start: 8.0}
 bootstrap: {scans: 0, association: {type: point_map, max_distance: 1.0}}
 tracking: {min_correspondences: 500, max_jump: 0.4}
 map:

@@ -1,6 +1,8 @@
 #include "registration/gauss_newton.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <Eigen/Cholesky>
 
@@ -17,6 +19,8 @@ RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
     std::vector<Eigen::Vector3d> world(points.size());
     std::vector<Eigen::Vector3d> world_normals(with_normals ? normals.size() : 0);
     Correspondences pairs;
+    double widen = config.kernel_start;  // the kernel's scale factor this iteration
+    std::unique_ptr<Kernel> wide;
     for (int it = 0; it < config.max_iterations; ++it) {
         const SE3& T = result.pose;
         for (std::size_t i = 0; i < points.size(); ++i) world[i] = T * points[i];
@@ -30,8 +34,9 @@ RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
         result.iterations = it + 1;
         SolverIteration* row = trace ? &trace->begin(pairs, points.size()) : nullptr;
         if (pairs.size() < 6) break;  // not enough constraints for 6 DoF
-        const LinearSystem sys =
-            stages.metric.linearize(world, world_normals, pairs, stages.kernel);
+        const Kernel* kernel = &stages.kernel;
+        if (widen > 1.0 && (wide = stages.kernel.scaled(widen))) kernel = wide.get();
+        const LinearSystem sys = stages.metric.linearize(world, world_normals, pairs, *kernel);
         result.rmse = std::sqrt(sys.cost / static_cast<double>(pairs.size()));
         const Vector6d dx = sys.H.ldlt().solve(-sys.b);
         if (row) {
@@ -42,10 +47,11 @@ RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
         }
         if (!dx.allFinite()) break;
         result.pose = SE3::exp(dx) * result.pose;
-        if (dx.norm() < config.convergence) {
+        if (dx.norm() < config.convergence && kernel == &stages.kernel) {
             result.converged = true;
             break;
         }
+        widen = std::max(1.0, 0.5 * widen);
     }
     return result;
 }

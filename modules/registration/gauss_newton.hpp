@@ -18,14 +18,24 @@ namespace lidarmesh {
 struct SolverConfig : Config<SolverConfig> {
     int max_iterations = 30;
     double convergence = 1e-5;  // stop when |dx| (m and rad) falls below
+    // > 1: the kernel's scale at the first iteration, as a multiple of its own, halved each
+    // iteration down to the kernel's (graduated non-convexity, Yang et al., RA-L 2020): a
+    // narrow redescending kernel alone gives a pair a metre off almost no weight, so from a
+    // poor prediction (a standing start, a turn's entry) it crawls; the solver converges
+    // only once the kernel is its own.
+    double kernel_start = 1.0;
     template <class V>
     void fields(V& v) {
         v("max_iterations", max_iterations, "Gauss-Newton iteration cap");
         v("convergence", convergence, "stop when the update norm falls below this");
+        v("kernel_start", kernel_start,
+          "the kernel's scale at the first iteration, times its own, halved each iteration "
+          "(1: the kernel's own throughout)");
     }
     void validate(const ConfigNode& node) const {
         require(max_iterations >= 1, node, "max_iterations", ">= 1", max_iterations);
         require(convergence > 0.0, node, "convergence", "> 0", convergence);
+        require(kernel_start >= 1.0, node, "kernel_start", ">= 1", kernel_start);
     }
 };
 

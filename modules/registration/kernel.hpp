@@ -2,6 +2,7 @@
 // Stage `kernel`: a robust M-estimator, used as iteratively reweighted least squares. It maps
 // a batch of residual magnitudes to weights in one call, so no virtual call is made per point.
 
+#include <memory>
 #include <vector>
 
 #include "core/registry.hpp"
@@ -14,6 +15,9 @@ public:
     // weights[i] = w(residuals[i]) = rho'(r) / r for the residual magnitudes r >= 0.
     virtual void weights(const std::vector<double>& residuals,
                          std::vector<double>& weights) const = 0;
+    // The same kernel with its scale multiplied by `factor`, for a solver that starts wide and
+    // narrows (registration.solver.kernel_start); null for a kernel without a scale.
+    virtual std::unique_ptr<Kernel> scaled(double /*factor*/) const { return nullptr; }
 };
 
 Registry<Kernel>& kernelRegistry();
@@ -41,6 +45,11 @@ public:
         const double inv = 1.0 / config_.scale;
         for (std::size_t i = 0; i < residuals.size(); ++i)
             w[i] = WeightOfScaled{}(residuals[i] * inv);
+    }
+    std::unique_ptr<Kernel> scaled(double factor) const override {
+        Config wider = config_;
+        wider.scale *= factor;
+        return std::make_unique<ScaledKernel>(wider);
     }
 
 private:
