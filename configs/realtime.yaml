@@ -1,40 +1,18 @@
-# Real-time frame-to-mesh odometry: PUMA's ray-cast point-to-plane ICP with Huber (Vizzo et
-# al. 2021) on map: {type: tsdf_blocks}, an OpenVDB TSDF re-meshed block by block after every
-# scan into a per-chunk Embree scene, so each scan registers on a mesh that already holds the
-# previous scan (mesh latency 0 scans behind, i.e. the target of scan k holds scans 0..k-1).
+# Real-time frame-to-mesh odometry: each scan is ray-cast onto map: {type: tsdf_blocks}, an
+# OpenVDB TSDF re-meshed block by block after every scan into a per-chunk Embree scene, so it
+# registers on a mesh that already holds the scans before it (mesh latency 0), with PUMA's
+# association (Vizzo et al. 2021) and plane-to-plane under a Geman-McClure kernel.
 #
-# Measured at 06c7b8f (this file with convergence 1e-3) on the 2 cores here, idle, city seed 1:
+# Measured at 1ef1e00 on 2 idle cores, simulated city (lidarmesh simulate --world city
+# --frames 150 --seed S --gt-range 50); README, "Frame-to-mesh odometry on an incremental mesh",
+# has every target of issue 32 beside these:
 #   lidarmesh bench odometry --config configs/realtime.yaml --frames 150 --no-stage-benchmarks
-#     frame 248 ms median (234-264, 3 runs), 382 ms p95 (targets 100 / 150 ms: NOT met, 2.5x);
-#     registration 23 ms (4 ICP iterations, p95 15), map 200 ms (integration 72, re-meshing 64,
-#     scene commit 55 ms median); CPU 384-443 ms a frame; latency max 0;
-#     per-frame error 5.0 mm, 0.010 deg (target 5 mm: met); drift 0.176 % of 133.8 m
-#     (target 0.1 %: NOT met); ATE 7.6 cm.
-#   At c22c185 (same poses and mesh, byte for byte), idle cores, alternating with the binary
-#     before it: frame 177 / 189 ms against 239 ms median, p95 302 / 296 against 379 ms
-#     (map 135-150 ms: integration 47-49, re-meshing 46-52, commit 36-40; registration 19-20).
-#   lidarmesh simulate --world city --frames 90 --seed 1 --gt-range 50 --out city90
-#   lidarmesh run --config configs/realtime.yaml --data city90 --sequence 00 --out rt
-#   lidarmesh evaluate map --gt city90/ground_truth.ply --mesh rt/mesh.ply
-#     F@10cm 91.7 % (precision 94.3 %, recall 89.2 %; target 94 %: NOT met), accuracy
-#     3.54 cm (target 4 cm: met).
-# convergence 1e-3 rather than 1e-4: near the optimum the ray-cast pairs flip between two sets
-# and the update never falls below 1e-4 (15 of 15 iterations on most frames); at 1e-3 the
-# errors are lower (5.0 against 5.8 mm a frame, the same drift) at a quarter of the iterations.
-# map.async: true (latency 1 scan) measured 243 against 248 ms here: the frame is CPU-bound on
-# 2 cores, so the map is updated in the foreground.
-# Where the time goes (perf, map_stats.csv): a scan updates ~1 M TSDF samples (53k rays after
-# the 10 cm integration voxel, ~20 samples each: min_cosine 0.3 follows grazing rays up to
-# 1 m each way, which is what meshes the road beyond a few metres: recall 64 % -> 89 % at
-# ground-truth poses), and a LiDAR scan changes nearly every block in view (5-6k re-meshed a
-# scan, half of them ending empty), so re-meshing and the scene rebuild are close to a full
-# local rebuild every scan. Where the F-score is lost: 70 % of the missed ground truth lies
-# 35-60 m from the path, seen only at long range where the rings are 0.3-0.6 m apart.
-# Settings measured against each other (90 frames, F@10cm, own poses unless noted):
-#   fill_holes 0 / 1 / 2 / 3 at max_range 50: 90.6 / 91.5 / 91.7 / 91.9 %; fill_holes 2 at
-#   max_range 70 / 100: 92.1 / 92.2 % but re-meshes 2.4x the blocks of fill_holes 0;
-#   at ground-truth poses, min_cosine 1.0 (projective only) 76.5 %, 0.3 92.0 %; truncation 2
-#   with min_cosine 0.5 68 % recall; integration_voxel 0.2: 89.2 %.
+#     frame 73.6 ms median, 105 ms p95 (registration 14 ms, 4 ICP iterations; map 57-62 ms:
+#     integration 30, extraction 12, commit 19); finish() 3.1 s; drift 0.039 %, ATE 1.7 cm
+#   seed 2: drift 0.025 %, ATE 1.2 cm; no frame at the 15-iteration cap on either seed
+#   lidarmesh evaluate map: F@10cm 84.7 / 84.5 %, precision 93.6 / 92.9 %, accuracy 3.7 /
+#     3.4 cm (seeds 1 / 2)
+# kitti/realtime.yaml is this file with KITTI's azimuth deskewing.
 preprocess: {min_range: 2.0, max_range: 100.0, voxel: 0.5}
 normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25.0, max_range: 50.0}
 registration:
@@ -69,7 +47,7 @@ map:
   scene_chunk: 4
   target_range: 50.0
   threads: 0
-  async: false              # true: re-mesh in the background, latency 1 scan (see above)
+  async: false              # true: re-mesh in the background, latency 1 scan (2 cores: no gain)
   hit_normals: interpolated # vertex normals at the hit: ICP converges (facets: it dithers)
   # Memory that follows the sensor, not the drive: blocks farther than 85 m (beyond
   # max_range, target_range and two chunk diagonals: 81.4 m here) leave the TSDF for 32 m
