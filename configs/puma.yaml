@@ -25,13 +25,7 @@
 #   - mesher.max_distance: surface farther than 1 m from every scan point is trimmed (the
 #     reference keeps extrapolated Poisson blobs that the 10 % pruning misses);
 #   - fuser.merge: nearest_view merges a wall seen by two windows into one sheet (the
-#     reference removes bit-identical duplicates only, so overlapping walls stay doubled);
-#   - registration: plane-to-plane with the scan's range-image normals, a Geman-McClure kernel
-#     at 0.1 m and convergence at 0.1 mm (the reference: point-to-plane, Huber at 0.5 m, 10 um).
-#     With Huber the few pairs entering and leaving the 1 m gate between two poses pulled
-#     the estimate back and forth, and 10 um is below the step one pair flipping causes among
-#     40k: 12 of 21 frames ended at the 30-iteration cap on hdl64_street22 (window 5), none
-#     now (ablations/registration_point_to_plane_huber.yaml).
+#     reference removes bit-identical duplicates only, so overlapping walls stay doubled).
 # mesher.threads: 0 runs pcl::Poisson on all cores: 12.2 s a window against 20.5 s on one (2
 # cores, idle, 4 windows of the city); the poses move by at most 44 um over 8 windows and the
 # mesh by 86 of 254k vertices, and two runs on the same machine gave bit-identical poses. It is
@@ -46,9 +40,9 @@ normals: {type: range_image, width: 1024, height: 64, fov_up: 3.0, fov_down: -25
           vertex_map: registration}
 registration:
   association: {type: ray_cast, max_distance: 1.0}
-  metric: {type: plane_to_plane}
-  kernel: {type: geman_mcclure, scale: 0.1}
-  solver: {max_iterations: 30, convergence: 1.0e-4}
+  metric: {type: point_to_plane}
+  kernel: {type: huber, scale: 0.5}
+  solver: {max_iterations: 30, convergence: 1.0e-5}
 bootstrap: {scans: 30, association: {type: point_map, max_distance: 1.0},
             map: {type: points, voxel_size: 0.5, max_points_per_voxel: 20, max_range: 100.0}}
 tracking: {min_correspondences: 1000, max_jump: 0.4}

@@ -2,7 +2,7 @@
 # and meshing alike, a frame-to-frame bootstrap, Open3D's Poisson on every window point pruned
 # on its octree density, no trimming of Poisson's extrapolated surface, and windows stacked in
 # the global mesh with only bit-identical duplicates removed (so a wall seen by two windows is
-# two sheets), and PUMA's ICP (point-to-plane, Huber at 0.5 m, 10 um). Compare with ../puma.yaml: on the 90-frame simulated city (seed 1), re-meshed
+# two sheets). Compare with ../puma.yaml: on the 90-frame simulated city (seed 1), re-meshed
 # every 10 scans, map F@10cm 79.6 % (accuracy 6.3 cm) against 94.8 % (3.4 cm), ATE 2.3 cm
 # against 1.5 cm.
 base: ../puma.yaml
@@ -12,7 +12,3 @@ map:
   voxel: 0.0
   mesher: {backend: open3d, density: octree, max_distance: 0.0, threads: 1}
   fuser: {merge: none}
-registration:
-  metric: {type: point_to_plane}
-  kernel: {type: huber, scale: 0.5}
-  solver: {max_iterations: 30, convergence: 1.0e-5}

@@ -3,9 +3,8 @@
 # mesh and its vertex normal (nearest_neighbor) instead of the first ray-cast hit (ray_cast).
 # Like every baseline here it registers every point (normals.vertex_map: none);
 # ablations/association_nearest_neighbor.yaml, which Table II runs, keeps puma.yaml's vertex
-# map and changes the association only. Its metric, kernel and solver are PUMA's own ICP, as
-# every baseline's (puma.yaml registers plane-to-plane with Geman-McClure).
-base: ../ablations/registration_point_to_plane_huber.yaml
+# map and changes the association only.
+base: ../puma.yaml
 normals: {vertex_map: none}
 registration:
   association: {type: nearest_neighbor, max_distance: 1.0}

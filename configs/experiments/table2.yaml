@@ -1,8 +1,7 @@
 # PUMA's Table II: odometry per sequence, t_err (%) and r_err (deg/100 m) of the KITTI devkit
 # metric: PUMA's ray casting (RC) against nearest-neighbour association (NN), its metric
 # ablation (point-to-point, point-to-plane, plane-to-plane), SuMa-style surfels, and
-# frame-to-frame / frame-to-map ICP. puma.yaml registers plane-to-plane with Geman-McClure:
-# point_to_plane keeps its kernel, puma_icp is PUMA's own ICP (point-to-plane, Huber).
+# frame-to-frame / frame-to-map ICP.
 #
 #   lidarmesh experiment configs/experiments/table2.yaml --workers 1
 #   -> results/table2/table.{md,csv,tex}  (rows: method, columns: sequence, one table per metric)
@@ -32,9 +31,7 @@ variants:
      overrides: {map.remesh_every: 10}}
   - {name: point_to_point, base: ../ablations/metric_point_to_point.yaml,
      overrides: {map.remesh_every: 10}}
-  - {name: point_to_plane, base: ../ablations/metric_point_to_plane.yaml,
-     overrides: {map.remesh_every: 10}}
-  - {name: puma_icp, base: ../ablations/registration_point_to_plane_huber.yaml,
+  - {name: plane_to_plane, base: ../ablations/metric_plane_to_plane.yaml,
      overrides: {map.remesh_every: 10}}
   - {name: surfel, base: ../baselines/surfel.yaml}
   - {name: icp_frame_to_frame, base: ../baselines/icp_frame_to_frame.yaml}

@@ -94,10 +94,8 @@ TEST_CASE(
     const std::set<std::string> voxel{"map.voxel"};
     const std::set<std::string> trim{"map.mesher.max_distance"};
     const std::set<std::string> merge{"map.fuser.merge"};
-    const std::set<std::string> icp{"registration.metric", "registration.kernel",
-                                    "registration.solver.convergence"};
     std::set<std::string> reference;
-    for (const auto* part : {&vertex_map, &bootstrap, &mesher, &voxel, &trim, &merge, &icp}) {
+    for (const auto* part : {&vertex_map, &bootstrap, &mesher, &voxel, &trim, &merge}) {
         reference.insert(part->begin(), part->end());
     }
     // Point-to-point also changes the association: ray casting cannot drive it.
@@ -105,8 +103,7 @@ TEST_CASE(
         {"association_nearest_neighbor.yaml", {"registration.association"}},
         {"association_mesh_sample.yaml", {"registration.association"}},
         {"metric_point_to_point.yaml", {"registration.metric", "registration.association"}},
-        {"metric_point_to_plane.yaml", {"registration.metric"}},
-        {"registration_point_to_plane_huber.yaml", icp},
+        {"metric_plane_to_plane.yaml", {"registration.metric"}},
         {"kernel_none.yaml", {"registration.kernel"}},
         {"mesh_vertex_map.yaml", vertex_map},
         {"register_all_points.yaml", vertex_map},

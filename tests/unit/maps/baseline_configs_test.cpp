@@ -46,8 +46,6 @@ TEST_CASE("baselines: the shipped configurations build and change only PUMA's st
     }
     CHECK(files == expected.size());
     const YAML::Node puma = resolve(kBaselines.parent_path() / "puma.yaml");
-    const YAML::Node puma_icp = resolve(kBaselines.parent_path() / "ablations" /
-                                        "registration_point_to_plane_huber.yaml");
     for (const auto& [name, stages] : expected) {
         INFO(name);
         const YAML::Node r = resolve(kBaselines / name);
@@ -65,12 +63,9 @@ TEST_CASE("baselines: the shipped configurations build and change only PUMA's st
             INFO(section);
             CHECK(YAML::Dump(r[section]) == YAML::Dump(puma[section]));
         }
-        // The kernel and the solver are those of PUMA's own ICP (Huber at 0.5 m, 10 um), which
-        // puma.yaml replaces by plane-to-plane with Geman-McClure.
         for (const char* part : {"kernel", "solver"}) {
             INFO(part);
-            CHECK(YAML::Dump(r["registration"][part]) ==
-                  YAML::Dump(puma_icp["registration"][part]));
+            CHECK(YAML::Dump(r["registration"][part]) == YAML::Dump(puma["registration"][part]));
         }
         CHECK(r["registration"]["association"]["max_distance"].as<double>() ==
               puma["registration"]["association"]["max_distance"].as<double>());
