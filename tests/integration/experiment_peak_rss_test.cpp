@@ -1,7 +1,7 @@
 // A run's peak_rss_bytes is its own, whoever starts it. Linux carries getrusage's ru_maxrss
 // across fork and execve, so a run started by a process that had grown large reported that
 // process's peak; the runs measure VmHWM, which execve resets. Here the runs of the CI smoke
-// experiment are started by this test process after it has touched 512 MB, and each reports
+// experiment are started by this test process after it has touched 1 GiB, and each reports
 // what the same run started alone reports.
 
 #include <catch2/catch.hpp>
@@ -56,8 +56,8 @@ TEST_CASE("a run started by the local experiment reports its own peak RSS, not i
     const double alone = readJson(alone_dir / "run.json")["peak_rss_bytes"].get<double>();
     REQUIRE(alone > 0.0);
 
-    // This process grows to 512 MB touched, then starts the experiment's runs.
-    constexpr std::size_t kBallast = 512u << 20;
+    // This process grows to 1 GiB touched, then starts the experiment's runs.
+    constexpr std::size_t kBallast = std::size_t{1} << 30;  // above an ASan run's own peak
     std::vector<char> ballast(kBallast);
     std::memset(ballast.data(), 1, ballast.size());
     lidarmesh::ExperimentOptions options;
