@@ -45,7 +45,8 @@ DriveResult drive(const std::string& config_file, const sim::Simulator& sim) {
         const SE3 truth_prev = first.inverse() * sim.sensorPose(sim.frameTime(i - 1));
         const auto& poses = pipeline.poses();
         const SE3 step = poses[i - 1].inverse() * poses[i];
-        out.mean_step_error += ((truth_prev.inverse() * truth).inverse() * step).translation().norm();
+        out.mean_step_error +=
+            ((truth_prev.inverse() * truth).inverse() * step).translation().norm();
     }
     out.mean_step_error /= static_cast<double>(sim.numFrames() - 1);
     return out;
