@@ -48,14 +48,16 @@ SurfaceIndex::SurfaceIndex(const TriangleMesh& mesh, const std::vector<int>& ids
                            const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double cell)
     : mesh_(mesh), distance_(distance), cell_(cell > 0.0 ? cell : std::max(2.0 * distance, 0.5)) {
     const Eigen::Vector3i box_lo = cellOf(lo), box_hi = cellOf(hi);
-    spheres_.resize(mesh.triangles.size());
-    for (const int id : ids) {
+    ids_ = ids;
+    spheres_.resize(ids.size());
+    for (std::size_t slot = 0; slot < ids.size(); ++slot) {
+        const int id = ids[slot];
         const auto& t = mesh.triangles[id];
         const Eigen::Vector3d centre =
             (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0;
         double radius = 0.0;
         for (int k = 0; k < 3; ++k) radius = std::max(radius, (mesh.vertices[t[k]] - centre).norm());
-        spheres_[id] << centre, radius;
+        spheres_[slot] << centre, radius;
         Eigen::Vector3d t_lo = mesh.vertices[t[0]], t_hi = t_lo;
         for (int k = 1; k < 3; ++k) {
             t_lo = t_lo.cwiseMin(mesh.vertices[t[k]]);
@@ -65,7 +67,9 @@ SurfaceIndex::SurfaceIndex(const TriangleMesh& mesh, const std::vector<int>& ids
         const Eigen::Vector3i b = cellOf(t_hi.array() + distance).cwiseMin(box_hi);
         for (int x = a.x(); x <= b.x(); ++x) {
             for (int y = a.y(); y <= b.y(); ++y) {
-                for (int z = a.z(); z <= b.z(); ++z) cells_[Eigen::Vector3i(x, y, z)].push_back(id);
+                for (int z = a.z(); z <= b.z(); ++z) {
+                    cells_[Eigen::Vector3i(x, y, z)].push_back(static_cast<int>(slot));
+                }
             }
         }
     }
@@ -76,7 +80,8 @@ void SurfaceIndex::forEachNear(const Eigen::Vector3d& p,
     const auto it = cells_.find(cellOf(p));
     if (it == cells_.end()) return;
     const double d2 = distance_ * distance_;
-    for (const int id : it->second) {
+    for (const int slot : it->second) {
+        const int id = ids_[slot];
         const auto& t = mesh_.triangles[id];
         const Eigen::Vector3d q = closestPointOnTriangle(
             p, mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]]);
@@ -89,12 +94,12 @@ double SurfaceIndex::nearestSquaredDistance(const Eigen::Vector3d& p, double goo
     double best = std::numeric_limits<double>::infinity();
     const auto it = cells_.find(cellOf(p));
     if (it == cells_.end()) return best;
-    for (const int id : it->second) {
+    for (const int slot : it->second) {
         // The sphere's distance bounds the triangle's from below: skip what cannot be nearer.
-        const Eigen::Vector4d& sphere = spheres_[id];
+        const Eigen::Vector4d& sphere = spheres_[slot];
         const double gap = (p - sphere.head<3>()).norm() - sphere[3];
         if (gap > 0.0 && gap * gap >= std::min(best, limit)) continue;
-        const auto& t = mesh_.triangles[id];
+        const auto& t = mesh_.triangles[ids_[slot]];
         const Eigen::Vector3d q = closestPointOnTriangle(
             p, mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]]);
         best = std::min(best, (q - p).squaredNorm());
@@ -109,7 +114,8 @@ int SurfaceIndex::nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& norma
     if (it == cells_.end()) return -1;
     double best = distance_ * distance_;
     int best_id = -1;
-    for (const int id : it->second) {
+    for (const int slot : it->second) {
+        const int id = ids_[slot];
         if (mesh_.triangle_normals[id].dot(normal) < min_cos) continue;
         const auto& t = mesh_.triangles[id];
         const Eigen::Vector3d q = closestPointOnTriangle(

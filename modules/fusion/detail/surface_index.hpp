@@ -52,8 +52,10 @@ private:
     const TriangleMesh& mesh_;
     double distance_;
     double cell_;
-    // Per triangle of the mesh (filed or not): the centre and radius of a sphere holding it,
-    // a lower bound on its distance that is cheaper than the exact one.
+    // The filed triangles; the cells hold positions in this list, and per position the centre
+    // and radius of a sphere holding the triangle (a lower bound on its distance that is
+    // cheaper than the exact one).
+    std::vector<int> ids_;
     std::vector<Eigen::Vector4d> spheres_;
     std::unordered_map<Eigen::Vector3i, std::vector<int>, KeyHash> cells_;
 };
