@@ -14,35 +14,15 @@
 #include "registration/gauss_newton.hpp"
 #include "registration/kernel.hpp"
 #include "registration/metric.hpp"
+#include "unit/registration/room_scan.hpp"
 
 using namespace lidarmesh;
-
-namespace {
-// The floor, two walls and a box of a room, sampled at random, with exact normals.
-PointCloud room(std::mt19937& rng) {
-    PointCloud c;
-    std::uniform_real_distribution<double> u(-8.0, 8.0), h(0.0, 3.0), b(0.0, 1.0);
-    for (int i = 0; i < 2000; ++i) {
-        c.points.emplace_back(u(rng), u(rng), 0.0);
-        c.normals.emplace_back(0, 0, 1);
-        c.points.emplace_back(8.0, u(rng), h(rng));
-        c.normals.emplace_back(-1, 0, 0);
-        c.points.emplace_back(u(rng), 8.0, h(rng));
-        c.normals.emplace_back(0, -1, 0);
-        c.points.emplace_back(2.0 + b(rng), -3.0, b(rng));
-        c.normals.emplace_back(0, 1, 0);
-        c.points.emplace_back(2.0, -3.0 - b(rng), b(rng));
-        c.normals.emplace_back(1, 0, 0);
-    }
-    return c;
-}
-}  // namespace
 
 TEST_CASE("kernel_start: a narrow kernel started wide lands from 0.8 m off",
           "[registration][kernel]") {
     std::mt19937 rng(7);
-    const PointCloud target = room(rng);
-    const PointCloud source = room(rng);
+    const PointCloud target = test::roomScan(rng, 2000);
+    const PointCloud source = test::roomScan(rng, 2000);
     PointMapAssociation::Config gate;
     gate.max_distance = 1.0;
     PointMapAssociation association(gate);

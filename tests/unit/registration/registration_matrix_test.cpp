@@ -9,35 +9,15 @@
 #include "registration/gauss_newton.hpp"
 #include "registration/kernel.hpp"
 #include "registration/metric.hpp"
+#include "unit/registration/room_scan.hpp"
 
 using namespace lidarmesh;
 
-namespace {
-// Points on the floor, two walls and a box of a room, with exact normals: every direction of
-// motion is constrained.
-PointCloud roomScan(std::mt19937& rng) {
-    PointCloud c;
-    std::uniform_real_distribution<double> u(-8.0, 8.0), h(0.0, 3.0), b(0.0, 1.0);
-    for (int i = 0; i < 3000; ++i) {
-        c.points.emplace_back(u(rng), u(rng), 0.0);
-        c.normals.emplace_back(0, 0, 1);
-        c.points.emplace_back(8.0, u(rng), h(rng));
-        c.normals.emplace_back(-1, 0, 0);
-        c.points.emplace_back(u(rng), 8.0, h(rng));
-        c.normals.emplace_back(0, -1, 0);
-        c.points.emplace_back(2.0 + b(rng), -3.0, b(rng));
-        c.normals.emplace_back(0, 1, 0);
-        c.points.emplace_back(2.0, -3.0 - b(rng), b(rng));
-        c.normals.emplace_back(1, 0, 0);
-    }
-    return c;
-}
-}  // namespace
-
 TEST_CASE("Gauss-Newton matrix: every metric x kernel converges", "[registration]") {
     std::mt19937 rng(42);
-    const PointCloud target = roomScan(rng);
-    const PointCloud source = roomScan(rng);  // a different sampling of the same surfaces
+    const PointCloud target = test::roomScan(rng, 3000);
+    // A different sampling of the same surfaces.
+    const PointCloud source = test::roomScan(rng, 3000);
     PointMapAssociation association(PointMapAssociation::Config{});
     auto shared = std::make_shared<PointCloud>(target);
     association.setTarget(RegistrationTarget::ofPoints(shared, 1));
