@@ -30,6 +30,7 @@ trajectory:
   max_speed: 12.0          # m/s
   start_speed: 8.0
   sensor_height: 1.73      # m, as KITTI's Velodyne
+  steering_transition: 0.0 # m over which the curvature ramps into a turn (0: the road's arcs)
 ground_truth:
   spacing: 0.05            # m between ground-truth points
   dense_every: 5           # a 128-beam noise-free pass every 5 frames finds the seen surfaces

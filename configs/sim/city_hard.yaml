@@ -25,6 +25,10 @@ trajectory:
   lateral_acceleration: 3.5  # m/s^2 in turns (default 2): the turns taken faster
   acceleration: 2.5          # m/s^2 (default 1.5)
   deceleration: 3.5          # m/s^2 braking (default 2.5)
+  # The curvature ramps over 6 m into and out of each turn, as a steering wheel turned at
+  # 360 deg/s does at the turns' 4.2 m/s; without it the yaw rate would step from 0 to
+  # 48 deg/s within two scans, a motion no car makes (modules/sim/vehicle_trajectory.hpp).
+  steering_transition: 6.0   # m
 ground_truth:
   spacing: 0.05            # m between ground-truth points
   dense_every: 5

@@ -33,13 +33,17 @@ void TrajectoryConfig::validate(const ConfigNode& node) const {
     require(pitch_per_acceleration >= 0.0 && pitch_per_acceleration <= 5.0, node,
             "pitch_per_acceleration", "in [0, 5]", pitch_per_acceleration);
     require(vibration >= 0.0 && vibration <= 5.0, node, "vibration", "in [0, 5] deg", vibration);
+    require(steering_transition >= 0.0 && steering_transition <= 50.0, node, "steering_transition",
+            "in [0, 50] m", steering_transition);
 }
 
 namespace {
 
-constexpr double kStep = 0.5;        // m between states
-constexpr int kSmoothing = 8;        // states each side: the body reacts over ~8 m
-constexpr double kEndMargin = 10.0;  // m kept clear of an open route's end
+constexpr double kStep = 0.5;             // m between states
+constexpr int kSmoothing = 8;             // states each side: the body reacts over ~8 m
+constexpr double kEndMargin = 10.0;       // m kept clear of an open route's end
+constexpr double kCurvatureWindow = 4.0;  // m over which the speed limits read the curvature
+constexpr double kAverageStep = 0.05;     // m between the samples of a transition's average
 
 std::vector<double> movingAverage(const std::vector<double>& x, int half) {
     std::vector<double> out(x.size());
@@ -81,7 +85,7 @@ VehicleTrajectory::VehicleTrajectory(std::shared_ptr<const RoadPath> route, doub
             cruise = config.max_speed * rng.uniform(1.0 - config.speed_variation, 1.0);
             stretch_end += rng.uniform(150.0, 400.0);
         }
-        curvature[k] = route_->curvature(start + s, 4.0);
+        curvature[k] = pathCurvature(start + s);
         const double k_abs = std::abs(curvature[k]);
         limit[k] = k_abs > 1e-9 ? std::min(cruise, std::sqrt(config.lateral_acceleration / k_abs))
                                 : cruise;
@@ -133,6 +137,31 @@ VehicleTrajectory::VehicleTrajectory(std::shared_ptr<const RoadPath> route, doub
     vibration_phase_[1] = rng.uniform(0.0, 2.0 * kPi);
 }
 
+Eigen::Vector3d VehicleTrajectory::pathPosition(double s) const {
+    const double L = config_.steering_transition;
+    if (L <= 0.0) return route_->position(s);
+    // The box filter's mean by the midpoint rule; on a straight it is the lane centre itself.
+    const int n = std::max(1, static_cast<int>(std::ceil(L / kAverageStep)));
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int i = 0; i < n; ++i) sum += route_->position(s - 0.5 * L + (i + 0.5) * L / n);
+    return sum / static_cast<double>(n);
+}
+
+Eigen::Vector3d VehicleTrajectory::pathTangent(double s) const {
+    const double L = config_.steering_transition;
+    if (L <= 0.0) return route_->tangent(s);
+    // d/ds of the mean of position over [s - L/2, s + L/2] is the chord across it, over L.
+    return (route_->position(s + 0.5 * L) - route_->position(s - 0.5 * L)).normalized();
+}
+
+double VehicleTrajectory::pathCurvature(double s) const {
+    if (config_.steering_transition <= 0.0) return route_->curvature(s, kCurvatureWindow);
+    const double half = 0.5 * kCurvatureWindow;
+    const Eigen::Vector3d a = pathTangent(s - half), b = pathTangent(s + half);
+    const double turn = std::atan2(a.x() * b.y() - a.y() * b.x(), a.head<2>().dot(b.head<2>()));
+    return turn / kCurvatureWindow;
+}
+
 std::size_t VehicleTrajectory::stateAt(double t) const {
     const auto it = std::upper_bound(states_.begin(), states_.end(), t,
                                      [](double x, const State& s) { return x < s.t; });
@@ -167,7 +196,7 @@ SE3 VehicleTrajectory::poseAt(double t) const {
     const double a_long = (1.0 - f) * st.a_long + f * next.a_long;
     const double a_lat = (1.0 - f) * st.a_lat + f * next.a_lat;
 
-    const Eigen::Vector3d tangent = route_->tangent(start_ + s);
+    const Eigen::Vector3d tangent = pathTangent(start_ + s);
     const double yaw = std::atan2(tangent.y(), tangent.x());
     const double grade = std::atan2(tangent.z(), tangent.head<2>().norm());
     const double vib = config_.vibration;
@@ -180,7 +209,7 @@ SE3 VehicleTrajectory::poseAt(double t) const {
                                Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY()) *
                                Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
                                   .toRotationMatrix();
-    const Eigen::Vector3d road = route_->position(start_ + s);
+    const Eigen::Vector3d road = pathPosition(start_ + s);
     return SE3(R, road + R * Eigen::Vector3d(0.0, 0.0, config_.sensor_height));
 }
 

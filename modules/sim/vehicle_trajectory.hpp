@@ -4,6 +4,14 @@
 // acceleration stays bounded, bounded acceleration and braking), the body's pitch and roll
 // from grade, acceleration, cornering and road vibration, and the sensor `sensor_height` above
 // the road (KITTI's Velodyne is 1.73 m up). Or a sensor standing still.
+//
+// With `steering_transition` L > 0 the car does not follow the lane's arcs exactly but the lane
+// centre averaged over L metres (a box filter along the road): its heading is then the chord
+// over +-L/2, and its curvature ramps linearly over L into and out of each turn, like a
+// clothoid's (a steering wheel turns at a finite rate: at 360 deg/s, a steering ratio of 15
+// and a 2.7 m wheelbase, the 5 m radius of configs/sim/city_hard.yaml takes 1.3 s, 5.5 m at
+// the 4.2 m/s of its turns). The road's own arcs (L = 0) step the yaw rate from 0 to that of
+// the turn within a metre.
 
 #include <cstdint>
 #include <memory>
@@ -27,6 +35,7 @@ struct TrajectoryConfig : lidarmesh::Config<TrajectoryConfig> {
     double roll_per_acceleration = 0.5;   // deg per m/s^2 of lateral acceleration
     double pitch_per_acceleration = 0.4;  // deg per m/s^2 of longitudinal acceleration
     double vibration = 0.1;               // deg, amplitude of road-induced pitch and roll
+    double steering_transition = 0.0;     // m over which the curvature ramps (0: the arcs)
 
     template <class V>
     void fields(V& v) {
@@ -42,6 +51,9 @@ struct TrajectoryConfig : lidarmesh::Config<TrajectoryConfig> {
         v("roll_per_acceleration", roll_per_acceleration, "body roll [deg per m/s^2]");
         v("pitch_per_acceleration", pitch_per_acceleration, "body pitch [deg per m/s^2]");
         v("vibration", vibration, "road vibration amplitude [deg]");
+        v("steering_transition", steering_transition,
+          "metres over which the path's curvature ramps into and out of a turn (0: the road's "
+          "arcs)");
     }
     void validate(const ConfigNode& node) const;
 };
@@ -67,6 +79,11 @@ private:
         double a_long, a_lat;  // smoothed, for the body's pitch and roll
     };
     std::size_t stateAt(double t) const;
+    // The path driven at arc length s of the route: the lane centre, or with a steering
+    // transition its average over the transition; and the unit direction of travel there.
+    Eigen::Vector3d pathPosition(double s) const;
+    Eigen::Vector3d pathTangent(double s) const;
+    double pathCurvature(double s) const;  // 1/m, > 0 turning left, over 4 m
 
     std::shared_ptr<const RoadPath> route_;  // null: stationary
     SE3 stationary_pose_;

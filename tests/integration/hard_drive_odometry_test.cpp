@@ -1,12 +1,16 @@
 // The simulated drive that reproduces what real drives did to the frame-to-mesh odometry:
 // configs/sim/city_hard.yaml (motion distortion, traffic, foliage, clutter by the curbs), its
 // first 40 frames (the straight before the first turn). With PUMA's own ICP (point-to-plane,
-// Huber at 0.5 m) realtime.yaml's registration ends at its 15-iteration cap on 9 of these 39
-// frames (lidarmesh run on the simulated files: 9); with realtime.yaml's (plane-to-plane,
+// Huber at 0.5 m) realtime.yaml's registration ends at its 15-iteration cap on 14 of these 39
+// frames (lidarmesh run on the simulated files: 10; the count near a cap moves with the last
+// bits of the scans); with realtime.yaml's (plane-to-plane,
 // Geman-McClure from 0.8 to 0.1 m) on at most one (run: none; here, on the scans in double
 // precision: one), with no fallback, 7 mm a frame on average (the scans are not deskewed).
-// On all 150 frames: 6 frames at the cap, all in the 48 deg/s turn of frames 129-149, where
-// frame_to_map.yaml ends at its cap too.
+// The second test drives the drive's first turn (frames 118-149: the yaw rate ramps up to
+// 48 deg/s and back over the 6 m steering transition) with the scans deskewed
+// (configs/kitti/realtime.yaml). On all 150 frames, through lidarmesh run: deskewed, one frame
+// at the cap on seed 1 and one on seed 2, no fallback; not deskewed, 7 and 13 at the cap, all
+// in the turns' ramps, where a sweep's yaw rate changes within it.
 
 #include <catch2/catch.hpp>
 
@@ -29,26 +33,32 @@ struct DriveResult {
     double mean_step_error = 0.0;  // m, per frame
 };
 
-DriveResult drive(const std::string& config_file, const sim::Simulator& sim) {
+// `reference`: the fraction of the sweep whose pose the pipeline estimates (its
+// preprocess.deskew_reference when it deskews; the sweep's start, the truth's, when not).
+DriveResult drive(const std::string& config_file, const sim::Simulator& sim,
+                  std::size_t first_frame = 0, double reference = 0.0) {
     OdometryPipeline pipeline(PipelineConfig::load(config_file));
     const int cap = pipeline.resolvedConfig()["registration"]["solver"]["max_iterations"].as<int>();
-    const SE3 first = sim.sensorPose(sim.frameTime(0));
+    const double offset = reference * sim.sensor().period();
+    auto truthAt = [&](std::size_t i) { return sim.sensorPose(sim.frameTime(i) + offset); };
+    const SE3 first = truthAt(first_frame);
     DriveResult out;
     sim::Measurement m;
-    for (std::size_t i = 0; i < sim.numFrames(); ++i) {
+    for (std::size_t i = first_frame; i < sim.numFrames(); ++i) {
         sim.frame(i, m);
         const FrameResult r = pipeline.processFrame(m.scan);
-        if (i == 0) continue;
+        if (i == first_frame) continue;
         if (r.iterations >= cap) ++out.at_cap;
         if (r.status != TrackStatus::Tracked) ++out.not_tracked;
-        const SE3 truth = first.inverse() * sim.sensorPose(sim.frameTime(i));
-        const SE3 truth_prev = first.inverse() * sim.sensorPose(sim.frameTime(i - 1));
+        const SE3 truth = first.inverse() * truthAt(i);
+        const SE3 truth_prev = first.inverse() * truthAt(i - 1);
         const auto& poses = pipeline.poses();
-        const SE3 step = poses[i - 1].inverse() * poses[i];
+        const std::size_t k = i - first_frame;
+        const SE3 step = poses[k - 1].inverse() * poses[k];
         out.mean_step_error +=
             ((truth_prev.inverse() * truth).inverse() * step).translation().norm();
     }
-    out.mean_step_error /= static_cast<double>(sim.numFrames() - 1);
+    out.mean_step_error /= static_cast<double>(sim.numFrames() - first_frame - 1);
     return out;
 }
 
@@ -83,4 +93,21 @@ TEST_CASE("the hard simulated drive: realtime.yaml converges where PUMA's ICP hi
                         << " not tracked, " << before.mean_step_error << " m a frame");
     CHECK(before.at_cap >= 4);
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("the hard simulated drive: deskewed realtime.yaml converges through a 48 deg/s turn",
+          "[integration][realtime][sim]") {
+    sim::SimulationConfig c =
+        sim::readSimulationConfig(ConfigNode::load(test::shippedConfig("sim/city_hard.yaml")));
+    c.frames = 150;
+    c.ground_truth.enabled = false;
+    const sim::Simulator sim(c);
+    // The poses are those of the middle of each sweep (deskew_reference 0.5).
+    const DriveResult turn = drive(test::shippedConfig("kitti/realtime.yaml"), sim, 118, 0.5);
+    INFO("kitti/realtime.yaml in the turn: " << turn.at_cap << " frames at the cap, "
+                                             << turn.not_tracked << " not tracked, "
+                                             << turn.mean_step_error << " m a frame");
+    CHECK(turn.at_cap <= 1);
+    CHECK(turn.not_tracked == 0);
+    CHECK(turn.mean_step_error < 0.025);  // 17 mm measured; frame_to_map.yaml's is larger
 }

@@ -32,6 +32,7 @@ TEST_CASE("configs/sim/city_hard.yaml turns every realism option on", "[sim][con
     CHECK(c.city.clutter > 0.0);
     CHECK(c.city.corner_radius < d.city.corner_radius);
     CHECK(c.trajectory.max_speed > d.trajectory.max_speed);
+    CHECK(c.trajectory.steering_transition > d.trajectory.steering_transition);
 
     // Its first frame: stamped points, and fewer of them than the default city's, for the
     // returns lost in the foliage.

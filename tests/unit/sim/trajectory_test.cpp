@@ -98,3 +98,58 @@ TEST_CASE("the wall's sensor stands still", "[sim][trajectory]") {
     CHECK(sim.sensorPose(0.0).translation().norm() == 0.0);
     CHECK(sim.sensorPose(12.3).translation().norm() == 0.0);
 }
+
+TEST_CASE("a steering transition ramps the yaw rate into and out of the turns",
+          "[sim][trajectory]") {
+    // configs/sim/city_hard.yaml's corners: 5 m radius, taken at 3.5 m/s^2.
+    CityConfig city;
+    city.corner_radius = 5.0;
+    const World world = buildCityWorld(city, 1);
+    TrajectoryConfig tc;
+    tc.lateral_acceleration = 3.5;
+    struct Drive {
+        double max_yaw_rate = 0.0, max_yaw_acceleration = 0.0;  // rad/s, rad/s^2
+        double max_off_lane = 0.0, min_off_lane = 1e9;          // m from the lane centre
+    };
+    auto drive = [&](double transition) {
+        tc.steering_transition = transition;
+        const VehicleTrajectory v(world.route, world.route_start, tc, 60.0, 3);
+        Drive d;
+        const double dt = 0.1;
+        double last_rate = 0.0;
+        for (double t = dt; t < 60.0; t += dt) {
+            const SE3 step = v.poseAt(t - dt).inverse() * v.poseAt(t);
+            const double rate = std::atan2(step.rotation()(1, 0), step.rotation()(0, 0)) / dt;
+            d.max_yaw_rate = std::max(d.max_yaw_rate, std::abs(rate));
+            if (t > 1.5 * dt) {
+                d.max_yaw_acceleration =
+                    std::max(d.max_yaw_acceleration, std::abs(rate - last_rate) / dt);
+            }
+            last_rate = rate;
+            const Eigen::Vector3d lane = world.route->position(world.route_start + v.distanceAt(t));
+            const SE3 pose = v.poseAt(t);  // the sensor, sensor_height above the road point
+            const Eigen::Vector3d road =
+                pose.translation() - pose.rotation() * Eigen::Vector3d(0, 0, tc.sensor_height);
+            const double off = (road - lane).head<2>().norm();
+            d.max_off_lane = std::max(d.max_off_lane, off);
+            d.min_off_lane = std::min(d.min_off_lane, off);
+        }
+        return d;
+    };
+    const Drive arcs = drive(0.0), ramped = drive(6.0);
+    INFO("yaw rate " << arcs.max_yaw_rate << " / " << ramped.max_yaw_rate << " rad/s, yaw "
+                     << "acceleration " << arcs.max_yaw_acceleration << " / "
+                     << ramped.max_yaw_acceleration << " rad/s^2, off the lane "
+                     << ramped.max_off_lane << " m");
+    // The same turns (a 6 m ramp keeps most of a 90 deg turn's 48 deg/s) ...
+    REQUIRE(arcs.max_yaw_rate > deg2rad(40.0));
+    CHECK(ramped.max_yaw_rate > 0.8 * arcs.max_yaw_rate);
+    // ... entered in about a second and not within two scans.
+    CHECK(arcs.max_yaw_acceleration > 4.0);
+    CHECK(ramped.max_yaw_acceleration < 0.5 * arcs.max_yaw_acceleration);
+    // On the straights the car is on the lane centre; in the turns it cuts in by centimetres
+    // to decimetres (L^2 / 24 R = 0.3 m for a box filter of an arc).
+    CHECK(ramped.min_off_lane < 1e-6);
+    CHECK(ramped.max_off_lane < 0.5);
+    CHECK(arcs.max_off_lane < 1e-6);
+}
