@@ -8,7 +8,7 @@
 # ablation; configs/ablations/puma_reference.yaml undoes them all). Measured on the 90-frame
 # simulated city (seed 1), own poses, F@10cm against the ground truth seen from within 50 m
 # (simulate --gt-range 50): this file 94.75 % (accuracy 3.6 cm), the reference 79.6 % (6.3 cm,
-# re-meshed every 10 scans); the README's "Mesh maps" has each ablation.
+# re-meshed every 10 scans); modules/maps/README.md, "Mesh maps", has each ablation.
 #   - normals.vertex_map: registration registers the range image's vertex map (one point per
 #     pixel, as the reference: 2.3x fewer rays) but meshes every point within 50 m (the
 #     reference meshes the vertex map: ablations/mesh_vertex_map.yaml);
@@ -57,7 +57,8 @@ map:
   # smaller blocks, each with fewer conjugate-gradient iterations, so the city's solves take
   # 13 % less time and the peak RSS (ground-truth poses, re-meshing every 30 scans) on rural
   # 300 falls from 619 to 528 MB; city 300 452 MB (603 before the solve stopped keeping the
-  # old mesh beside it); F@10cm within 0.01 points (README, "Compact maps", PUMA's peak).
+  # old mesh beside it); F@10cm within 0.01 points (modules/maps/README.md, "Mesh maps",
+  # solver_divide).
   # iso_divide stays at pcl's 8: both at 6 made each solve 1.4-1.5x as long.
   mesher: {type: poisson, backend: pcl, density: support, density_radius: 0.0, depth: 10,
            scale: 1.1, threads: 0, max_distance: 1.0, solver_divide: 6}
@@ -65,5 +66,6 @@ map:
   fuser: {type: mesh_window, every: 30, merge: nearest_view, distance: 0.1, normal_angle: 45.0}
   # The global mesh in 32 m tiles: one farther than 60 m from the window's sensor positions
   # (the window meshes points within 50 m) is final, decimated within 1 cm and written to
-  # <out>/mesh_tiles/, so memory follows the window, not the drive (README, "Compact maps").
+  # <out>/mesh_tiles/, so memory follows the window, not the drive (modules/maps/README.md,
+  # "Compact maps").
   global_mesh: {tile: 32, final_distance: 60, max_error: 0.01, spill: true}

@@ -4,8 +4,8 @@
 # association (Vizzo et al. 2021) and plane-to-plane under a Geman-McClure kernel.
 #
 # Measured at 1ef1e00 on 2 idle cores, simulated city (lidarmesh simulate --world city
-# --frames 150 --seed S --gt-range 50); README, "Frame-to-mesh odometry on an incremental mesh",
-# has every target of issue 32 beside these:
+# --frames 150 --seed S --gt-range 50); modules/registration/README.md, "Frame-to-mesh
+# odometry on an incremental mesh", has every target of issue 32 beside these:
 #   lidarmesh bench odometry --config configs/realtime.yaml --frames 150 --no-stage-benchmarks
 #     frame 73.6 ms median, 105 ms p95 (registration 14 ms, 4 ICP iterations; map 57-62 ms:
 #     integration 30, extraction 12, commit 19); finish() 3.1 s; drift 0.039 %, ATE 1.7 cm
@@ -52,8 +52,8 @@ map:
   # Memory that follows the sensor, not the drive: blocks farther than 85 m (beyond
   # max_range, target_range and two chunk diagonals: 81.4 m here) leave the TSDF for 32 m
   # mesh tiles; tiles farther than 120 m are decimated within 1 cm and written to
-  # <out>/mesh_tiles/ (README, "Compact maps"). The poses are those of a map that keeps every
-  # block. 85 against 100 m: peak RSS 558 against 641 MB on city 300 (own poses), poses.txt
-  # identical, F@10cm the same (64.49 %, 90.44 % at ground-truth poses).
+  # <out>/mesh_tiles/ (modules/maps/README.md, "Compact maps"). The poses are those of a map
+  # that keeps every block. 85 against 100 m: peak RSS 558 against 641 MB on city 300 (own
+  # poses), poses.txt identical, F@10cm the same (64.49 %, 90.44 % at ground-truth poses).
   evict_distance: 85.0
   global_mesh: {tile: 32, final_distance: 120, max_error: 0.01, spill: true}

@@ -25,8 +25,8 @@ target_link_libraries(lidarmesh PRIVATE lidarmesh_pipeline CLI11::CLI11 benchmar
 set_target_properties(lidarmesh PROPERTIES ENABLE_EXPORTS ON)
 lidarmesh_warnings(lidarmesh)
 # jemalloc with one arena behind the CLI (cli/allocator.cpp says why): a lower peak RSS than
-# glibc's malloc for the same output (README, "Compact maps"). The pipeline library and the
-# Python module keep the allocator of the program that loads them.
+# glibc's malloc for the same output (modules/maps/README.md, "Compact maps"). The pipeline
+# library and the Python module keep the allocator of the program that loads them.
 option(LIDARMESH_JEMALLOC "Link the lidarmesh executable with jemalloc (libjemalloc-dev)" ON)
 if(LIDARMESH_JEMALLOC)
   find_library(LIDARMESH_JEMALLOC_LIBRARY NAMES jemalloc REQUIRED)

@@ -44,7 +44,8 @@ EmbreeBlockScene::EmbreeBlockScene(const Eigen::Vector3d& offset)
     // ROBUST: watertight triangle tests, so no ray slips between two blocks' shared edges;
     // COMPACT: Embree's compact BVH layout (no memory-hungry leaf layouts or builders). On
     // realtime.yaml's city run it cuts peak RSS by 62 MB (692 -> 630) for 2 ms more
-    // registration a frame (15.4 -> 17.6 ms median, same hits; README, "Compact maps").
+    // registration a frame (15.4 -> 17.6 ms median, same hits; modules/maps/README.md, "The
+    // incremental block mesh").
     rtcSetSceneFlags(s.scene,
                      RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT);
     rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_LOW);

@@ -5,7 +5,7 @@
 // the workers from waiting for each other, and the pages a scan frees on one thread serve
 // the next scan's allocations on any other, where glibc's per-thread arenas each keep their
 // own; jemalloc hands unused pages back to the system after 10 s by itself (core/free_heap's
-// malloc_trim is then a no-op). README, "Compact maps", for the measurements.
+// malloc_trim is then a no-op). modules/maps/README.md, "Compact maps", for the measurements.
 
 #ifdef LIDARMESH_JEMALLOC
 extern "C" {

@@ -1,7 +1,7 @@
 // Where a run's results cannot be written (a full disk, the file size limit, a read-only
 // folder): one line naming the file and the reason, exit 1, and an earlier complete run in the
-// same folder left exactly as it was. README "Bad input inventory" lists what each bad input
-// gets.
+// same folder left exactly as it was. modules/io/README.md, "Bad input inventory", lists what
+// each bad input gets.
 
 #include <catch2/catch.hpp>
 

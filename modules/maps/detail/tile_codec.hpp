@@ -2,8 +2,8 @@
 // A final mesh tile, compressed: the form a tile keeps once the window can no longer change
 // it. meshoptimizer's vertex and index codecs (Kapoulkine, meshoptimizer 0.18, "vertex/index
 // buffer compression"), then zstd on each stream, as meshoptimizer's documentation advises.
-// Measured on the 300-frame simulated city (README, "Compact maps"): PUMA's global mesh 25 B a
-// triangle plain, 4.6 encoded; realtime.yaml's 2.7.
+// Measured on the 300-frame simulated city (modules/maps/README.md, "Compact maps"): PUMA's
+// global mesh 25 B a triangle plain, 4.6 encoded; realtime.yaml's 2.7.
 //
 // - Cut vertices (shared with another tile, which may not be final) stay exact in the tiles'
 //   32-bit fixed point, so they still weld with their twins bit for bit. Other vertices stay

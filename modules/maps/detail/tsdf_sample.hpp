@@ -1,7 +1,7 @@
 #pragma once
 // One TSDF sample, its truncated signed distance and its weight, packed in 32 bits, so that the
 // volume is one OpenVDB grid of 4-byte values where it was two float grids: half the memory of
-// the largest part of a tsdf_blocks map (README, "Compact maps").
+// the largest part of a tsdf_blocks map (modules/maps/README.md, "Baseline maps").
 // - The distance is a 16-bit fixed-point fraction of the truncation: a step of
 //   truncation / 32767 (9 um at 0.3 m), far below marching cubes' own interpolation error.
 // - The weight is an IEEE half: exact for the integer counts of constant weighting up to

@@ -100,7 +100,8 @@ TEST_CASE("an encoded tile decodes to the tile encodeTile left, the same triangl
     }
     CHECK(cut == input.vertices.size());
 
-    // About a quarter of the plain form on this patch; measured on real tiles in the README.
+    // About a quarter of the plain form on this patch; measured on real tiles in
+    // modules/maps/README.md.
     INFO(encoded.bytes() << " encoded bytes, " << plainBytes(input) << " plain");
     CHECK(encoded.bytes() * 3 < plainBytes(input));
 }
