@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The one command that installs what is missing, configures, builds and runs every test:
 #   scripts/test.sh [build-dir]
-# and the sanitizer builds (a separate tree each, see tests/README.md, "Sanitizers"):
+# and the sanitizer builds, a separate tree each (tests/README.md "Fuzzing and sanitizers"):
 #   scripts/test.sh --sanitize address,undefined [build-dir]   # default build-asan: unit suite
 #   scripts/test.sh --sanitize thread [build-dir]              # default build-tsan: concurrent parts
 #   TSAN_SUITE=all scripts/test.sh --sanitize thread           # ... the whole Catch2 suite
