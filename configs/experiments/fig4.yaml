@@ -17,10 +17,9 @@
 #      results/fig4/table.md                       the last frame's bytes, the global mesh per
 #                                                  km once decimated, the peak resident set
 #
-# 300 frames each (about 300 m). Measured run time on this 2-core machine (shared with other
-# work), --workers 1, at 3fd0b24: 12.8 minutes, of which the mesh map 4.0 (city) and 5.5
-# (rural) minutes (10 Poisson meshes of 30 scans each), the TSDF, surfel and point maps 23 to
-# 47 s each.
+# 300 frames each (about 300 m). Measured run time on this 2-core machine, --workers 1, at
+# 4adec88: 14 minutes, of which the mesh map 3.6 (city) and 6.8 (rural) minutes (10 Poisson
+# meshes of 30 scans each), the other maps 2 to 74 s each.
 description: PUMA Fig. 4 - map memory over frames, mesh vs TSDF vs surfels vs points
 datasets:
   - {name: city, simulate: {world: city, sensor: hdl64, frames: 300, seed: 1,
