@@ -1,12 +1,26 @@
 #include "registration/gauss_newton.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
 #include <Eigen/Cholesky>
 
 namespace lidarmesh {
+
+namespace {
+
+// Poses kept to recognise a limit cycle: near the optimum the association can flip a few
+// pairs of tens of thousands back and forth (a ray that hits one triangle, then its neighbour),
+// so the estimate cycles through two to five poses some 10-700 um apart, each step above
+// the convergence bound, until the cap (lidarmesh run --icp-trace: PUMA on the real street
+// clip, 12 of 21 frames). Coming back to within the bound of a pose of the last kCycle
+// iterations is then no change over the cycle: the solver has converged
+// (SolverConfig::stop_on_cycle).
+constexpr int kCycle = 8;
+
+}  // namespace
 
 RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
                                 const std::vector<Eigen::Vector3d>& normals,
@@ -21,6 +35,8 @@ RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
     Correspondences pairs;
     double widen = config.kernel_start;  // the kernel's scale factor this iteration
     std::unique_ptr<Kernel> wide;
+    std::array<SE3, kCycle> recent;  // the poses before the last update, newest at it % kCycle
+    int kept = 0;
     for (int it = 0; it < config.max_iterations; ++it) {
         const SE3& T = result.pose;
         for (std::size_t i = 0; i < points.size(); ++i) world[i] = T * points[i];
@@ -46,8 +62,17 @@ RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
             row->step_deg = dx.tail<3>().norm() * 180.0 / M_PI;
         }
         if (!dx.allFinite()) break;
+        recent[it % kCycle] = result.pose;
+        kept = std::min(kept + 1, kCycle);
         result.pose = SE3::exp(dx) * result.pose;
-        if (dx.norm() < config.convergence && kernel == &stages.kernel) {
+        bool settled = dx.norm() < config.convergence;
+        // The newest kept pose is the one just left (that is dx itself); the others are
+        // the cycle's earlier poses.
+        for (int lag = 2; config.stop_on_cycle && lag <= kept && !settled; ++lag) {
+            const SE3& before = recent[(it - lag + 1 + kCycle) % kCycle];
+            settled = (before.inverse() * result.pose).log().norm() < config.convergence;
+        }
+        if (settled && kernel == &stages.kernel) {
             result.converged = true;
             break;
         }

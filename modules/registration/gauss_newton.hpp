@@ -24,6 +24,12 @@ struct SolverConfig : Config<SolverConfig> {
     // poor prediction (a standing start, a turn's entry) it crawls; the solver converges
     // only once the kernel is its own.
     double kernel_start = 1.0;
+    // Near the optimum the association can flip a few pairs back and forth (a ray that hits
+    // one triangle, then its neighbour), so the estimate cycles through a few poses farther
+    // apart than `convergence` until the cap. true: coming back to within `convergence` of
+    // one of the last 8 poses is no change over the cycle, and the solver has converged.
+    // false: only a step below `convergence` stops it (PUMA's reference code).
+    bool stop_on_cycle = true;
     template <class V>
     void fields(V& v) {
         v("max_iterations", max_iterations, "Gauss-Newton iteration cap");
@@ -31,6 +37,9 @@ struct SolverConfig : Config<SolverConfig> {
         v("kernel_start", kernel_start,
           "the kernel's scale at the first iteration, times its own, halved each iteration "
           "(1: the kernel's own throughout)");
+        v("stop_on_cycle", stop_on_cycle,
+          "converged when the estimate returns to within `convergence` of one of its last 8 "
+          "poses (a limit cycle of the association)");
     }
     void validate(const ConfigNode& node) const {
         require(max_iterations >= 1, node, "max_iterations", ">= 1", max_iterations);

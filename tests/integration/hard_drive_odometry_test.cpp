@@ -1,11 +1,13 @@
 // The simulated drive that reproduces what real drives did to the frame-to-mesh odometry:
 // configs/sim/city_hard.yaml (motion distortion, traffic, foliage, clutter by the curbs), its
 // first 40 frames (the straight before the first turn). With PUMA's own ICP (point-to-plane,
-// Huber at 0.5 m) realtime.yaml's registration ends at its 15-iteration cap on 14 of these 39
-// frames (lidarmesh run on the simulated files: 10; the count near a cap moves with the last
-// bits of the scans); with realtime.yaml's (plane-to-plane,
-// Geman-McClure from 0.8 to 0.1 m) on at most one (run: none; here, on the scans in double
-// precision: one), with no fallback, 7 mm a frame on average (the scans are not deskewed).
+// Huber at 0.5 m) and a solver that stops only on a small step (solver.stop_on_cycle: false,
+// as PUMA's reference code), realtime.yaml's registration ends at its 15-iteration cap on 14
+// of these 39 frames (lidarmesh run on the simulated files: 10; a count near a cap moves with
+// the last bits of the scans): a few ray-cast pairs flip between neighbouring triangles and
+// the estimate cycles. With the solver's cycle stop PUMA's ICP ends at the cap on none, and
+// realtime.yaml's own (plane-to-plane, Geman-McClure from 0.8 to 0.1 m) on at most one, with
+// no fallback, 7 mm a frame on average (the scans are not deskewed).
 // The second test drives the drive's first turn (frames 118-149: the yaw rate ramps up to
 // 48 deg/s and back over the 6 m steering transition) with the scans deskewed
 // (configs/kitti/realtime.yaml). On all 150 frames, through lidarmesh run: deskewed, one frame
@@ -64,7 +66,7 @@ DriveResult drive(const std::string& config_file, const sim::Simulator& sim,
 
 }  // namespace
 
-TEST_CASE("the hard simulated drive: realtime.yaml converges where PUMA's ICP hits the cap",
+TEST_CASE("the hard simulated drive: the ICP converges where a solver without its cycle stop caps",
           "[integration][realtime][sim]") {
     sim::SimulationConfig c =
         sim::readSimulationConfig(ConfigNode::load(test::shippedConfig("sim/city_hard.yaml")));
@@ -80,18 +82,30 @@ TEST_CASE("the hard simulated drive: realtime.yaml converges where PUMA's ICP hi
     CHECK(now.not_tracked == 0);
     CHECK(now.mean_step_error < 0.01);
 
-    // The same pipeline with PUMA's own ICP: the drive shows the symptom it was made for.
+    // The same pipeline with PUMA's own ICP, and a solver that stops only on a small step
+    // (PUMA's reference): the drive shows the symptom it was made for. With the solver's
+    // limit-cycle stop (the default), PUMA's ICP converges here too.
     const auto dir = test::scratchDir("hard_drive_odometry");
-    const std::string puma_icp = (dir / "puma_icp.yaml").string();
-    std::ofstream(puma_icp) << "base: " << realtime << "\n"
+    auto pumaIcp = [&](const std::string& name, bool stop_on_cycle) {
+        const std::string file = (dir / name).string();
+        std::ofstream(file) << "base: " << realtime << "\n"
                             << "registration:\n"
                             << "  metric: {type: point_to_plane}\n"
                             << "  kernel: {type: huber, scale: 0.5}\n"
-                            << "  solver: {max_iterations: 15, convergence: 1.0e-3}\n";
-    const DriveResult before = drive(puma_icp, sim);
-    INFO("PUMA's ICP: " << before.at_cap << " frames at the cap, " << before.not_tracked
-                        << " not tracked, " << before.mean_step_error << " m a frame");
+                            << "  solver: {max_iterations: 15, convergence: 1.0e-3, "
+                            << "stop_on_cycle: " << (stop_on_cycle ? "true" : "false") << "}\n";
+        return file;
+    };
+    const DriveResult before = drive(pumaIcp("puma_icp_reference.yaml", false), sim);
+    INFO("PUMA's ICP, no cycle stop: " << before.at_cap << " frames at the cap, "
+                                       << before.not_tracked << " not tracked, "
+                                       << before.mean_step_error << " m a frame");
     CHECK(before.at_cap >= 4);
+    const DriveResult cycles = drive(pumaIcp("puma_icp.yaml", true), sim);
+    INFO("PUMA's ICP: " << cycles.at_cap << " frames at the cap, " << cycles.not_tracked
+                        << " not tracked, " << cycles.mean_step_error << " m a frame");
+    CHECK(cycles.at_cap <= 1);
+    CHECK(cycles.not_tracked == 0);
     std::filesystem::remove_all(dir);
 }
 

@@ -94,8 +94,9 @@ TEST_CASE(
     const std::set<std::string> voxel{"map.voxel"};
     const std::set<std::string> trim{"map.mesher.max_distance"};
     const std::set<std::string> merge{"map.fuser.merge"};
+    const std::set<std::string> cycle{"registration.solver.stop_on_cycle"};
     std::set<std::string> reference;
-    for (const auto* part : {&vertex_map, &bootstrap, &mesher, &voxel, &trim, &merge}) {
+    for (const auto* part : {&vertex_map, &bootstrap, &mesher, &voxel, &trim, &merge, &cycle}) {
         reference.insert(part->begin(), part->end());
     }
     // Point-to-point also changes the association: ray casting cannot drive it.
@@ -112,6 +113,7 @@ TEST_CASE(
         {"mesh_open3d_support.yaml", {"map.mesher.backend", "map.mesher.threads"}},
         {"mesh_full_window.yaml", voxel},
         {"puma_async.yaml", {"map.async", "map.remesh_every", "map.mesher.threads"}},
+        {"solver_no_cycle_stop.yaml", cycle},
         {"puma_reference.yaml", reference}};
     for (const auto& [file, paths] : ablations) {
         INFO(file);
@@ -132,6 +134,7 @@ TEST_CASE(
     CHECK(ref["map"]["voxel"].as<double>() == 0.0);
     CHECK(ref["map"]["mesher"]["max_distance"].as<double>() == 0.0);
     CHECK(ref["map"]["fuser"]["merge"].as<std::string>() == "none");
+    CHECK_FALSE(ref["registration"]["solver"]["stop_on_cycle"].as<bool>());
 }
 
 TEST_CASE("a base that is a folder, or YAML whose aliases expand without end, is a ConfigError",
