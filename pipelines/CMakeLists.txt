@@ -1,5 +1,14 @@
-# The odometry-and-mapping pipeline (a library, so tests drive it directly) and the CLI.
-file(GLOB pipeline_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The odometry-and-mapping pipeline (a library, so tests drive it directly) and the CLI. The
+# library's parts, each a folder, from the bottom up: stages/ (the stage registries and
+# plugins), odometry/ (the pipeline, its configuration, one run over a sequence and what it
+# writes), evaluation/ (metrics as JSON, map consistency), cluster/ (Slurm), experiment/ (the
+# experiment runner: datasets x variants, locally or as a Slurm array; tables, curves, status).
+set(pipeline_parts stages odometry evaluation cluster experiment)
+set(pipeline_sources)
+foreach(part ${pipeline_parts})
+  file(GLOB part_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp)
+  list(APPEND pipeline_sources ${part_sources})
+endforeach()
 add_library(lidarmesh_pipeline STATIC ${pipeline_sources})
 target_include_directories(lidarmesh_pipeline PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/modules> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

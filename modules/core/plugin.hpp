@@ -1,5 +1,5 @@
 #pragma once
-// The entry points of a stage plugin (see pipelines/plugins.hpp). In the plugin's one .cpp:
+// The entry points of a stage plugin (see pipelines/stages/plugins.hpp). In the plugin's one .cpp:
 //
 //   void registerMyStages() { kernelRegistry().add<MyKernel>("my_kernel", "what it is"); }
 //   LIDARMESH_PLUGIN(registerMyStages)

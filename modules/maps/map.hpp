@@ -64,7 +64,7 @@ public:
     // saves its whole state, and a map of the same configuration load()s it and continues
     // exactly as the saved one would have (derived caches, e.g. search structures, rebuilt).
     // The others are rebuilt on resume by integrating the same scans at their saved poses
-    // again (pipelines/run_checkpoint.hpp), which costs their integration of every frame
+    // again (pipelines/odometry/run_checkpoint.hpp), which costs their integration of every frame
     // before the checkpoint. load() throws DataError for a checkpoint it cannot read.
     virtual bool checkpointable() const { return false; }
     virtual void save(CheckpointWriter& /*out*/) const {}

@@ -23,7 +23,7 @@
 #include "meshing/poisson_mesher.hpp"
 #include "meshing/ppm_mesh.hpp"
 #include "normals/range_image_normals.hpp"
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 #include "pruning/density_pruners.hpp"
 #include "sim/simulator.hpp"
 #include "sim/wall_experiment.hpp"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "eval/odometry_metrics.hpp"
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 #include "sim/simulator.hpp"
 
 namespace lidarmesh::bench {

@@ -21,8 +21,8 @@
 #include "io/mesh_io.hpp"
 #include "io/point_cloud_io.hpp"
 #include "io/trajectory_io.hpp"
-#include "pipelines/map_metrics_json.hpp"
-#include "pipelines/odometry_metrics_json.hpp"
+#include "pipelines/evaluation/map_metrics_json.hpp"
+#include "pipelines/evaluation/odometry_metrics_json.hpp"
 
 namespace lidarmesh::cli {
 

@@ -10,7 +10,7 @@
 
 #include "cli/command.hpp"
 #include "cli/json_output.hpp"
-#include "pipelines/scan_map_consistency.hpp"
+#include "pipelines/evaluation/scan_map_consistency.hpp"
 
 namespace lidarmesh::cli {
 

@@ -7,11 +7,11 @@
 
 #include "cli/command.hpp"
 #include "core/error.hpp"
-#include "pipelines/experiment.hpp"
-#include "pipelines/experiment_plan.hpp"
-#include "pipelines/experiment_results.hpp"
-#include "pipelines/experiment_slurm.hpp"
-#include "pipelines/experiment_status.hpp"
+#include "pipelines/experiment/experiment.hpp"
+#include "pipelines/experiment/experiment_plan.hpp"
+#include "pipelines/experiment/experiment_results.hpp"
+#include "pipelines/experiment/experiment_slurm.hpp"
+#include "pipelines/experiment/experiment_status.hpp"
 
 namespace lidarmesh::cli {
 

@@ -9,7 +9,7 @@
 #include "cli/command.hpp"
 #include "core/error.hpp"
 #include "core/version.hpp"
-#include "pipelines/plugins.hpp"
+#include "pipelines/stages/plugins.hpp"
 
 namespace {
 std::string g_invocation;

@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "cli/command.hpp"
-#include "pipelines/run_sequence.hpp"
+#include "pipelines/odometry/run_sequence.hpp"
 
 namespace lidarmesh::cli {
 

@@ -8,7 +8,7 @@
 #include "cli/command.hpp"
 #include "core/config_node.hpp"
 #include "core/error.hpp"
-#include "pipelines/progress.hpp"
+#include "pipelines/odometry/progress.hpp"
 #include "sim/simulate_sequence.hpp"
 
 namespace lidarmesh::cli {

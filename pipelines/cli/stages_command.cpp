@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "cli/command.hpp"
-#include "pipelines/builtin_stages.hpp"
+#include "pipelines/stages/builtin_stages.hpp"
 
 namespace lidarmesh::cli {
 

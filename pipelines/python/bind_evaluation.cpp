@@ -12,8 +12,8 @@
 #include "eval/map_metrics.hpp"
 #include "eval/odometry_metrics.hpp"
 #include "numpy_arrays.hpp"
-#include "pipelines/map_metrics_json.hpp"
-#include "pipelines/odometry_metrics_json.hpp"
+#include "pipelines/evaluation/map_metrics_json.hpp"
+#include "pipelines/evaluation/odometry_metrics_json.hpp"
 
 namespace py = pybind11;
 

@@ -14,7 +14,7 @@
 #include "core/config_node.hpp"
 #include "core/error.hpp"
 #include "numpy_arrays.hpp"
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 
 namespace py = pybind11;
 

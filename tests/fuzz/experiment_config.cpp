@@ -1,10 +1,10 @@
-// Experiment YAML (pipelines/experiment_config.hpp) as `lidarmesh experiment` plans it: the
+// Experiment YAML (pipelines/experiment/experiment_config.hpp) as `lidarmesh experiment` plans it: the
 // file, every variant's base pipeline through `base:` layering with its overrides, each built
 // into a pipeline (planExperiment, without simulating the datasets). The input is up to four
 // files (support/fuzz_files.hpp): a.yaml the experiment, b.yaml ... the pipelines it names.
 #include <string>
 
-#include "pipelines/experiment_plan.hpp"
+#include "pipelines/experiment/experiment_plan.hpp"
 #include "support/fuzz_files.hpp"
 #include "support/fuzz_target.hpp"
 

@@ -1,10 +1,10 @@
-// Pipeline YAML (pipelines/pipeline_config.hpp) through `base:` layering, then every stage
+// Pipeline YAML (pipelines/odometry/pipeline_config.hpp) through `base:` layering, then every stage
 // built from it as `lidarmesh run` does (OdometryPipeline), which checks the stages' own keys.
 // The input is up to four files (support/fuzz_files.hpp): a.yaml, and the bases it names.
 #include <string>
 
-#include "pipelines/odometry_pipeline.hpp"
-#include "pipelines/pipeline_config.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
+#include "pipelines/odometry/pipeline_config.hpp"
 #include "support/fuzz_files.hpp"
 #include "support/fuzz_target.hpp"
 

@@ -11,7 +11,7 @@
 
 #include "io/bag_writer.hpp"
 #include "io/kitti_sequence.hpp"
-#include "pipelines/run_sequence.hpp"
+#include "pipelines/odometry/run_sequence.hpp"
 #include "sim/simulate_sequence.hpp"
 #include "support/test_data.hpp"
 #include "unit/sim/sim_test_support.hpp"

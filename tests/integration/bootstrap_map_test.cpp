@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 #include "sim/simulator.hpp"
 
 using namespace lidarmesh;

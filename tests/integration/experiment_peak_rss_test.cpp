@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pipelines/experiment.hpp"
+#include "pipelines/experiment/experiment.hpp"
 #include "support/test_data.hpp"
 
 using lidarmesh::test::runCli;

@@ -20,7 +20,7 @@
 #include <string>
 
 #include "core/config_node.hpp"
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 #include "sim/simulation_config.hpp"
 #include "sim/simulator.hpp"
 #include "support/test_data.hpp"

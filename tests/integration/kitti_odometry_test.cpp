@@ -17,10 +17,10 @@
 
 #include "eval/odometry_metrics.hpp"
 #include "io/trajectory_io.hpp"
-#include "pipelines/odometry_pipeline.hpp"
-#include "pipelines/pipeline_config.hpp"
-#include "pipelines/run_sequence.hpp"
-#include "pipelines/scan_map_consistency.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
+#include "pipelines/odometry/pipeline_config.hpp"
+#include "pipelines/odometry/run_sequence.hpp"
+#include "pipelines/evaluation/scan_map_consistency.hpp"
 #include "support/test_data.hpp"
 
 using namespace lidarmesh;

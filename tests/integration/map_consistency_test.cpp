@@ -12,7 +12,7 @@
 #include "core/error.hpp"
 #include "io/scan_source.hpp"
 #include "io/trajectory_io.hpp"
-#include "pipelines/scan_map_consistency.hpp"
+#include "pipelines/evaluation/scan_map_consistency.hpp"
 #include "support/test_data.hpp"
 
 using namespace lidarmesh;

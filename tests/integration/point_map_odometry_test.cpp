@@ -12,7 +12,7 @@
 
 #include <tbb/global_control.h>
 
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 #include "sim/simulator.hpp"
 
 using namespace lidarmesh;

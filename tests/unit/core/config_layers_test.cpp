@@ -10,7 +10,7 @@
 
 #include "core/config_layers.hpp"
 #include "core/error.hpp"
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 #include "support/test_data.hpp"
 
 using namespace lidarmesh;

@@ -10,8 +10,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "pipelines/odometry_pipeline.hpp"
-#include "pipelines/run_sequence.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
+#include "pipelines/odometry/run_sequence.hpp"
 #include "sim/simulate_sequence.hpp"
 #include "support/test_data.hpp"
 #include "unit/sim/sim_test_support.hpp"

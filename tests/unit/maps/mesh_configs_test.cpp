@@ -6,7 +6,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 
 using namespace lidarmesh;
 

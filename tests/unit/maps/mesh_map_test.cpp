@@ -8,7 +8,7 @@
 
 #include "core/error.hpp"
 #include "maps/mesh_map.hpp"
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 #include "unit/meshing/mesh_test_support.hpp"
 
 using namespace lidarmesh;

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.hpp"
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 
 using namespace lidarmesh;
 

@@ -6,8 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.hpp"
-#include "pipelines/pipeline_config.hpp"
-#include "pipelines/plugins.hpp"
+#include "pipelines/odometry/pipeline_config.hpp"
+#include "pipelines/stages/plugins.hpp"
 
 using namespace lidarmesh;
 

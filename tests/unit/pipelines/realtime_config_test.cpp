@@ -6,7 +6,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 #include "sim/simulator.hpp"
 #include "unit/sim/sim_test_support.hpp"
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "pipelines/run_writer.hpp"
+#include "pipelines/odometry/run_writer.hpp"
 #include "support/test_data.hpp"
 
 using namespace lidarmesh;

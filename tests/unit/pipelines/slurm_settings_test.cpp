@@ -5,8 +5,8 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.hpp"
-#include "pipelines/slurm_client.hpp"
-#include "pipelines/slurm_settings.hpp"
+#include "pipelines/cluster/slurm_client.hpp"
+#include "pipelines/cluster/slurm_settings.hpp"
 
 using namespace lidarmesh;
 

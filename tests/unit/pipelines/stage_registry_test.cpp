@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.hpp"
-#include "pipelines/builtin_stages.hpp"
+#include "pipelines/stages/builtin_stages.hpp"
 #include "registration/kernel.hpp"
 
 using namespace lidarmesh;

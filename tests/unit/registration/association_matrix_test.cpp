@@ -23,7 +23,7 @@
 #include "core/error.hpp"
 #include "core/scan_filters.hpp"
 #include "normals/range_image_normals.hpp"
-#include "pipelines/odometry_pipeline.hpp"
+#include "pipelines/odometry/odometry_pipeline.hpp"
 #include "registration/gauss_newton.hpp"
 #include "registration/kernel.hpp"
 #include "registration/metric.hpp"
