@@ -9,19 +9,27 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
 
+# Runs a phase and says how long it took (tests/README.md, "CI steps and their time").
+timed() {
+  local what="$1" start=$SECONDS
+  shift
+  "$@"
+  echo "test.sh: $what took $((SECONDS - start)) s"
+}
+
 sanitize=""
 if [ "${1:-}" = "--sanitize" ]; then
   sanitize="${2:?--sanitize needs address,undefined or thread}"
   shift 2
 fi
 
-"$here/scripts/install_deps.sh"
+timed install "$here/scripts/install_deps.sh"
 
 if [ -z "$sanitize" ]; then
   build="${1:-$here/build}"
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release
-  cmake --build "$build" -j "$jobs"
-  ctest --test-dir "$build" --output-on-failure -j "$jobs"
+  timed configure cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release
+  timed build cmake --build "$build" -j "$jobs"
+  timed test ctest --test-dir "$build" --output-on-failure -j "$jobs"
   exit 0
 fi
 
@@ -40,7 +48,7 @@ case "$sanitize" in
     # shellcheck source=scripts/sanitize_tree.sh
     source "$here/scripts/sanitize_tree.sh"
     export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-    configure_asan_tree "$here" "$build"
+    timed configure configure_asan_tree "$here" "$build"
     targets=(lidarmesh_tests lidarmesh_fuzz_replay)
     # Catch2 cases and the fuzz replays.
     labels="catch2|fuzz"
@@ -54,7 +62,7 @@ case "$sanitize" in
     # the scheduler's reads that tsan.supp names are often old by the time they are reported.
     export TSAN_OPTIONS="suppressions=$supp/tsan.supp:halt_on_error=1:second_deadlock_stack=1:history_size=7${TSAN_OPTIONS:+:$TSAN_OPTIONS}"
     flags="-fsanitize=thread"
-    cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    timed configure cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
       -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
@@ -66,7 +74,9 @@ case "$sanitize" in
     # it keeps libtbb12's soname, so it replaces Debian's in every library of the process.
     # shellcheck source=scripts/onetbb_tsan.sh
     source "$here/scripts/onetbb_tsan.sh"
+    tbb_start=$SECONDS
     tbb_lib="$(onetbb_tsan_libdir "$build/onetbb-tsan")"
+    echo "test.sh: onetbb-tsan took $((SECONDS - tbb_start)) s"
     export LD_LIBRARY_PATH="$tbb_lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
     # OpenMP (PoissonRecon's loops, Open3D) runs in Debian's libgomp, whose barriers TSan cannot
     # see either. mesher.threads 0 (puma.yaml) follows OMP_NUM_THREADS, which holds PoissonRecon
@@ -88,7 +98,7 @@ case "$sanitize" in
     ;;
 esac
 
-cmake --build "$build" -j "$jobs" --target "${targets[@]}"
+timed build cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 if [ "$sanitize" = thread ]; then
   if ! ldd "$build/tests/lidarmesh_tests" | grep -q "libtbb.so.12 => $tbb_lib/"; then
     echo "test.sh: lidarmesh_tests does not load the TSan oneTBB of $tbb_lib:" >&2
@@ -113,4 +123,4 @@ fi
 args=(--test-dir "$build" --output-on-failure -j "$jobs" -L "$labels")
 [ -n "$tests_regex" ] && args+=(-R "$tests_regex")
 [ -n "$exclude_regex" ] && args+=(-E "$exclude_regex")
-ctest "${args[@]}"
+timed test ctest "${args[@]}"
