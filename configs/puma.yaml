@@ -25,7 +25,12 @@
 #   - mesher.max_distance: surface farther than 1 m from every scan point is trimmed (the
 #     reference keeps extrapolated Poisson blobs that the 10 % pruning misses);
 #   - fuser.merge: nearest_view merges a wall seen by two windows into one sheet (the
-#     reference removes bit-identical duplicates only, so overlapping walls stay doubled).
+#     reference removes bit-identical duplicates only, so overlapping walls stay doubled);
+#   - registration.solver.stop_on_cycle (the solver's default): an estimate that comes back
+#     to within 1e-5 of one of its last poses has converged (the reference runs to its 30
+#     iterations while a few ray-cast pairs flip between neighbouring triangles; with a
+#     5-scan window on the real street clip 12 of 21 frames did:
+#     ablations/solver_no_cycle_stop.yaml).
 # mesher.threads: 0 runs pcl::Poisson on all cores: 12.2 s a window against 20.5 s on one (2
 # cores, idle, 4 windows of the city); the poses move by at most 44 um over 8 windows and the
 # mesh by 86 of 254k vertices, and two runs on the same machine gave bit-identical poses. It is

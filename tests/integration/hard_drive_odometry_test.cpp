@@ -10,9 +10,9 @@
 // no fallback, 7 mm a frame on average (the scans are not deskewed).
 // The second test drives the drive's first turn (frames 118-149: the yaw rate ramps up to
 // 48 deg/s and back over the 6 m steering transition) with the scans deskewed
-// (configs/kitti/realtime.yaml). On all 150 frames, through lidarmesh run: deskewed, one frame
-// at the cap on seed 1 and one on seed 2, no fallback; not deskewed, 7 and 13 at the cap, all
-// in the turns' ramps, where a sweep's yaw rate changes within it.
+// (configs/kitti/realtime.yaml). On all 150 frames, through lidarmesh run: deskewed, no frame
+// at the cap on seeds 1 and 2, no fallback; not deskewed, 5 and 8 at the cap, all in the
+// turns' ramps, where a sweep's yaw rate changes within it.
 
 #include <catch2/catch.hpp>
 
