@@ -37,10 +37,10 @@ fi
 # and the CLI it runs) and the fuzz replays are built and run: the Python module and the plugin
 # test load our code into uninstrumented processes (python3, an installed prefix).
 supp="$here/tests/sanitizers"
-# The real HDL-64E clip through all 27 shipped configurations (9 min in Release, needs
-# ../shared/data) is the one test the whole-suite sanitizer runs leave out: it repeats, on real
-# scans, what the rest of the suite runs on simulated ones.
-real_clip_test="^real HDL-64E clip: every shipped odometry configuration"
+# The real HDL-64E clip through every shipped configuration (two tests, about a minute each in
+# Release, needs ../shared/data) is what the whole-suite sanitizer runs leave out: it repeats,
+# on real scans, what the rest of the suite runs on simulated ones.
+real_clip_test="^real HDL-64E clip: (every other shipped|the KITTI configurations)"
 case "$sanitize" in
   address,undefined | undefined,address)
     # clang, shared with scripts/fuzz.sh (scripts/sanitize_tree.sh).

@@ -16,11 +16,12 @@
 #include <catch2/catch.hpp>
 
 #include "eval/odometry_metrics.hpp"
+#include "io/scan_source.hpp"
 #include "io/trajectory_io.hpp"
+#include "pipelines/evaluation/scan_map_consistency.hpp"
 #include "pipelines/odometry/odometry_pipeline.hpp"
 #include "pipelines/odometry/pipeline_config.hpp"
 #include "pipelines/odometry/run_sequence.hpp"
-#include "pipelines/evaluation/scan_map_consistency.hpp"
 #include "support/test_data.hpp"
 
 using namespace lidarmesh;
@@ -88,31 +89,67 @@ TEST_CASE("real HDL-64E clip: frame-to-map ICP agrees with the Open3D reference"
     CHECK(mine <= reference);
 }
 
-TEST_CASE("real HDL-64E clip: every shipped odometry configuration tracks all 8 scans",
-          "[integration][kitti]") {
-    const auto data = test::sharedData("hdl64_clip0-7");
-    if (!data) return;
-    // Every configs/*.yaml, kitti/, baselines/ and ablations/ pipeline that estimates poses
-    // (the PPM wall mapping integrates at ground-truth poses, which these scans lack). Measured
-    // here: all 27 track every frame, puma.yaml and kitti/puma.yaml in about a minute each.
+namespace {
+
+// Every configs/*.yaml, kitti/, baselines/ and ablations/ pipeline that estimates poses (the
+// PPM wall mapping integrates at ground-truth poses, which these scans lack), relative to
+// configs/, sorted; `kitti` selects the kitti/ ones or all the others.
+std::vector<std::string> shippedOdometryConfigs(bool kitti) {
     namespace fs = std::filesystem;
     const fs::path root = fs::path(LIDARMESH_SOURCE_DIR) / "configs";
     std::vector<std::string> configs;
     for (const char* folder : {"", "kitti", "baselines", "ablations"}) {
+        if ((std::string(folder) == "kitti") != kitti) continue;
         for (const auto& e : fs::directory_iterator(root / folder)) {
-            if (e.path().extension() == ".yaml") {
-                configs.push_back(fs::relative(e.path(), root).string());
-            }
+            if (e.path().extension() != ".yaml") continue;
+            const std::string config = fs::relative(e.path(), root).string();
+            const OdometryPipeline pipeline(PipelineConfig::load((root / config).string()));
+            if (!pipeline.usesGroundTruthPoses()) configs.push_back(config);
         }
     }
     std::sort(configs.begin(), configs.end());
-    std::size_t ran = 0;
+    return configs;
+}
+
+}  // namespace
+
+// The configurations made for these scans (deskewed) run as a user runs them: every frame,
+// the map's finish (PUMA's Poisson of the window, the block mesh's final tiles) and every
+// output, on real densities.
+TEST_CASE("real HDL-64E clip: the KITTI configurations run whole and track every frame",
+          "[integration][kitti]") {
+    const auto data = test::sharedData("hdl64_clip0-7");
+    if (!data) return;
+    const std::vector<std::string> configs = shippedOdometryConfigs(true);
     for (const std::string& config : configs) {
         INFO(config);
-        const OdometryPipeline pipeline(PipelineConfig::load((root / config).string()));
-        if (pipeline.usesGroundTruthPoses()) continue;
-        runConfig(config, "hdl64_all", data->string());  // 8 frames, none lost
-        ++ran;
+        runConfig(config, "hdl64_kitti", data->string());  // 8 frames, none lost
     }
-    CHECK(ran >= 25);
+    CHECK(configs.size() >= 4);
+}
+
+// The others on the same scans, tracking only: each frame through the pipeline, none lost. The
+// map's finish is left out (for the PUMA ablations, one Poisson solve of the 8-scan window at
+// depth 10 each, 80 % of this test's time when it ran them whole: 598 s of CI's 642 s of
+// tests at 02a3852); the simulated drives run it for each of them.
+TEST_CASE("real HDL-64E clip: every other shipped odometry configuration tracks all 8 scans",
+          "[integration][kitti]") {
+    const auto data = test::sharedData("hdl64_clip0-7");
+    if (!data) return;
+    const auto source = openScanSource(data->string());
+    REQUIRE(source->size() == 8);
+    std::vector<Scan> scans;
+    for (std::size_t i = 0; i < source->size(); ++i) scans.push_back(source->read(i).scan);
+    const std::vector<std::string> configs = shippedOdometryConfigs(false);
+    for (const std::string& config : configs) {
+        INFO(config);
+        OdometryPipeline pipeline(PipelineConfig::load(
+            (std::filesystem::path(LIDARMESH_SOURCE_DIR) / "configs" / config).string()));
+        std::size_t lost = 0;
+        for (const Scan& scan : scans) {
+            lost += pipeline.processFrame(scan).status == TrackStatus::Lost ? 1 : 0;
+        }
+        CHECK(lost == 0);
+    }
+    CHECK(configs.size() >= 21);
 }
