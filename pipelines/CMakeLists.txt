@@ -2,8 +2,9 @@
 # library's parts, each a folder, from the bottom up: stages/ (the stage registries and
 # plugins), odometry/ (the pipeline, its configuration, one run over a sequence and what it
 # writes), evaluation/ (metrics as JSON, map consistency), cluster/ (Slurm), experiment/ (the
-# experiment runner: datasets x variants, locally or as a Slurm array; tables, curves, status).
-set(pipeline_parts stages odometry evaluation cluster experiment)
+# experiment runner: datasets x variants, locally or as a Slurm array; tables, curves, status),
+# view/ (`lidarmesh view`'s HTTP server; its page is view/web/).
+set(pipeline_parts stages odometry evaluation cluster experiment view)
 set(pipeline_sources)
 foreach(part ${pipeline_parts})
   file(GLOB part_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp)
@@ -16,7 +17,13 @@ target_include_directories(lidarmesh_pipeline PUBLIC
 # ${CMAKE_DL_LIBS}: dlopen of stage plugins (plugins.cpp).
 target_link_libraries(lidarmesh_pipeline PUBLIC ${LIDARMESH_MODULES} ${CMAKE_DL_LIBS})
 target_compile_definitions(lidarmesh_pipeline PRIVATE
-  LIDARMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  LIDARMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LIDARMESH_VIEW_WEB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/view/web")
+# cpp-httplib (Debian's libcpp-httplib-dev: a header and a shared library, found by pkg-config,
+# whose flags say which of its options the library was built with).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(lidarmesh_pipeline PRIVATE PkgConfig::HTTPLIB)
 target_compile_options(lidarmesh_pipeline PRIVATE -fno-semantic-interposition)
 lidarmesh_warnings(lidarmesh_pipeline)
 lidarmesh_fuzz_instrument(lidarmesh_pipeline)

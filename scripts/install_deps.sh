@@ -6,7 +6,10 @@
 # clang and libfuzzer-14-dev: the fuzz targets of scripts/fuzz.sh; libzstd-dev: final mesh tiles
 # compressed after meshoptimizer's codecs, modules/maps/detail/tile_codec; libjemalloc-dev:
 # the CLI's allocator, pipelines/cli/allocator.cpp; dpkg-dev: dpkg-source, which unpacks
-# Debian's oneTBB source for the TSan build of scripts/onetbb_tsan.sh).
+# Debian's oneTBB source for the TSan build of scripts/onetbb_tsan.sh; libcpp-httplib-dev:
+# the HTTP server of `lidarmesh view`, pipelines/view/; chromium: the browser its test drives
+# headless. The machine's nodejs package brings npm, which installs the page's three.js and the
+# test's puppeteer-core from pipelines/view/web/package-lock.json, see the end of this script).
 # Idempotent: when every package is present it returns in about a second without calling apt.
 # Run as root (or with sudo available).
 set -euo pipefail
@@ -23,6 +26,7 @@ PACKAGES=(
   python3-dev pybind11-dev
   slurm-wlm munge
   clang libfuzzer-14-dev dpkg-dev
+  libcpp-httplib-dev chromium
 )
 
 missing=()
@@ -32,8 +36,32 @@ for p in "${PACKAGES[@]}"; do
   fi
 done
 
+# `lidarmesh view`'s page (three.js) and its browser test (puppeteer-core), exactly as
+# pinned in package-lock.json: `npm ci`, skipped when node_modules already holds that lock
+# (npm keeps a copy of the lock it installed in node_modules/.package-lock.json). Nothing is
+# downloaded when the viewer runs.
+install_web() {
+  local web
+  web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/pipelines/view/web"
+  if [ -f "$web/node_modules/.package-lock.json" ] &&
+     [ "$web/node_modules/.package-lock.json" -nt "$web/package-lock.json" ] &&
+     [ -f "$web/node_modules/three/build/three.module.js" ] &&
+     [ -d "$web/node_modules/puppeteer-core" ]; then
+    echo "install_deps: $web/node_modules matches package-lock.json"
+    return 0
+  fi
+  if ! command -v npm >/dev/null; then
+    echo "install_deps: no npm (it comes with nodejs): $web/node_modules not installed;" \
+         "lidarmesh view and its browser test need it" >&2
+    return 0
+  fi
+  echo "install_deps: npm ci in $web"
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install_deps: all ${#PACKAGES[@]} packages present"
+  install_web
   exit 0
 fi
 
@@ -43,3 +71,4 @@ echo "install_deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+install_web

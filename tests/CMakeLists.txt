@@ -59,6 +59,25 @@ add_test(NAME resume_after_kill
     --lidarmesh $<TARGET_FILE:lidarmesh> --work ${CMAKE_CURRENT_BINARY_DIR}/resume_after_kill)
 set_tests_properties(resume_after_kill PROPERTIES LABELS "resume;experiment;scripts" TIMEOUT 900)
 
+# `lidarmesh view` in a real browser (tests/browser/view_browser_test.mjs): Debian's chromium
+# headless (SwiftShader's WebGL), driven by puppeteer-core from pipelines/view/web/node_modules:
+# a simulated 24-frame run's mesh drawn in the error colours, paths out of the folder refused,
+# a run in progress followed, an experiment's runs side by side. About 25 s. Skipped (exit 77,
+# saying why) without node, chromium or node_modules (scripts/install_deps.sh installs them).
+find_program(LIDARMESH_NODE node)
+if(LIDARMESH_NODE)
+  add_test(NAME view_browser
+    COMMAND ${LIDARMESH_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/view_browser_test.mjs
+      --lidarmesh $<TARGET_FILE:lidarmesh> --web ${PROJECT_SOURCE_DIR}/pipelines/view/web
+      --config ${PROJECT_SOURCE_DIR}/configs/realtime.yaml
+      --work ${CMAKE_CURRENT_BINARY_DIR}/view_browser)
+else()
+  add_test(NAME view_browser
+    COMMAND sh -c "echo 'SKIPPED: no node on PATH (the nodejs package)'; exit 77")
+endif()
+set_tests_properties(view_browser PROPERTIES LABELS "browser;view" TIMEOUT 180
+  SKIP_RETURN_CODE 77)
+
 # `lidarmesh experiment --backend slurm` on a real one-node Slurm started and stopped by the
 # test (scripts/slurm_local.sh; Debian's slurm-wlm and munge, as root): the CI twin's tables
 # through Slurm are the local backend's bytes, a resubmission runs only the unfinished run, a

@@ -23,6 +23,7 @@ void addBenchCommand(CLI::App& app, Action& action);
 void addStagesCommand(CLI::App& app, Action& action);
 void addExperimentCommand(CLI::App& app, Action& action);
 void addDecimateCommand(CLI::App& app, Action& action);
+void addViewCommand(CLI::App& app, Action& action);
 // `evaluate consistency`, under the evaluate command.
 void addEvaluateConsistency(CLI::App* evaluate, Action& action);
 

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
     cli::addStagesCommand(app, action);
     cli::addExperimentCommand(app, action);
     cli::addDecimateCommand(app, action);
+    cli::addViewCommand(app, action);
     // One line, like every other error (CLI11 adds a second, "Run with --help ...").
     app.failure_message([](const CLI::App*, const CLI::Error& e) {
         return std::string("lidarmesh: usage error: ") + e.what() + " (see --help)\n";

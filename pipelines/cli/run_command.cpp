@@ -49,6 +49,11 @@ void addRunCommand(CLI::App& app, Action& action) {
     cmd->add_option("-o,--out", options->out_dir, "output folder")->capture_default_str();
     cmd->add_flag("--save-local-meshes", options->save_local_meshes,
                   "also write the local meshes to local_meshes/ (=K: every K-th one)");
+    cmd->add_option("--live-mesh", options->live_mesh,
+                    "every K frames, write the map's mesh so far to OUT/live_mesh.ply for "
+                    "`lidarmesh view` (0: none; removed at the end, when mesh.ply is written)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     cmd->add_option("--checkpoint-every", options->checkpoint_every,
                     "write a checkpoint every K frames into OUT/checkpoint/ (0: none)")
         ->check(CLI::NonNegativeNumber)

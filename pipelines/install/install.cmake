@@ -40,7 +40,22 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/modules/ DESTINATION ${CMAKE_INSTALL_INC
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/pipelines/
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lidarmesh/pipelines
   FILES_MATCHING PATTERN "*.hpp" PATTERN cli EXCLUDE PATTERN bench EXCLUDE PATTERN python EXCLUDE
-  PATTERN install EXCLUDE)
+  PATTERN install EXCLUDE PATTERN web EXCLUDE)
+# `lidarmesh view`'s page and the three.js it imports (from node_modules, put there by
+# scripts/install_deps.sh), laid out as in the source tree: PREFIX/bin/lidarmesh finds them in
+# PREFIX/share/lidarmesh/view (pipelines/view/view_server.cpp, findWebFolder).
+set(view_web ${PROJECT_SOURCE_DIR}/pipelines/view/web)
+install(FILES ${view_web}/index.html DESTINATION ${CMAKE_INSTALL_DATADIR}/lidarmesh/view)
+install(DIRECTORY ${view_web}/js DESTINATION ${CMAKE_INSTALL_DATADIR}/lidarmesh/view)
+if(EXISTS ${view_web}/node_modules/three/build/three.module.js)
+  install(FILES ${view_web}/node_modules/three/build/three.module.js
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/lidarmesh/view/node_modules/three/build)
+  install(DIRECTORY ${view_web}/node_modules/three/examples/jsm/controls
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/lidarmesh/view/node_modules/three/examples/jsm)
+else()
+  message(WARNING "three.js is not in ${view_web}/node_modules (run scripts/install_deps.sh): "
+                  "`cmake --install` leaves it out and the installed `lidarmesh view` refuses to start")
+endif()
 install(FILES ${PROJECT_BINARY_DIR}/generated/core/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lidarmesh/core)
 install(DIRECTORY DESTINATION ${LIDARMESH_PLUGIN_INSTALL_DIR})

@@ -159,6 +159,9 @@ RunSummary runSequence(const RunOptions& options) {
     Trajectory estimate;
     LocalMeshSaver local_meshes(writer.stagedFolder("local_meshes", options.resume),
                                 options.save_local_meshes);
+    // --live-mesh K: the mesh so far, replaced atomically (writePly), for a viewer to follow.
+    const std::string live_mesh_file =
+        (std::filesystem::path(options.out_dir) / "live_mesh.ply").string();
     std::optional<IcpTraceFile> icp_trace;
     if (options.icp_trace) {
         icp_trace.emplace(writer.staged("icp_trace.csv"));
@@ -262,6 +265,10 @@ RunSummary runSequence(const RunOptions& options) {
             summary.non_finite_max = std::max(summary.non_finite_max, dropped);
         }
         ++summary.frames;
+        if (options.live_mesh > 0 &&
+            summary.frames % static_cast<std::size_t>(options.live_mesh) == 0) {
+            pipeline.map().writeMesh(live_mesh_file);
+        }
         if (options.progress) progress.update(summary.frames);
         if (options.checkpoint_every > 0 && i + 1 < end &&
             summary.frames % static_cast<std::size_t>(options.checkpoint_every) == 0) {
@@ -278,6 +285,7 @@ RunSummary runSequence(const RunOptions& options) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     pipeline.map().writeMesh(writer.staged("mesh.ply"));
+    std::filesystem::remove(live_mesh_file);
     if (const auto cloud = pipeline.map().cloud()) {
         writePointCloudPly(writer.staged("map.ply"), cloud->points,
                            cloud->hasNormals() ? &cloud->normals : nullptr);

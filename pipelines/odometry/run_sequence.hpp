@@ -28,6 +28,9 @@ struct RunOptions {
     // > 0: write every K-th local mesh (each new registration target mesh) to
     // out_dir/local_meshes/local_mesh_<frame>.ply; 0 = none.
     int save_local_meshes = 0;
+    // > 0: every K frames, the map's mesh so far to out_dir/live_mesh.ply (atomically, for
+    // `lidarmesh view` to follow the run); removed when mesh.ply is written. 0 = none.
+    int live_mesh = 0;
     // > 0: write a checkpoint every K frames (run_checkpoint.hpp); 0 = none.
     int checkpoint_every = 0;
     // Continue from out_dir/checkpoint/state.bin; ConfigError if there is none, or if the

@@ -1,0 +1,281 @@
+#include "pipelines/view/view_server.hpp"
+
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <system_error>
+#include <thread>
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "io/mesh_io.hpp"
+#include "io/point_cloud_io.hpp"
+#include "pipelines/view/run_files.hpp"
+#include "pipelines/view/safe_path.hpp"
+
+namespace lidarmesh::view {
+
+namespace fs = std::filesystem;
+
+fs::path findWebFolder() {
+    std::error_code ec;
+    const fs::path exe = fs::canonical("/proc/self/exe", ec);
+    if (!ec) {
+        const fs::path installed = exe.parent_path().parent_path() / "share/lidarmesh/view";
+        if (fs::is_regular_file(installed / "index.html", ec)) return installed;
+    }
+    const fs::path source = fs::path(LIDARMESH_VIEW_WEB_SOURCE_DIR);
+    if (fs::is_regular_file(source / "index.html", ec)) return source;
+    return {};
+}
+
+namespace {
+
+std::string readFile(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::string contentType(const fs::path& file) {
+    static const std::map<std::string, std::string> types = {
+        {".html", "text/html; charset=utf-8"}, {".js", "text/javascript; charset=utf-8"},
+        {".mjs", "text/javascript; charset=utf-8"}, {".css", "text/css; charset=utf-8"},
+        {".json", "application/json"}, {".png", "image/png"}, {".md", "text/plain; charset=utf-8"},
+        {".txt", "text/plain; charset=utf-8"}, {".csv", "text/plain; charset=utf-8"},
+        {".yaml", "text/plain; charset=utf-8"}, {".partial", "text/plain; charset=utf-8"}};
+    const auto it = types.find(file.extension().string());
+    return it == types.end() ? "application/octet-stream" : it->second;
+}
+
+void refuse(httplib::Response& res, int status, const std::string& why) {
+    res.status = status;
+    res.set_content(nlohmann::json{{"error", why}}.dump(), "application/json");
+}
+
+void sendJson(httplib::Response& res, const nlohmann::json& j) {
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(j.dump(), "application/json");
+}
+
+}  // namespace
+
+struct ViewServer::Impl {
+    ViewFolder folder;
+    fs::path web, three;
+    ViewOptions options;
+    httplib::Server server;
+
+    // One browser mesh per run, remade when its file changes (a live run's live_mesh.ply).
+    std::mutex mesh_mutex;
+    std::map<fs::path, std::shared_ptr<const BrowserMesh>> meshes;
+    std::map<fs::path, std::vector<Eigen::Vector3d>> ground_truth;
+    std::thread warm;
+
+    // The run folder that ?run= names: one of the folder's runs, or refused.
+    std::optional<fs::path> runDir(const httplib::Request& req) {
+        const std::string run = req.has_param("run") ? req.get_param_value("run") : "";
+        if (run.empty()) {
+            if (folder.kind == FolderKind::Run) return folder.root;
+            return std::nullopt;
+        }
+        const auto dir = resolveInside(folder.root, run);
+        if (!dir || !fs::is_directory(*dir) || !isRunFolder(*dir)) return std::nullopt;
+        return dir;
+    }
+
+    std::shared_ptr<const BrowserMesh> mesh(const fs::path& dir) {
+        const auto file = runMeshFile(dir);
+        if (!file) return nullptr;
+        const std::string stamp = fileStamp(*file);
+        std::lock_guard<std::mutex> lock(mesh_mutex);
+        auto& cached = meshes[dir];
+        if (cached && cached->stamp == stamp) return cached;
+        if (!ground_truth.count(dir)) {
+            auto& points = ground_truth[dir];
+            if (const auto gt = groundTruthCloud(dir)) points = readPointCloud(gt->string());
+        }
+        auto made = std::make_shared<BrowserMesh>(
+            makeBrowserMesh(readPly(file->string()), ground_truth[dir], options.mesh));
+        made->stamp = stamp;
+        cached = made;
+        return cached;
+    }
+
+    nlohmann::json folderJson() {
+        nlohmann::json j;
+        j["kind"] = folder.kind == FolderKind::Run ? "run" : "experiment";
+        j["name"] = folder.root.filename().string();
+        if (folder.kind == FolderKind::Experiment) folder.runs = findRuns(folder.root);
+        j["runs"] = nlohmann::json::array();
+        for (const auto& run : folder.runs) {
+            const fs::path dir = run.empty() ? folder.root : folder.root / run;
+            nlohmann::json r = runStatus(dir);
+            r["path"] = run;
+            std::ifstream in(dir / "run.json");
+            if (in) {
+                const auto info = nlohmann::json::parse(in, nullptr, false);
+                if (!info.is_discarded()) {
+                    for (const char* key : {"metrics", "mean_hz", "wall_time_s", "peak_rss_bytes",
+                                            "lost_frames", "config_file"}) {
+                        if (info.contains(key)) r[key] = info[key];
+                    }
+                }
+            }
+            j["runs"].push_back(r);
+        }
+        std::ifstream summary(folder.root / "summary.json");
+        if (summary) {
+            const auto s = nlohmann::json::parse(summary, nullptr, false);
+            if (!s.is_discarded()) j["summary"] = s;
+        }
+        return j;
+    }
+
+    void serveFile(const fs::path& base, const std::string& request, httplib::Response& res) {
+        const auto file = resolveInside(base, request);
+        if (!file || !fs::is_regular_file(*file)) {
+            refuse(res, 404, "no such file under the served folder");
+            return;
+        }
+        res.set_content(readFile(*file), contentType(*file));
+    }
+
+    void routes() {
+        server.Get("/", [this](const httplib::Request&, httplib::Response& res) {
+            serveFile(web, "index.html", res);
+        });
+        server.Get(R"(/web/(.+))", [this](const httplib::Request& req, httplib::Response& res) {
+            serveFile(web, req.matches[1], res);
+        });
+        server.Get(R"(/three/(.+))", [this](const httplib::Request& req, httplib::Response& res) {
+            const std::string path = req.matches[1];
+            if (path.rfind("build/", 0) != 0 && path.rfind("examples/jsm/", 0) != 0) {
+                refuse(res, 404, "only three.js's build/ and examples/jsm/ are served");
+                return;
+            }
+            serveFile(three, path, res);
+        });
+        server.Get(R"(/files/(.*))", [this](const httplib::Request& req, httplib::Response& res) {
+            serveFile(folder.root, req.matches[1], res);
+        });
+        server.Get("/api/folder", [this](const httplib::Request&, httplib::Response& res) {
+            sendJson(res, folderJson());
+        });
+        server.Get("/api/trajectory", [this](const httplib::Request& req, httplib::Response& res) {
+            const auto dir = runDir(req);
+            if (!dir) return refuse(res, 404, "no such run in the served folder");
+            sendJson(res, runTrajectory(*dir));
+        });
+        server.Get("/api/status", [this](const httplib::Request& req, httplib::Response& res) {
+            const auto dir = runDir(req);
+            if (!dir) return refuse(res, 404, "no such run in the served folder");
+            sendJson(res, runStatus(*dir));
+        });
+        server.Get("/api/mesh", [this](const httplib::Request& req, httplib::Response& res) {
+            const auto dir = runDir(req);
+            if (!dir) return refuse(res, 404, "no such run in the served folder");
+            const auto m = mesh(*dir);
+            if (!m) return sendJson(res, {{"tiles", 0}, {"stamp", nullptr}});
+            sendJson(res, {{"stamp", m->stamp},
+                           {"origin", {m->origin.x(), m->origin.y(), m->origin.z()}},
+                           {"tiles", m->tiles.size()},
+                           {"input_triangles", m->input_triangles},
+                           {"triangles", m->triangles},
+                           {"vertices", m->vertices},
+                           {"has_error", m->has_error},
+                           {"error_max_m", m->error_max},
+                           {"max_error_m", options.mesh.max_error},
+                           {"seconds", m->seconds}});
+        });
+        server.Get("/api/mesh/tile", [this](const httplib::Request& req, httplib::Response& res) {
+            const auto dir = runDir(req);
+            if (!dir) return refuse(res, 404, "no such run in the served folder");
+            const auto m = mesh(*dir);
+            std::size_t i = 0;
+            try {
+                i = std::stoul(req.get_param_value("i"));
+            } catch (const std::exception&) {
+                return refuse(res, 400, "i: a tile number");
+            }
+            if (!m || i >= m->tiles.size()) return refuse(res, 404, "no such tile");
+            // The stamp lets the page drop tiles of a mesh that has since been replaced.
+            res.set_header("X-Mesh-Stamp", m->stamp);
+            res.set_header("Cache-Control", "no-store");
+            res.set_content(m->tiles[i], "application/octet-stream");
+        });
+        server.Get("/api/points", [this](const httplib::Request& req, httplib::Response& res) {
+            const auto dir = runDir(req);
+            if (!dir) return refuse(res, 404, "no such run in the served folder");
+            std::error_code ec;
+            if (!fs::is_regular_file(*dir / "map.ply", ec)) {
+                // No point map (a mesh map's run): no points, not an error.
+                return res.set_content(encodePoints({}, Eigen::Vector3d::Zero()),
+                                       "application/octet-stream");
+            }
+            const auto m = mesh(*dir);
+            const Eigen::Vector3d origin = m ? m->origin : Eigen::Vector3d::Zero();
+            res.set_content(encodePoints(readPointCloud((*dir / "map.ply").string()), origin),
+                            "application/octet-stream");
+        });
+        server.set_exception_handler(
+            [](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {
+                std::string what = "error";
+                try {
+                    std::rethrow_exception(e);
+                } catch (const std::exception& x) {
+                    what = x.what();
+                } catch (...) {
+                }
+                refuse(res, 500, what);
+            });
+    }
+};
+
+ViewServer::ViewServer(ViewFolder folder, fs::path web, ViewOptions options)
+    : impl_(std::make_unique<Impl>()) {
+    impl_->folder = std::move(folder);
+    impl_->web = std::move(web);
+    impl_->three = impl_->web / "node_modules/three";
+    impl_->options = std::move(options);
+    impl_->routes();
+}
+
+ViewServer::~ViewServer() {
+    stop();
+    if (impl_->warm.joinable()) impl_->warm.join();
+}
+
+void ViewServer::run(const std::function<void(const std::string&)>& on_ready) {
+    int port = impl_->options.port;
+    if (port == 0) {
+        port = impl_->server.bind_to_any_port(impl_->options.bind);
+    } else if (!impl_->server.bind_to_port(impl_->options.bind, port)) {
+        port = -1;
+    }
+    if (port < 0) {
+        throw DataError("view: cannot listen on " + impl_->options.bind + ":" +
+                        std::to_string(impl_->options.port) +
+                        " (in use, or not an address of this machine); pick another --port");
+    }
+    // The first run's mesh is made while the browser opens, so that it is ready when asked for.
+    impl_->warm = std::thread([this] {
+        try {
+            const auto& runs = impl_->folder.runs;
+            if (!runs.empty()) impl_->mesh(runs[0].empty() ? impl_->folder.root
+                                                           : impl_->folder.root / runs[0]);
+        } catch (const std::exception&) {
+            // Reported to the page when it asks for the mesh.
+        }
+    });
+    on_ready("http://" + impl_->options.bind + ":" + std::to_string(port) + "/");
+    impl_->server.listen_after_bind();
+}
+
+void ViewServer::stop() { impl_->server.stop(); }
+
+}  // namespace lidarmesh::view
