@@ -161,23 +161,28 @@ export class SceneView {
     this.trajectory = traj;
     if (!this.origin && traj.estimate.length) this.origin = traj.estimate.slice(0, 3).map(Math.round);
     const o = this.origin || [0, 0, 0];
-    const line = (xyz, colour, old) => {
+    // A line and its poses as dots a few pixels wide (WebGL lines are one pixel wide).
+    const line = (xyz, colour, old, size, order) => {
       if (old) {
         this.scene.remove(old);
-        old.geometry.dispose();
+        old.traverse((o) => o.geometry && o.geometry.dispose());
       }
       if (!xyz || xyz.length < 6) return null;
       const p = new Float32Array(xyz.length);
       for (let i = 0; i < xyz.length; ++i) p[i] = xyz[i] - o[i % 3];
       const g = new THREE.BufferGeometry();
       g.setAttribute('position', new THREE.BufferAttribute(p, 3));
+      const group = new THREE.Group();
       const l = new THREE.Line(g, new THREE.LineBasicMaterial({ color: colour, depthTest: false }));
-      l.renderOrder = 2;
-      this.scene.add(l);
-      return l;
+      const dots = new THREE.Points(g, new THREE.PointsMaterial({ color: colour, size, sizeAttenuation: false, depthTest: false }));
+      l.renderOrder = dots.renderOrder = order;
+      group.add(l, dots);
+      this.scene.add(group);
+      return group;
     };
-    this.estimateLine = line(traj.estimate, 0xffe14d, this.estimateLine);
-    this.truthLine = line(traj.ground_truth, 0x4dff88, this.truthLine);
+    // The ground truth under the estimate, its dots larger: where they part, both show.
+    this.truthLine = line(traj.ground_truth, 0x4dff88, this.truthLine, 7, 1);
+    this.estimateLine = line(traj.estimate, 0xffe14d, this.estimateLine, 4, 2);
     if (this.truthLine) this.truthLine.visible = this.showTruth !== false;
     if (!this.marker) {
       this.marker = new THREE.Mesh(new THREE.SphereGeometry(1, 16, 8),
@@ -259,7 +264,7 @@ export class SceneView {
     const centre = box.getCenter(new THREE.Vector3());
     const size = box.getSize(new THREE.Vector3()).length() || 10;
     this.controls.target.copy(centre);
-    this.camera.position.set(centre.x - 0.35 * size, centre.y - 0.45 * size, centre.z + 0.5 * size);
+    this.camera.position.set(centre.x - 0.25 * size, centre.y - 0.32 * size, centre.z + 0.36 * size);
     this.camera.far = size * 20;
     this.camera.near = size / 2000;
     this.camera.updateProjectionMatrix();
