@@ -15,6 +15,8 @@
 //   node view_browser_test.mjs --lidarmesh BUILD/pipelines/lidarmesh --web pipelines/view/web
 //       --config configs/realtime.yaml --work DIR [--screenshots DIR]
 //   node view_browser_test.mjs --lidarmesh ... --web ... --measure RUN_DIR   (load time, fps)
+//   node view_browser_test.mjs --lidarmesh ... --web ... --follow RUN_DIR --screenshots DIR
+//       (a run in progress: its frames, trajectory length and mesh every 5 s until it ends)
 import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import http from 'node:http';
@@ -151,8 +153,32 @@ async function measure(runDir) {
   }
 }
 
+// --follow RUN: what the page shows of a run in progress, every 5 s, until the run ends.
+async function followRun(runDir) {
+  const viewer = await startViewer(runDir);
+  const browser = await launch();
+  const shots = path.resolve(args.screenshots || '.');
+  try {
+    const { page, errors } = await open(browser, viewer.url);
+    for (let i = 0; ; ++i) {
+      const s = await page.evaluate(() => ({ frames: window.lidarmeshView.frames(),
+        length: window.lidarmeshView.trajectoryLength(), triangles: window.lidarmeshView.triangles(),
+        live: document.getElementById('live').textContent }));
+      console.log(JSON.stringify({ t: i * 5, ...s }));
+      await page.screenshot({ path: path.join(shots, `follow_${String(i).padStart(3, '0')}.png`) });
+      if (!s.live) break;
+      await sleep(5000);
+    }
+    console.log(`console errors: ${errors.length ? errors.join(' | ') : 'none'}`);
+  } finally {
+    await browser.close();
+    viewer.process.kill();
+  }
+}
+
 async function main() {
   if (args.measure) return measure(args.measure);
+  if (args.follow) return followRun(args.follow);
   const work = path.resolve(args.work);
   fs.rmSync(work, { recursive: true, force: true });
   fs.mkdirSync(work, { recursive: true });

@@ -76,6 +76,8 @@ function showTrajectory(traj) {
 }
 
 function describe(index, traj) {
+  if (index) state.index = index;
+  index = state.index;
   const parts = [`${traj.frames} frames`];
   if (index && index.tiles) {
     parts.push(`${index.triangles.toLocaleString()} triangles (of ${index.input_triangles.toLocaleString()}, ≤ ${index.max_error_m} m)`);
@@ -86,31 +88,41 @@ function describe(index, traj) {
 }
 
 // While the run writes, poll what it writes: new poses grow the trajectory, a new
-// live_mesh.ply replaces the mesh.
+// live_mesh.ply replaces the mesh. The mesh (decimated by the server, a second or more for a
+// large one) loads on its own, so the trajectory keeps growing meanwhile.
 function follow(view, run) {
   let frames = state.traj.frames, mesh = state.traj.mesh;
-  let busy = false;
+  let busy = false, meshBusy = false;
+  const refreshMesh = async () => {
+    meshBusy = true;
+    try {
+      const index = await loadMesh(view, run);
+      describe(index, state.traj);
+      ++window.lidarmeshView.updates;
+    } catch (error) {
+      fail(error);
+    } finally {
+      meshBusy = false;
+    }
+  };
   const timer = setInterval(async () => {
     if (busy) return;
     busy = true;
     try {
       const s = await api.status(run);
-      if (s.frames !== frames || s.mesh !== mesh || !s.live) {
+      if (s.frames !== frames || !s.live) {
         const traj = await api.trajectory(run);
-        if (s.mesh !== mesh) {
-          const index = await loadMesh(view, run);
-          if (view.colourMode) view.recolour();
-          describe(index, traj);
-        } else {
-          describe(null, traj);
-        }
         frames = s.frames;
-        mesh = s.mesh;
         view.setTrajectory(traj);
         showTrajectory(traj);
+        describe(null, traj);
         ++window.lidarmeshView.updates;
       }
-      if (!s.live) clearInterval(timer);
+      if (s.mesh !== mesh && !meshBusy) {
+        mesh = s.mesh;
+        refreshMesh();
+      }
+      if (!s.live && !meshBusy && s.mesh === mesh) clearInterval(timer);
     } catch (error) {
       fail(error);
     } finally {
