@@ -50,6 +50,8 @@ install(DIRECTORY ${view_web}/js DESTINATION ${CMAKE_INSTALL_DATADIR}/lidarmesh/
 if(EXISTS ${view_web}/node_modules/three/build/three.module.js)
   install(FILES ${view_web}/node_modules/three/build/three.module.js
     DESTINATION ${CMAKE_INSTALL_DATADIR}/lidarmesh/view/node_modules/three/build)
+  install(FILES ${view_web}/node_modules/three/LICENSE
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/lidarmesh/view/node_modules/three)
   install(DIRECTORY ${view_web}/node_modules/three/examples/jsm/controls
     DESTINATION ${CMAKE_INSTALL_DATADIR}/lidarmesh/view/node_modules/three/examples/jsm)
 else()
