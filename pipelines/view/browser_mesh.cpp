@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <unordered_map>
 #include <utility>
 
 #include <tbb/parallel_for.h>
 
 #include "core/kdtree.hpp"
-#include "fusion/mesh_decimation.hpp"
 
 namespace lidarmesh::view {
 
@@ -55,38 +55,68 @@ std::string encodeTile(const TriangleMesh& mesh, const std::vector<int>& triangl
 
 }  // namespace
 
-BrowserMesh makeBrowserMesh(const TriangleMesh& input,
-                            const std::vector<Eigen::Vector3d>& ground_truth,
-                            const BrowserMeshOptions& options) {
+TriangleMesh clusterVertices(const TriangleMesh& mesh, double cell) {
+    TriangleMesh out;
+    std::unordered_map<std::uint64_t, int> cells;
+    std::vector<int> cluster(mesh.vertices.size());
+    std::vector<int> members;
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+        const Eigen::Vector3d& p = mesh.vertices[v];
+        // 21 bits an axis: a 0.4 m grid spans 800 km, and a collision only merges two cells.
+        std::uint64_t key = 0;
+        for (int a = 0; a < 3; ++a) {
+            key = (key << 21) |
+                  (static_cast<std::uint64_t>(std::llround(std::floor(p[a] / cell))) & 0x1FFFFF);
+        }
+        auto [it, added] = cells.emplace(key, static_cast<int>(out.vertices.size()));
+        if (added) {
+            out.vertices.push_back(Eigen::Vector3d::Zero());
+            members.push_back(0);
+        }
+        cluster[v] = it->second;
+        out.vertices[static_cast<std::size_t>(it->second)] += p;
+        ++members[static_cast<std::size_t>(it->second)];
+    }
+    for (std::size_t c = 0; c < out.vertices.size(); ++c) out.vertices[c] /= members[c];
+    for (const auto& t : mesh.triangles) {
+        const Eigen::Vector3i u(cluster[static_cast<std::size_t>(t[0])],
+                                cluster[static_cast<std::size_t>(t[1])],
+                                cluster[static_cast<std::size_t>(t[2])]);
+        if (u[0] != u[1] && u[1] != u[2] && u[0] != u[2]) out.triangles.push_back(u);
+    }
+    return out;
+}
+
+Eigen::Vector3d meshOrigin(const TriangleMesh& mesh) {
+    if (mesh.vertices.empty()) return Eigen::Vector3d::Zero();
+    Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
+    for (const auto& v : mesh.vertices) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    return ((lo + hi) / 2).array().round().matrix();
+}
+
+BrowserMesh makeBrowserLevel(const TriangleMesh& input, const TriangleMesh& mesh,
+                             const KdTree3d* ground_truth, const Eigen::Vector3d& origin,
+                             const BrowserMeshOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     BrowserMesh out;
+    out.origin = origin;
     out.input_triangles = input.triangles.size();
-    MeshDecimationConfig config;
-    config.max_error = options.max_error;
-    const TriangleMesh mesh = input.empty() ? input : decimateMesh(input, config);
     out.triangles = mesh.triangles.size();
     out.vertices = mesh.vertices.size();
-    if (!mesh.vertices.empty()) {
-        Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
-        for (const auto& v : mesh.vertices) {
-            lo = lo.cwiseMin(v);
-            hi = hi.cwiseMax(v);
-        }
-        out.origin = ((lo + hi) / 2).array().round().matrix();
-    }
 
     std::vector<float> error;
-    if (!ground_truth.empty() && !mesh.vertices.empty()) {
-        const KdTree3d tree(ground_truth);
+    if (ground_truth && ground_truth->size() > 0 && !mesh.vertices.empty()) {
         error.resize(mesh.vertices.size());
         tbb::parallel_for(std::size_t{0}, mesh.vertices.size(), [&](std::size_t i) {
             std::size_t nearest = 0;
             double d2 = 0.0;
-            tree.nearest(mesh.vertices[i], nearest, d2);
+            ground_truth->nearest(mesh.vertices[i], nearest, d2);
             error[i] = static_cast<float>(std::sqrt(d2));
         });
         out.has_error = true;
-        for (const float e : error) out.error_max = std::max(out.error_max, double(e));
     }
 
     // Triangles by the x-y column of their centroid.

@@ -1,5 +1,6 @@
 #include "pipelines/view/view_server.hpp"
 
+#include <chrono>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -11,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/kdtree.hpp"
+#include "fusion/mesh_decimation.hpp"
 #include "io/mesh_io.hpp"
 #include "io/point_cloud_io.hpp"
 #include "pipelines/view/run_files.hpp"
@@ -70,10 +73,23 @@ struct ViewServer::Impl {
     ViewOptions options;
     httplib::Server server;
 
-    // One browser mesh per run, remade when its file changes (a live run's live_mesh.ply).
-    std::mutex mesh_mutex;
-    std::map<fs::path, std::shared_ptr<const BrowserMesh>> meshes;
-    std::map<fs::path, std::vector<Eigen::Vector3d>> ground_truth;
+    // A run's browser mesh, remade when its file changes (a live run's live_mesh.ply): the
+    // coarse level at once, the fine one by a thread of its own, published when done.
+    struct MeshEntry {
+        std::string stamp;
+        std::shared_ptr<const BrowserMesh> coarse, fine;
+        double read_seconds = 0.0, fine_seconds = 0.0;
+        std::string fine_error;  // why the fine level failed, if it did
+    };
+    struct GroundTruth {
+        std::vector<Eigen::Vector3d> points;
+        std::unique_ptr<KdTree3d> tree;
+    };
+    std::mutex build_mutex;  // one run's mesh read and made at a time
+    std::mutex mesh_mutex;   // guards the maps and the entries' fields
+    std::map<fs::path, std::shared_ptr<MeshEntry>> meshes;
+    std::map<fs::path, std::shared_ptr<const GroundTruth>> ground_truth;
+    std::vector<std::thread> workers;
     std::thread warm;
 
     // The run folder that ?run= names: one of the folder's runs, or refused.
@@ -88,22 +104,76 @@ struct ViewServer::Impl {
         return dir;
     }
 
-    std::shared_ptr<const BrowserMesh> mesh(const fs::path& dir) {
-        const auto file = runMeshFile(dir);
-        if (!file) return nullptr;
-        const std::string stamp = fileStamp(*file);
-        std::lock_guard<std::mutex> lock(mesh_mutex);
-        auto& cached = meshes[dir];
-        if (cached && cached->stamp == stamp) return cached;
-        if (!ground_truth.count(dir)) {
-            auto& points = ground_truth[dir];
-            if (const auto gt = groundTruthCloud(dir)) points = readPointCloud(gt->string());
+    std::shared_ptr<const GroundTruth> groundTruth(const fs::path& dir) {
+        {
+            std::lock_guard<std::mutex> lock(mesh_mutex);
+            if (const auto it = ground_truth.find(dir); it != ground_truth.end()) return it->second;
         }
-        auto made = std::make_shared<BrowserMesh>(
-            makeBrowserMesh(readPly(file->string()), ground_truth[dir], options.mesh));
-        made->stamp = stamp;
-        cached = made;
-        return cached;
+        auto gt = std::make_shared<GroundTruth>();
+        if (const auto file = groundTruthCloud(dir)) {
+            gt->points = readPointCloud(file->string());
+            gt->tree = std::make_unique<KdTree3d>(gt->points);
+        }
+        std::lock_guard<std::mutex> lock(mesh_mutex);
+        return ground_truth[dir] = gt;
+    }
+
+    // A copy of the run's current entry (its levels shared), made if its file is new;
+    // nullopt if the run has no mesh yet.
+    std::optional<MeshEntry> mesh(const fs::path& dir) {
+        const auto file = runMeshFile(dir);
+        if (!file) return std::nullopt;
+        const std::string stamp = fileStamp(*file);
+        std::lock_guard<std::mutex> build(build_mutex);
+        {
+            std::lock_guard<std::mutex> lock(mesh_mutex);
+            const auto it = meshes.find(dir);
+            if (it != meshes.end() && it->second->stamp == stamp) return *it->second;
+        }
+        const auto start = std::chrono::steady_clock::now();
+        auto input = std::make_shared<const TriangleMesh>(readPly(file->string()));
+        const auto gt = groundTruth(dir);
+        auto entry = std::make_shared<MeshEntry>();
+        entry->stamp = stamp;
+        const Eigen::Vector3d origin = meshOrigin(*input);
+        entry->coarse = std::make_shared<BrowserMesh>(makeBrowserLevel(
+            *input, clusterVertices(*input, options.mesh.coarse_cell), gt->tree.get(), origin,
+            options.mesh));
+        entry->read_seconds = seconds(start);
+        {
+            std::lock_guard<std::mutex> lock(mesh_mutex);
+            meshes[dir] = entry;
+            workers.emplace_back([this, entry, input, gt, origin] {
+                const auto t0 = std::chrono::steady_clock::now();
+                std::shared_ptr<const BrowserMesh> fine;
+                std::string error;
+                try {
+                    MeshDecimationConfig config;
+                    config.max_error = options.mesh.max_error;
+                    fine = std::make_shared<BrowserMesh>(
+                        makeBrowserLevel(*input, decimateMesh(*input, config), gt->tree.get(),
+                                         origin, options.mesh));
+                } catch (const std::exception& e) {
+                    error = e.what();
+                }
+                std::lock_guard<std::mutex> lock(mesh_mutex);
+                entry->fine = fine;
+                entry->fine_error = error;
+                entry->fine_seconds = seconds(t0);
+            });
+        }
+        return *entry;
+    }
+
+    static double seconds(std::chrono::steady_clock::time_point since) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+    }
+
+    static nlohmann::json levelJson(const std::shared_ptr<const BrowserMesh>& level) {
+        if (!level) return nullptr;
+        return {{"tiles", level->tiles.size()},
+                {"triangles", level->triangles},
+                {"vertices", level->vertices}};
     }
 
     nlohmann::json folderJson() {
@@ -180,17 +250,19 @@ struct ViewServer::Impl {
             const auto dir = runDir(req);
             if (!dir) return refuse(res, 404, "no such run in the served folder");
             const auto m = mesh(*dir);
-            if (!m) return sendJson(res, {{"tiles", 0}, {"stamp", nullptr}});
+            if (!m) return sendJson(res, {{"stamp", nullptr}});
+            const Eigen::Vector3d& o = m->coarse->origin;
             sendJson(res, {{"stamp", m->stamp},
-                           {"origin", {m->origin.x(), m->origin.y(), m->origin.z()}},
-                           {"tiles", m->tiles.size()},
-                           {"input_triangles", m->input_triangles},
-                           {"triangles", m->triangles},
-                           {"vertices", m->vertices},
-                           {"has_error", m->has_error},
-                           {"error_max_m", m->error_max},
+                           {"origin", {o.x(), o.y(), o.z()}},
+                           {"input_triangles", m->coarse->input_triangles},
+                           {"has_error", m->coarse->has_error},
                            {"max_error_m", options.mesh.max_error},
-                           {"seconds", m->seconds}});
+                           {"coarse_cell_m", options.mesh.coarse_cell},
+                           {"coarse", levelJson(m->coarse)},
+                           {"fine", levelJson(m->fine)},
+                           {"fine_error", m->fine_error},
+                           {"read_and_coarse_s", m->read_seconds},
+                           {"fine_s", m->fine ? nlohmann::json(m->fine_seconds) : nullptr}});
         });
         server.Get("/api/mesh/tile", [this](const httplib::Request& req, httplib::Response& res) {
             const auto dir = runDir(req);
@@ -202,11 +274,13 @@ struct ViewServer::Impl {
             } catch (const std::exception&) {
                 return refuse(res, 400, "i: a tile number");
             }
-            if (!m || i >= m->tiles.size()) return refuse(res, 404, "no such tile");
+            const bool fine = req.get_param_value("lod") == "fine";
+            const auto level = !m ? nullptr : fine ? m->fine : m->coarse;
+            if (!level || i >= level->tiles.size()) return refuse(res, 404, "no such tile");
             // The stamp lets the page drop tiles of a mesh that has since been replaced.
             res.set_header("X-Mesh-Stamp", m->stamp);
             res.set_header("Cache-Control", "no-store");
-            res.set_content(m->tiles[i], "application/octet-stream");
+            res.set_content(level->tiles[i], "application/octet-stream");
         });
         server.Get("/api/points", [this](const httplib::Request& req, httplib::Response& res) {
             const auto dir = runDir(req);
@@ -218,7 +292,7 @@ struct ViewServer::Impl {
                                        "application/octet-stream");
             }
             const auto m = mesh(*dir);
-            const Eigen::Vector3d origin = m ? m->origin : Eigen::Vector3d::Zero();
+            const Eigen::Vector3d origin = m ? m->coarse->origin : Eigen::Vector3d::Zero();
             res.set_content(encodePoints(readPointCloud((*dir / "map.ply").string()), origin),
                             "application/octet-stream");
         });
@@ -248,6 +322,12 @@ ViewServer::ViewServer(ViewFolder folder, fs::path web, ViewOptions options)
 ViewServer::~ViewServer() {
     stop();
     if (impl_->warm.joinable()) impl_->warm.join();
+    std::vector<std::thread> workers;
+    {
+        std::lock_guard<std::mutex> lock(impl_->mesh_mutex);
+        workers.swap(impl_->workers);
+    }
+    for (auto& worker : workers) worker.join();
 }
 
 void ViewServer::run(const std::function<void(const std::string&)>& on_ready) {

@@ -113,7 +113,10 @@ async function open(browser, url) {
   const t0 = Date.now();
   await page.goto(url, { waitUntil: 'load' });
   const ready = await page.evaluate(() => window.lidarmeshView.ready);
-  return { page, errors, ready, seconds: (Date.now() - t0) / 1000 };
+  const seconds = (Date.now() - t0) / 1000;
+  // Then the fine level of the mesh, made by the server after the coarse one.
+  await waitFor(page, () => window.lidarmeshView.meshIdle(), undefined, 60000);
+  return { page, errors, ready, seconds, fineSeconds: (Date.now() - t0) / 1000 };
 }
 
 async function waitFor(page, predicate, arg, timeoutMs = 15000) {
@@ -138,14 +141,19 @@ async function measure(runDir) {
     const t0 = Date.now();
     const index = await (await fetch(`${viewer.url}api/mesh`)).json();
     const prepared = (Date.now() - t0) / 1000;
-    const { page, errors, ready, seconds } = await open(browser, viewer.url);
+    const { page, errors, ready, seconds, fineSeconds } = await open(browser, viewer.url);
     const figures = await page.evaluate(() => ({
-      load: window.lidarmeshView.loadSeconds, triangles: window.lidarmeshView.triangles(),
-      fps: window.lidarmeshView.measureFps(60), stats: window.lidarmeshView.pixelStats(),
+      load: window.lidarmeshView.loadSeconds,
+      fine: window.lidarmeshView.triangles(0, 'fine'), coarse: window.lidarmeshView.triangles(0, 'coarse'),
+      fpsFine: window.lidarmeshView.measureFps(30, 0, 'fine'), fpsCoarse: window.lidarmeshView.measureFps(60, 0, 'coarse'),
+      stats: window.lidarmeshView.pixelStats(),
     }));
-    console.log(JSON.stringify({ run: runDir, ready, errors, mesh_prepare_s: index.seconds,
-      first_mesh_request_s: prepared, page_open_s: seconds, page_load_s: figures.load,
-      input_triangles: index.input_triangles, triangles: figures.triangles, fps: figures.fps,
+    const final = await (await fetch(`${viewer.url}api/mesh`)).json();
+    await page.screenshot({ path: path.join(path.resolve(args.screenshots || '.'), 'measure.png') });
+    console.log(JSON.stringify({ run: runDir, ready, errors, server_read_and_coarse_s: index.read_and_coarse_s,
+      server_fine_s: final.fine_s, first_mesh_request_s: prepared, page_ready_s: seconds, page_load_s: figures.load,
+      fine_drawn_s: fineSeconds, input_triangles: index.input_triangles, coarse_triangles: figures.coarse,
+      fine_triangles: figures.fine, fps_fine: figures.fpsFine, fps_coarse: figures.fpsCoarse,
       drawn_share: figures.stats.drawn, viewport: [figures.stats.width, figures.stats.height] }, null, 1));
   } finally {
     await browser.close();
@@ -233,9 +241,10 @@ async function main() {
     });
     const traj = await page.evaluate(() => ({ frames: window.lidarmeshView.frames(), length: window.lidarmeshView.trajectoryLength() }));
     check(traj.frames === 24 && traj.length > 5, `trajectory of ${traj.frames} frames, ${traj.length.toFixed(1)} m`);
-    const fps = await page.evaluate(() => window.lidarmeshView.measureFps(30));
-    const triangles = await page.evaluate(() => window.lidarmeshView.triangles());
-    console.log(`frames per second while turning: ${fps.toFixed(1)} (${triangles} triangles, 1200x~650 px, SwiftShader)`);
+    const fps = await page.evaluate(() => window.lidarmeshView.measureFps(20, 0, 'coarse'));
+    const fineFps = await page.evaluate(() => window.lidarmeshView.measureFps(10, 0, 'fine'));
+    const triangles = await page.evaluate(() => [window.lidarmeshView.triangles(0, 'coarse'), window.lidarmeshView.triangles(0, 'fine')]);
+    console.log(`frames per second while turning: ${fps.toFixed(1)} moving (${triangles[0]} triangles), ${fineFps.toFixed(1)} still (${triangles[1]} triangles), SwiftShader`);
     check(fps > 2, `renders while turning (${fps.toFixed(1)} fps)`);
     check(errors.length === 0, `no console errors on the run's page (${errors.join(' | ')})`);
     await page.close();
@@ -257,12 +266,12 @@ async function main() {
     const l = await open(browser, liveViewer.url);
     check(l.ready === true, 'the page of a run in progress gets ready');
     const a = await l.page.evaluate(() => ({ frames: window.lidarmeshView.frames(), length: window.lidarmeshView.trajectoryLength(),
-      live: document.getElementById('live').textContent, stats: window.lidarmeshView.pixelStats(), updates: window.lidarmeshView.updates }));
+      live: document.getElementById('live').textContent, stats: window.lidarmeshView.pixelStats(), stamp: window.lidarmeshView.meshStamp() }));
     check(a.frames === 8 && a.live.includes('live'), `shows the run in progress at ${a.frames} frames, marked live`);
     const shotA = await l.page.screenshot({ path: path.join(work, 'live_a.png') });
     step(20, path.join(runDir, 'mesh.ply'));
     const grew = await waitFor(l.page, () => window.lidarmeshView.frames() === 20);
-    await waitFor(l.page, (u) => window.lidarmeshView.updates > u && window.lidarmeshView.views()[0].tiles.length > 0, a.updates);
+    await waitFor(l.page, (stamp) => window.lidarmeshView.meshStamp() !== stamp && window.lidarmeshView.meshIdle(), a.stamp, 30000);
     await sleep(300);
     const b = await l.page.evaluate(() => ({ frames: window.lidarmeshView.frames(), length: window.lidarmeshView.trajectoryLength(), stats: window.lidarmeshView.pixelStats() }));
     const shotB = await l.page.screenshot({ path: path.join(shots, 'view_live.png') });

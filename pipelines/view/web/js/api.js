@@ -16,8 +16,8 @@ export const status = (run) => getJson(`/api/status?${runQuery(run)}`);
 export const meshIndex = (run) => getJson(`/api/mesh?${runQuery(run)}`);
 
 // One tile: {positions: Float32Array, error: Float32Array|null, indices: Uint32Array, stamp}.
-export async function meshTile(run, i) {
-  const response = await fetch(`/api/mesh/tile?${runQuery(run)}&i=${i}`, { cache: 'no-store' });
+export async function meshTile(run, lod, i) {
+  const response = await fetch(`/api/mesh/tile?${runQuery(run)}&lod=${lod}&i=${i}`, { cache: 'no-store' });
   if (!response.ok) throw new Error(`mesh tile ${i}: HTTP ${response.status}`);
   const buffer = await response.arrayBuffer();
   const [vertices, triangles, hasError] = new Uint32Array(buffer, 0, 3);

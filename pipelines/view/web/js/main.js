@@ -6,7 +6,7 @@ import { SceneView } from './scene_view.js';
 import { drawPlot } from './plot.js';
 
 const $ = (id) => document.getElementById(id);
-const state = { views: [], runs: [], frame: 0, traj: null, meshStamps: new Map() };
+const state = { views: [], runs: [], frame: 0, traj: null, meshStamps: new Map(), meshLoads: 0 };
 
 // Errors go to the page (and the console, where the test sees them).
 function fail(error) {
@@ -14,24 +14,48 @@ function fail(error) {
   console.error(String(error.stack || error));
 }
 
-// A run's mesh, tile by tile: each one drawn as it arrives.
-async function loadMesh(view, run, stamp) {
-  const index = await api.meshIndex(run);
-  if (!index.tiles) return index;
-  if (state.meshStamps.get(view) === index.stamp) return index;
-  state.meshStamps.set(view, index.stamp);
+// A run's mesh, tile by tile, each level drawn once its tiles are in: the coarse level at
+// once, the fine one when the server has made it (polled; `fineDone` resolves then).
+async function fetchTiles(run, lod, count) {
   const tiles = [];
-  // A few requests at a time: the first tiles show while the rest come.
   let next = 0;
   const worker = async () => {
-    while (next < index.tiles) {
+    while (next < count) {
       const i = next++;
-      tiles[i] = await api.meshTile(run, i);
+      tiles[i] = await api.meshTile(run, lod, i);
     }
   };
+  // A few requests at a time.
   await Promise.all([worker(), worker(), worker(), worker()]);
-  view.clearMesh();
-  view.addTiles(tiles, index.origin);
+  return tiles;
+}
+
+async function loadMesh(view, run) {
+  const index = await api.meshIndex(run);
+  if (!index.stamp || state.meshStamps.get(view) === index.stamp) return index;
+  state.meshStamps.set(view, index.stamp);
+  const stamp = index.stamp;
+  ++state.meshLoads;
+  try {
+    view.setLevel('coarse', await fetchTiles(run, 'coarse', index.coarse.tiles), index.origin, stamp);
+  } catch (error) {
+    --state.meshLoads;
+    throw error;
+  }
+  // The fine level in the background: the page is usable meanwhile.
+  view.fine = (async () => {
+    let i = index;
+    while (!i.fine && !i.fine_error) {
+      await new Promise((r) => setTimeout(r, 250));
+      i = await api.meshIndex(run);
+      if (i.stamp !== stamp) return; // replaced meanwhile: the next poll loads the new one
+    }
+    if (i.fine_error) throw new Error(`the fine mesh: ${i.fine_error}`);
+    const tiles = await fetchTiles(run, 'fine', i.fine.tiles);
+    if (state.meshStamps.get(view) === stamp) view.setLevel('fine', tiles, i.origin, stamp);
+    if (state.index && state.index.stamp === stamp) state.index = i;
+    if (state.traj) describe(null, state.traj);
+  })().catch(fail).finally(() => { --state.meshLoads; });
   return index;
 }
 
@@ -79,8 +103,11 @@ function describe(index, traj) {
   if (index) state.index = index;
   index = state.index;
   const parts = [`${traj.frames} frames`];
-  if (index && index.tiles) {
-    parts.push(`${index.triangles.toLocaleString()} triangles (of ${index.input_triangles.toLocaleString()}, ≤ ${index.max_error_m} m)`);
+  if (index && index.coarse) {
+    const level = index.fine
+      ? `${index.fine.triangles.toLocaleString()} triangles (decimated within ${index.max_error_m} m), ${index.coarse.triangles.toLocaleString()} while moving`
+      : `${index.coarse.triangles.toLocaleString()} triangles (a ${index.coarse_cell_m} m grid; decimating…)`;
+    parts.push(`mesh of ${index.input_triangles.toLocaleString()} triangles: ${level}`);
   }
   $('info').textContent = parts.join(', ');
   $('live').textContent = traj.live ? '● live' : '';
@@ -203,8 +230,11 @@ window.lidarmeshView = {
   frames: () => state.traj?.frames ?? 0,
   trajectoryLength: () => state.views[0]?.trajectoryLength() ?? 0,
   pixelStats: (i = 0) => state.views[i].pixelStats(),
-  measureFps: (frames, i = 0) => state.views[i].measureFps(frames),
-  triangles: (i = 0) => state.views[i].triangleCount(),
+  measureFps: (frames, i = 0, level) => state.views[i].measureFps(frames, level),
+  triangles: (i = 0, level) => state.views[i].triangleCount(level),
+  meshStamp: (i = 0) => state.views[i].meshStamp,
+  // True once no mesh is loading and every view that has a mesh draws its fine level.
+  meshIdle: () => state.meshLoads === 0 && state.views.every((v) => !v.levels.coarse.length || v.levels.fine.length),
 };
 
 async function start() {

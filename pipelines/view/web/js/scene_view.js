@@ -32,12 +32,24 @@ export class SceneView {
     this.camera.up.set(0, 0, 1);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.addEventListener('change', () => this.requestRender());
+    this.controls.addEventListener('start', () => {
+      this.moving = true;
+      this.updateLevel();
+    });
+    this.controls.addEventListener('end', () => {
+      this.moving = false;
+      this.updateLevel();
+      this.requestRender();
+    });
 
     this.meshGroup = new THREE.Group();
+    this.groups = { coarse: new THREE.Group(), fine: new THREE.Group() };
+    this.meshGroup.add(this.groups.coarse, this.groups.fine);
+    this.levels = { coarse: [], fine: [] };
+    this.moving = false;
     this.scene.add(this.meshGroup);
     this.material = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide });
     this.origin = null; // the mesh's origin (server coordinates), set once
-    this.tiles = [];
     this.colourMode = 'height';
     this.hasError = false;
     this.trajectory = null;
@@ -74,19 +86,39 @@ export class SceneView {
     if (!this.origin) this.origin = origin;
   }
 
-  // Positions arrive relative to `tileOrigin`; the scene is relative to this.origin.
-  clearMesh() {
-    for (const tile of this.tiles) {
-      this.meshGroup.remove(tile);
-      tile.geometry.dispose();
-    }
-    this.tiles = [];
-    this.requestRender();
+  // Every tile of both levels (for colouring); `drawn` is the level on screen.
+  get tiles() {
+    return [...this.levels.coarse, ...this.levels.fine];
   }
 
-  // Tiles (api.js meshTile) of one mesh: added, coloured once, framed if nothing was yet.
-  addTiles(tiles, tileOrigin) {
+  get drawnLevel() {
+    return this.levels.fine.length && !this.moving && this.forced !== 'coarse' ? 'fine' : 'coarse';
+  }
+
+  // Shows the coarse level while the camera moves, the fine one (once there) when it stops.
+  updateLevel() {
+    const fine = this.drawnLevel === 'fine';
+    this.groups.fine.visible = fine;
+    this.groups.coarse.visible = !fine;
+  }
+
+  // The tiles (api.js meshTile) of one level of the mesh `stamp`, replacing that level (and,
+  // for a new stamp, the other one too); positions relative to `tileOrigin`.
+  setLevel(lod, tiles, tileOrigin, stamp) {
     this.setOrigin(tileOrigin);
+    const drop = (level) => {
+      for (const tile of this.levels[level]) {
+        this.groups[level].remove(tile);
+        tile.geometry.dispose();
+      }
+      this.levels[level] = [];
+    };
+    if (stamp !== this.meshStamp) {
+      drop('coarse');
+      drop('fine');
+      this.meshStamp = stamp;
+    }
+    drop(lod);
     for (const tile of tiles) {
       const geometry = new THREE.BufferGeometry();
       geometry.setAttribute('position', new THREE.BufferAttribute(tile.positions, 3));
@@ -97,17 +129,18 @@ export class SceneView {
       geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(tile.positions.length), 3));
       const mesh = new THREE.Mesh(geometry, this.material);
       mesh.position.set(...tileOrigin.map((v, a) => v - this.origin[a]));
-      this.meshGroup.add(mesh);
-      this.tiles.push(mesh);
+      this.groups[lod].add(mesh);
+      this.levels[lod].push(mesh);
       if (tile.error) this.hasError = true;
     }
-    this.heightRange = null;
-    this.recolour();
+    if (lod === 'coarse') this.heightRange = null;
+    this.recolour(lod);
+    this.updateLevel();
     if (!this.framed) this.frameAll();
   }
 
   // Colours of every tile for the current mode, the legend with them.
-  recolour() {
+  recolour(level) {
     let mode;
     if (this.colourMode === 'error' && this.hasError) {
       mode = { title: 'distance to ground truth', min: 0, max: ERROR_SCALE_M, unit: 'm', clipped: true };
@@ -117,7 +150,7 @@ export class SceneView {
       const [lo, hi] = this.meshHeightRange();
       mode = { title: 'height', min: lo, max: hi, unit: 'm', digits: 1 };
     }
-    for (const tile of this.tiles) {
+    for (const tile of level ? this.levels[level] : this.tiles) {
       const g = tile.geometry;
       const colour = g.attributes.color.array, p = g.attributes.position.array;
       const n = g.attributes.normal.array, error = g.userData.error;
@@ -140,7 +173,7 @@ export class SceneView {
     if (this.heightRange) return this.heightRange;
     // The 2nd and 98th percentile of the vertex heights: a few specks do not flatten the scale.
     const z = [];
-    for (const tile of this.tiles) {
+    for (const tile of this.levels.coarse) {
       const p = tile.geometry.attributes.position.array;
       for (let i = 2; i < p.length; i += 3 * 7) z.push(p[i] + tile.position.z);
     }
@@ -240,7 +273,7 @@ export class SceneView {
   frameAll() {
     const box = new THREE.Box3();
     const xyz = [[], [], []];
-    for (const tile of this.tiles) {
+    for (const tile of this.levels.coarse) {
       const p = tile.geometry.attributes.position.array;
       for (let i = 0; i + 2 < p.length; i += 3 * 5) {
         for (let a = 0; a < 3; ++a) xyz[a].push(p[i + a] + tile.position.getComponent(a));
@@ -313,7 +346,9 @@ export class SceneView {
 
   // Frames per second while the camera turns about its target: `frames` renders, each
   // followed by a 1-pixel readPixels so the time includes the GPU's (here SwiftShader's) work.
-  measureFps(frames = 60) {
+  measureFps(frames = 60, level = 'drawn') {
+    if (level === 'coarse') this.forced = 'coarse';
+    this.updateLevel();
     const gl = this.renderer.getContext();
     const px = new Uint8Array(4);
     const offset = this.camera.position.clone().sub(this.controls.target);
@@ -326,11 +361,14 @@ export class SceneView {
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
     }
     const seconds = (performance.now() - start) / 1000;
+    this.forced = null;
+    this.updateLevel();
     this.controls.update();
     return frames / seconds;
   }
 
-  triangleCount() {
-    return this.tiles.reduce((n, t) => n + t.geometry.index.count / 3, 0);
+  // Triangles of a level ('coarse', 'fine'; the one on screen by default).
+  triangleCount(level = this.drawnLevel) {
+    return this.levels[level].reduce((n, t) => n + t.geometry.index.count / 3, 0);
   }
 }
