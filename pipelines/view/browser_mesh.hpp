@@ -1,9 +1,9 @@
 #pragma once
 // A run's mesh as the page draws it, at two levels of detail, cut into square x-y tiles that
 // the page fetches a few at a time and draws as they come:
-// - coarse: the vertices clustered on a grid (`coarse_cell`, 0.4 m): made in well under a
-//   second for a 600-frame drive, so the page shows the map at once, and drawn while the
-//   camera moves, a few times fewer triangles than the fine level;
+// - coarse: the vertices clustered on a grid (`coarse_cell`, 0.4 m, coarser until the mesh
+//   has at most `coarse_triangles`): made in a second or less for a 600-frame drive, so the
+//   page shows the map at once, and drawn while the camera moves;
 // - fine: decimated within a bound by `lidarmesh decimate`'s code (fusion/mesh_decimation.hpp),
 //   made in the background after the coarse level (seconds for a large mesh), drawn when
 //   the camera stops.
@@ -34,7 +34,8 @@ namespace lidarmesh::view {
 
 struct BrowserMeshOptions {
     double max_error = 0.02;    // the fine level's decimation bound [m]; 0 = weld only
-    double coarse_cell = 0.4;   // the coarse level's grid [m]
+    double coarse_cell = 0.4;   // the coarse level's finest grid [m]
+    std::size_t coarse_triangles = 150000;  // the coarse level's budget (the grid grows to fit)
     double tile = 32.0;         // tile edge [m]
 };
 

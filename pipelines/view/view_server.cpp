@@ -1,6 +1,7 @@
 #include "pipelines/view/view_server.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -8,7 +9,12 @@
 #include <system_error>
 #include <thread>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <httplib.h>
+#include <tbb/task_arena.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
@@ -44,25 +50,34 @@ std::string readFile(const fs::path& file) {
     return text.str();
 }
 
+// Debian's cpp-httplib is built with brotli, and compresses text/*, application/javascript and
+// application/json at brotli's highest quality whenever the browser accepts "br" (Chromium
+// does for 127.0.0.1): 1.4 s for three.js's 1.2 MB module, against 3 ms sent as it is, and
+// about 0.1 s for each poll of a long trajectory. So scripts and JSON go out under types
+// outside that list that mean the same to the browser (application/x-javascript is one of
+// HTML's JavaScript MIME types; fetch().json() reads any type).
+constexpr const char* kJavaScript = "application/x-javascript; charset=utf-8";
+constexpr const char* kJson = "application/x-json";
+
 std::string contentType(const fs::path& file) {
     static const std::map<std::string, std::string> types = {
-        {".html", "text/html; charset=utf-8"}, {".js", "text/javascript; charset=utf-8"},
-        {".mjs", "text/javascript; charset=utf-8"}, {".css", "text/css; charset=utf-8"},
-        {".json", "application/json"}, {".png", "image/png"}, {".md", "text/plain; charset=utf-8"},
+        {".html", "text/html; charset=utf-8"}, {".js", kJavaScript}, {".mjs", kJavaScript},
+        {".css", "text/css; charset=utf-8"}, {".json", kJson}, {".png", "image/png"},
         {".txt", "text/plain; charset=utf-8"}, {".csv", "text/plain; charset=utf-8"},
-        {".yaml", "text/plain; charset=utf-8"}, {".partial", "text/plain; charset=utf-8"}};
+        {".yaml", "text/plain; charset=utf-8"}, {".md", "text/plain; charset=utf-8"}};
     const auto it = types.find(file.extension().string());
+    // Anything else (PLY, *.partial, ...) as bytes.
     return it == types.end() ? "application/octet-stream" : it->second;
 }
 
 void refuse(httplib::Response& res, int status, const std::string& why) {
     res.status = status;
-    res.set_content(nlohmann::json{{"error", why}}.dump(), "application/json");
+    res.set_content(nlohmann::json{{"error", why}}.dump(), kJson);
 }
 
 void sendJson(httplib::Response& res, const nlohmann::json& j) {
     res.set_header("Cache-Control", "no-store");
-    res.set_content(j.dump(), "application/json");
+    res.set_content(j.dump(), kJson);
 }
 
 }  // namespace
@@ -79,6 +94,7 @@ struct ViewServer::Impl {
         std::string stamp;
         std::shared_ptr<const BrowserMesh> coarse, fine;
         double read_seconds = 0.0, fine_seconds = 0.0;
+        double coarse_cell = 0.0;
         std::string fine_error;  // why the fine level failed, if it did
     };
     struct GroundTruth {
@@ -132,14 +148,29 @@ struct ViewServer::Impl {
         }
         const auto start = std::chrono::steady_clock::now();
         auto input = std::make_shared<const TriangleMesh>(readPly(file->string()));
+        const double read_s = seconds(start);
         const auto gt = groundTruth(dir);
+        const double gt_s = seconds(start) - read_s;
         auto entry = std::make_shared<MeshEntry>();
         entry->stamp = stamp;
         const Eigen::Vector3d origin = meshOrigin(*input);
-        entry->coarse = std::make_shared<BrowserMesh>(makeBrowserLevel(
-            *input, clusterVertices(*input, options.mesh.coarse_cell), gt->tree.get(), origin,
-            options.mesh));
+        // The coarse level within a triangle budget that draws at interactive rates in a
+        // software renderer: the grid doubled until the mesh fits (one pass each).
+        double cell = options.mesh.coarse_cell;
+        TriangleMesh coarse = clusterVertices(*input, cell);
+        while (coarse.triangles.size() > options.mesh.coarse_triangles && cell < 16.0) {
+            cell *= 1.5;
+            coarse = clusterVertices(*input, cell);
+        }
+        entry->coarse_cell = cell;
+        entry->coarse = std::make_shared<BrowserMesh>(
+            makeBrowserLevel(*input, coarse, gt->tree.get(), origin, options.mesh));
         entry->read_seconds = seconds(start);
+        std::fprintf(stderr,
+                     "lidarmesh view: %s: %zu triangles read in %.1f s, ground truth %.1f s, "
+                     "coarse level (%.2f m grid, %zu triangles) %.1f s\n",
+                     file->string().c_str(), input->triangles.size(), read_s, gt_s, cell,
+                     coarse.triangles.size(), entry->read_seconds - read_s - gt_s);
         {
             std::lock_guard<std::mutex> lock(mesh_mutex);
             meshes[dir] = entry;
@@ -147,12 +178,19 @@ struct ViewServer::Impl {
                 const auto t0 = std::chrono::steady_clock::now();
                 std::shared_ptr<const BrowserMesh> fine;
                 std::string error;
+                // On one core, at a lower priority: the browser on the same machine (and the
+                // run a live view follows) keep the others. Measured on a 600-frame drive on
+                // 2 cores: with both cores, the page took 6 s instead of 2 to open.
+                setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+                tbb::task_arena one_core(1);
                 try {
-                    MeshDecimationConfig config;
-                    config.max_error = options.mesh.max_error;
-                    fine = std::make_shared<BrowserMesh>(
-                        makeBrowserLevel(*input, decimateMesh(*input, config), gt->tree.get(),
-                                         origin, options.mesh));
+                    one_core.execute([&] {
+                        MeshDecimationConfig config;
+                        config.max_error = options.mesh.max_error;
+                        fine = std::make_shared<BrowserMesh>(
+                            makeBrowserLevel(*input, decimateMesh(*input, config),
+                                             gt->tree.get(), origin, options.mesh));
+                    });
                 } catch (const std::exception& e) {
                     error = e.what();
                 }
@@ -160,6 +198,12 @@ struct ViewServer::Impl {
                 entry->fine = fine;
                 entry->fine_error = error;
                 entry->fine_seconds = seconds(t0);
+                if (fine) {
+                    std::fprintf(stderr,
+                                 "lidarmesh view: fine level (within %.3f m, %zu triangles) "
+                                 "%.1f s\n",
+                                 options.mesh.max_error, fine->triangles, entry->fine_seconds);
+                }
             });
         }
         return *entry;
@@ -212,6 +256,8 @@ struct ViewServer::Impl {
             refuse(res, 404, "no such file under the served folder");
             return;
         }
+        // nosniff: a file of the folder is never taken for a script or a page it is not.
+        res.set_header("X-Content-Type-Options", "nosniff");
         res.set_content(readFile(*file), contentType(*file));
     }
 
@@ -257,7 +303,7 @@ struct ViewServer::Impl {
                            {"input_triangles", m->coarse->input_triangles},
                            {"has_error", m->coarse->has_error},
                            {"max_error_m", options.mesh.max_error},
-                           {"coarse_cell_m", options.mesh.coarse_cell},
+                           {"coarse_cell_m", m->coarse_cell},
                            {"coarse", levelJson(m->coarse)},
                            {"fine", levelJson(m->fine)},
                            {"fine_error", m->fine_error},

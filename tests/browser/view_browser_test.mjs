@@ -143,7 +143,7 @@ async function measure(runDir) {
     const prepared = (Date.now() - t0) / 1000;
     const { page, errors, ready, seconds, fineSeconds } = await open(browser, viewer.url);
     const figures = await page.evaluate(() => ({
-      load: window.lidarmeshView.loadSeconds,
+      load: window.lidarmeshView.loadSeconds, module: window.lidarmeshView.moduleSeconds,
       fine: window.lidarmeshView.triangles(0, 'fine'), coarse: window.lidarmeshView.triangles(0, 'coarse'),
       fpsFine: window.lidarmeshView.measureFps(30, 0, 'fine'), fpsCoarse: window.lidarmeshView.measureFps(60, 0, 'coarse'),
       stats: window.lidarmeshView.pixelStats(),
@@ -151,7 +151,7 @@ async function measure(runDir) {
     const final = await (await fetch(`${viewer.url}api/mesh`)).json();
     await page.screenshot({ path: path.join(path.resolve(args.screenshots || '.'), 'measure.png') });
     console.log(JSON.stringify({ run: runDir, ready, errors, server_read_and_coarse_s: index.read_and_coarse_s,
-      server_fine_s: final.fine_s, first_mesh_request_s: prepared, page_ready_s: seconds, page_load_s: figures.load,
+      server_fine_s: final.fine_s, first_mesh_request_s: prepared, page_ready_s: seconds, page_load_s: figures.load, page_module_to_drawn_s: figures.module,
       fine_drawn_s: fineSeconds, input_triangles: index.input_triangles, coarse_triangles: figures.coarse,
       fine_triangles: figures.fine, fps_fine: figures.fpsFine, fps_coarse: figures.fpsCoarse,
       drawn_share: figures.stats.drawn, viewport: [figures.stats.width, figures.stats.height] }, null, 1));

@@ -246,7 +246,9 @@ async function start() {
   else await showExperiment(folder);
   // Settle: the first frame with everything drawn.
   await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
-  window.lidarmeshView.loadSeconds = (performance.now() - t0) / 1000;
+  // From the navigation's start (performance.now()'s origin), and from this module's.
+  window.lidarmeshView.loadSeconds = performance.now() / 1000;
+  window.lidarmeshView.moduleSeconds = (performance.now() - t0) / 1000;
   window.lidarmeshView.kind = folder.kind;
 }
 

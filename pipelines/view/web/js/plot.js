@@ -31,7 +31,7 @@ export function drawPlot(canvas, traj, frame) {
     g.fillStyle = colour;
     g.textAlign = side === 'left' ? 'right' : 'left';
     const tx = side === 'left' ? left - 4 : left + pw + 4;
-    g.fillText(`${max.toPrecision(3)} ${unit}`, tx, top + 10);
+    g.fillText(`${max >= 100 ? Math.round(max) : max.toPrecision(3)} ${unit}`, tx, top + 10);
     g.fillText(`0 ${unit}`, tx, top + ph);
   };
   series(traj.error_m, '#ff8a4d', 'm', 1, 'left');
