@@ -311,7 +311,7 @@ async function main() {
       return left.camera.position.distanceTo(right.camera.position);
     });
     check(linked < 1e-6, `the cameras are linked (${linked})`);
-    await e.page.screenshot({ path: path.join(shots, 'view_experiment.png') });
+    await e.page.screenshot({ path: path.join(work, 'view_experiment.png') });
     check(e.errors.length === 0, `no console errors on the experiment's page (${e.errors.join(' | ')})`);
   } finally {
     await browser.close();
