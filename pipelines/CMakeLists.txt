@@ -2,9 +2,8 @@
 # library's parts, each a folder, from the bottom up: stages/ (the stage registries and
 # plugins), odometry/ (the pipeline, its configuration, one run over a sequence and what it
 # writes), evaluation/ (metrics as JSON, map consistency), cluster/ (Slurm), experiment/ (the
-# experiment runner: datasets x variants, locally or as a Slurm array; tables, curves, status),
-# view/ (`lidarmesh view`'s HTTP server; its page is view/web/).
-set(pipeline_parts stages odometry evaluation cluster experiment view)
+# experiment runner: datasets x variants, locally or as a Slurm array; tables, curves, status).
+set(pipeline_parts stages odometry evaluation cluster experiment)
 set(pipeline_sources)
 foreach(part ${pipeline_parts})
   file(GLOB part_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp)
@@ -17,16 +16,23 @@ target_include_directories(lidarmesh_pipeline PUBLIC
 # ${CMAKE_DL_LIBS}: dlopen of stage plugins (plugins.cpp).
 target_link_libraries(lidarmesh_pipeline PUBLIC ${LIDARMESH_MODULES} ${CMAKE_DL_LIBS})
 target_compile_definitions(lidarmesh_pipeline PRIVATE
-  LIDARMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  LIDARMESH_VIEW_WEB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/view/web")
-# cpp-httplib (Debian's libcpp-httplib-dev: a header and a shared library, found by pkg-config,
-# whose flags say which of its options the library was built with).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(lidarmesh_pipeline PRIVATE PkgConfig::HTTPLIB)
+  LIDARMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(lidarmesh_pipeline PRIVATE -fno-semantic-interposition)
 lidarmesh_warnings(lidarmesh_pipeline)
 lidarmesh_fuzz_instrument(lidarmesh_pipeline)
+
+# view/: `lidarmesh view`'s HTTP server (its page is view/web/), a library of its own for the
+# CLI and the tests only, so that lidarmesh::pipeline's users need no HTTP library. cpp-httplib
+# is Debian's libcpp-httplib-dev: a header and a shared library, found by pkg-config, whose
+# flags say which of its options the library was built with.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+file(GLOB view_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
+add_library(lidarmesh_view STATIC ${view_sources})
+target_link_libraries(lidarmesh_view PUBLIC lidarmesh_pipeline PRIVATE PkgConfig::HTTPLIB)
+target_compile_definitions(lidarmesh_view PRIVATE
+  LIDARMESH_VIEW_WEB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/view/web")
+lidarmesh_warnings(lidarmesh_view)
 
 # The CLI, with the Google Benchmark suite (pipelines/bench/*.cpp) behind `lidarmesh bench`.
 find_package(benchmark REQUIRED)
@@ -35,7 +41,8 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
 add_executable(lidarmesh ${cli_sources})
 target_include_directories(lidarmesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(lidarmesh SYSTEM PRIVATE ${CLI11_INCLUDE_DIRS})
-target_link_libraries(lidarmesh PRIVATE lidarmesh_pipeline CLI11::CLI11 benchmark::benchmark)
+target_link_libraries(lidarmesh PRIVATE lidarmesh_pipeline lidarmesh_view CLI11::CLI11
+                                        benchmark::benchmark)
 # Its symbols are exported (-rdynamic), so that stage plugins it dlopen()s use its registries
 # and code instead of carrying copies of their own (see modules/core/plugin.hpp).
 set_target_properties(lidarmesh PROPERTIES ENABLE_EXPORTS ON)

@@ -9,7 +9,7 @@ file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(lidarmesh_tests ${test_sources})
 target_include_directories(lidarmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lidarmesh_tests PRIVATE lidarmesh_pipeline Catch2::Catch2)
+target_link_libraries(lidarmesh_tests PRIVATE lidarmesh_pipeline lidarmesh_view Catch2::Catch2)
 target_compile_definitions(lidarmesh_tests PRIVATE
   LIDARMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   LIDARMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

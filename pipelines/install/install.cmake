@@ -40,7 +40,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/modules/ DESTINATION ${CMAKE_INSTALL_INC
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/pipelines/
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lidarmesh/pipelines
   FILES_MATCHING PATTERN "*.hpp" PATTERN cli EXCLUDE PATTERN bench EXCLUDE PATTERN python EXCLUDE
-  PATTERN install EXCLUDE PATTERN web EXCLUDE)
+  PATTERN install EXCLUDE PATTERN view EXCLUDE)
 # `lidarmesh view`'s page and the three.js it imports (from node_modules, put there by
 # scripts/install_deps.sh), laid out as in the source tree: PREFIX/bin/lidarmesh finds them in
 # PREFIX/share/lidarmesh/view (pipelines/view/view_server.cpp, findWebFolder).
