@@ -23,6 +23,7 @@
 #include "io/mesh_io.hpp"
 #include "io/point_cloud_io.hpp"
 #include "pipelines/view/run_files.hpp"
+#include "pipelines/view/run_scans.hpp"
 #include "pipelines/view/safe_path.hpp"
 
 namespace lidarmesh::view {
@@ -107,6 +108,14 @@ struct ViewServer::Impl {
     std::map<fs::path, std::shared_ptr<const GroundTruth>> ground_truth;
     std::vector<std::thread> workers;
     std::thread warm;
+    std::map<fs::path, std::shared_ptr<RunScans>> scans;  // guarded by mesh_mutex
+
+    std::shared_ptr<RunScans> runScans(const fs::path& dir) {
+        std::lock_guard<std::mutex> lock(mesh_mutex);
+        auto& s = scans[dir];
+        if (!s) s = std::make_shared<RunScans>(dir);
+        return s;
+    }
 
     // The run folder that ?run= names: one of the folder's runs, or refused.
     std::optional<fs::path> runDir(const httplib::Request& req) {
@@ -341,6 +350,26 @@ struct ViewServer::Impl {
             const Eigen::Vector3d origin = m ? m->coarse->origin : Eigen::Vector3d::Zero();
             res.set_content(encodePoints(readPointCloud((*dir / "map.ply").string()), origin),
                             "application/octet-stream");
+        });
+        server.Get("/api/scan", [this](const httplib::Request& req, httplib::Response& res) {
+            const auto dir = runDir(req);
+            if (!dir) return refuse(res, 404, "no such run in the served folder");
+            std::size_t frame = 0;
+            try {
+                frame = std::stoul(req.get_param_value("frame"));
+            } catch (const std::exception&) {
+                return refuse(res, 400, "frame: a frame number");
+            }
+            const auto m = mesh(*dir);
+            const Eigen::Vector3d origin = m ? m->coarse->origin : Eigen::Vector3d::Zero();
+            try {
+                res.set_content(encodePoints(runScans(*dir)->scan(frame, 60000), origin),
+                                "application/octet-stream");
+            } catch (const DataError& e) {
+                // Not a failure of the page: the run has no scans to show (yet).
+                res.set_header("X-No-Scan", e.what());
+                res.set_content(encodePoints({}, origin), "application/octet-stream");
+            }
         });
         server.set_exception_handler(
             [](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {

@@ -10,6 +10,7 @@
 //   GET /api/mesh?run=R        the browser mesh's figures and tile count (browser_mesh.hpp)
 //   GET /api/mesh/tile?run=R&i=N   one tile, binary
 //   GET /api/points?run=R      the point map (map.ply), binary
+//   GET /api/scan?run=R&frame=F   frame F's scan in the map's frame (run_scans.hpp), binary
 //   GET /files/PATH            any file under the folder (e.g. run.json), as it is
 // R is a run's path relative to the folder ("" for a run folder).
 

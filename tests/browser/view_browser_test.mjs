@@ -239,6 +239,10 @@ async function main() {
       s.value = 10;
       s.dispatchEvent(new Event('input'));
     });
+    await sleep(200);
+    await waitFor(page, () => window.lidarmeshView.scanIdle());
+    const scanPoints = await page.evaluate(() => window.lidarmeshView.scanPoints());
+    check(scanPoints > 1000, `the scan at frame 10 is drawn (${scanPoints} points)`);
     const traj = await page.evaluate(() => ({ frames: window.lidarmeshView.frames(), length: window.lidarmeshView.trajectoryLength() }));
     check(traj.frames === 24 && traj.length > 5, `trajectory of ${traj.frames} frames, ${traj.length.toFixed(1)} m`);
     const fps = await page.evaluate(() => window.lidarmeshView.measureFps(20, 0, 'coarse'));

@@ -41,3 +41,13 @@ export async function points(run) {
   const [count] = new Uint32Array(buffer, 0, 1);
   return count ? new Float32Array(buffer, 4, count * 3) : null;
 }
+
+// Frame `frame`'s scan in the map's frame, or null if the run has none to show (a run in
+// progress: the server says why in X-No-Scan).
+export async function scan(run, frame) {
+  const response = await fetch(`/api/scan?${runQuery(run)}&frame=${frame}`, { cache: 'no-store' });
+  if (!response.ok) throw new Error(`scan ${frame}: HTTP ${response.status}`);
+  const buffer = await response.arrayBuffer();
+  const [count] = new Uint32Array(buffer, 0, 1);
+  return count ? new Float32Array(buffer, 4, count * 3) : null;
+}

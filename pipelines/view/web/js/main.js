@@ -6,7 +6,7 @@ import { SceneView } from './scene_view.js';
 import { drawPlot } from './plot.js';
 
 const $ = (id) => document.getElementById(id);
-const state = { views: [], runs: [], frame: 0, traj: null, meshStamps: new Map(), meshLoads: 0 };
+const state = { views: [], runs: [], frame: 0, traj: null, meshStamps: new Map(), meshLoads: 0, scanLoads: 0 };
 
 // Errors go to the page (and the console, where the test sees them).
 function fail(error) {
@@ -60,11 +60,12 @@ async function loadMesh(view, run) {
 }
 
 async function loadRun(view, run) {
+  view.run = run;
   const traj = await api.trajectory(run);
   const index = await loadMesh(view, run);
   view.setTrajectory(traj);
   const pts = await api.points(run);
-  if (pts) view.setPoints(pts, index.origin || view.origin || [0, 0, 0]);
+  if (pts) view.setPoints(pts, index.origin || [0, 0, 0]); // relative to the mesh origin, if any
   return { traj, index };
 }
 
@@ -73,6 +74,24 @@ function setFrame(frame) {
   $('frame-label').textContent = frame;
   for (const view of state.views) view.setFrame(frame);
   drawPlot($('plot'), state.traj, frame);
+  // The frame's scan, once the slider rests for a moment.
+  clearTimeout(state.scanTimer);
+  state.scanTimer = setTimeout(() => showScans(frame), 150);
+}
+
+async function showScans(frame) {
+  ++state.scanLoads;
+  try {
+    await Promise.all(state.views.map(async (view) => {
+      if (view.run === undefined || 3 * frame + 2 >= (view.trajectory?.estimate.length ?? 0)) return;
+      const xyz = await api.scan(view.run, frame);
+      if (state.frame === frame) view.setScan(xyz, view.meshOrigin || [0, 0, 0]);
+    }));
+  } catch (error) {
+    fail(error);
+  } finally {
+    --state.scanLoads;
+  }
 }
 
 function setupControls() {
@@ -85,6 +104,7 @@ function setupControls() {
   colour.onchange = () => state.views.forEach((v) => v.setColourMode(colour.value));
   $('show-mesh').onchange = (e) => state.views.forEach((v) => v.setVisible('mesh', e.target.checked));
   $('show-points').onchange = (e) => state.views.forEach((v) => v.setVisible('points', e.target.checked));
+  $('show-scan').onchange = (e) => state.views.forEach((v) => v.setVisible('scan', e.target.checked));
   $('show-gt').onchange = (e) => state.views.forEach((v) => v.setVisible('gt', e.target.checked));
   $('slider').oninput = (e) => setFrame(Number(e.target.value));
 }
@@ -199,10 +219,13 @@ async function showExperiment(folder) {
     state.meshStamps.clear();
     const views = chosen.map((i, side) => new SceneView(boxes[side], runs[i].path));
     views[0].linkCamera(views[1]);
+    // One scene frame for both (the left run's mesh origin), so that linked cameras look at
+    // the same place.
+    const left = await api.meshIndex(runs[chosen[0]].path);
+    for (const view of views) view.setOrigin(left.origin || [0, 0, 0]);
     state.views = views;
     const loaded = await Promise.all(views.map((v, side) => loadRun(v, runs[chosen[side]].path)));
     // One camera for both: the left run's framing.
-    views[1].origin = views[0].origin;
     views[1].camera.position.copy(views[0].camera.position);
     views[1].controls.target.copy(views[0].controls.target);
     views[1].controls.update();
@@ -233,6 +256,8 @@ window.lidarmeshView = {
   measureFps: (frames, i = 0, level) => state.views[i].measureFps(frames, level),
   triangles: (i = 0, level) => state.views[i].triangleCount(level),
   meshStamp: (i = 0) => state.views[i].meshStamp,
+  scanPoints: (i = 0) => state.views[i].scan ? state.views[i].scan.geometry.attributes.position.count : 0,
+  scanIdle: () => state.scanLoads === 0,
   // True once no mesh is loading and every view that has a mesh draws its fine level.
   meshIdle: () => state.meshLoads === 0 && state.views.every((v) => !v.levels.coarse.length || v.levels.fine.length),
 };

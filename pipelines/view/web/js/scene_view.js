@@ -106,6 +106,7 @@ export class SceneView {
   // for a new stamp, the other one too); positions relative to `tileOrigin`.
   setLevel(lod, tiles, tileOrigin, stamp) {
     this.setOrigin(tileOrigin);
+    this.meshOrigin = tileOrigin; // what the server's points and scans are relative to
     const drop = (level) => {
       for (const tile of this.levels[level]) {
         this.groups[level].remove(tile);
@@ -257,7 +258,32 @@ export class SceneView {
     this.requestRender();
   }
 
+  // The scan at the slider's frame (api.js scan), replacing the one before; null clears it.
+  setScan(xyz, scanOrigin) {
+    if (this.scan) {
+      this.scene.remove(this.scan);
+      this.scan.geometry.dispose();
+      this.scan = null;
+    }
+    if (xyz) {
+      const o = this.origin || scanOrigin;
+      const p = new Float32Array(xyz.length);
+      for (let i = 0; i < xyz.length; ++i) p[i] = xyz[i] + scanOrigin[i % 3] - o[i % 3];
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.BufferAttribute(p, 3));
+      this.scan = new THREE.Points(g, new THREE.PointsMaterial({ color: 0xff9d3d, size: 2, sizeAttenuation: false }));
+      this.scan.renderOrder = 1;
+      this.scan.visible = this.showScan !== false;
+      this.scene.add(this.scan);
+    }
+    this.requestRender();
+  }
+
   setVisible(what, visible) {
+    if (what === 'scan') {
+      this.showScan = visible;
+      if (this.scan) this.scan.visible = visible;
+    }
     if (what === 'mesh') this.meshGroup.visible = visible;
     if (what === 'points' && this.points) this.points.visible = visible;
     if (what === 'gt') {
