@@ -11,7 +11,7 @@ export function drawPlot(canvas, traj, frame) {
   g.clearRect(0, 0, w, h);
   g.font = '11px system-ui, sans-serif';
   const frames = traj ? traj.frames : 0;
-  const left = 50, right = 50, top = 8, bottom = 18;
+  const left = 62, right = 56, top = 8, bottom = 18;
   const pw = w - left - right, ph = h - top - bottom;
   g.strokeStyle = '#2a3038';
   g.strokeRect(left, top, pw, ph);
@@ -34,11 +34,11 @@ export function drawPlot(canvas, traj, frame) {
     g.fillText(`${max >= 100 ? Math.round(max) : max.toPrecision(3)} ${unit}`, tx, top + 10);
     g.fillText(`0 ${unit}`, tx, top + ph);
   };
-  series(traj.error_m, '#ff8a4d', 'm', 1, 'left');
+  series(traj.error_m, '#ff8a4d', 'mm', 1000, 'left');
   series(traj.time_s, '#4dc3ff', 'ms', 1000, 'right');
   g.fillStyle = '#8b949e';
   g.textAlign = 'left';
-  g.fillText(`${traj.error_m ? 'error vs ground truth (orange), ' : ''}time per frame (blue); frame 0 … ${frames - 1}`, left, h - 4);
+  g.fillText(`${traj.error_m ? 'position error vs ground truth (orange), ' : ''}time per frame (blue); frame 0 … ${frames - 1}`, left, h - 4);
   g.strokeStyle = '#ff4d4d';
   g.beginPath();
   g.moveTo(x(frame), top);

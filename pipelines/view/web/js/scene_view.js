@@ -271,7 +271,7 @@ export class SceneView {
       for (let i = 0; i < xyz.length; ++i) p[i] = xyz[i] + scanOrigin[i % 3] - o[i % 3];
       const g = new THREE.BufferGeometry();
       g.setAttribute('position', new THREE.BufferAttribute(p, 3));
-      this.scan = new THREE.Points(g, new THREE.PointsMaterial({ color: 0xff9d3d, size: 2, sizeAttenuation: false }));
+      this.scan = new THREE.Points(g, new THREE.PointsMaterial({ color: 0xf4f4f4, size: 1.5, sizeAttenuation: false }));
       this.scan.renderOrder = 1;
       this.scan.visible = this.showScan !== false;
       this.scene.add(this.scan);
