@@ -1,6 +1,7 @@
 // ctest view_browser: `lidarmesh view` in a real browser, Debian's chromium driven headless by
 // puppeteer-core (pipelines/view/web/node_modules, from scripts/install_deps.sh), WebGL drawn by
 // SwiftShader. On a simulated 24-frame city run with ground truth:
+//   - `lidarmesh run --live-mesh K` writes live_mesh.ply while it goes and changes no pose;
 //   - a folder that is neither a run nor an experiment exits 2 with one clear message;
 //   - the server binds 127.0.0.1 and refuses paths out of the folder ("..", encoded "..",
 //     absolute, a symlink out), serving files inside;
@@ -196,6 +197,21 @@ async function main() {
   run([args.lidarmesh, 'simulate', '--world', 'city', '--frames', '24', '--seed', '1', '--gt-range', '50', '--out', data]);
   run([args.lidarmesh, 'run', '--config', args.config, '--data', data, '--sequence', '00', '--out', runDir]);
   run([args.lidarmesh, 'run', '--config', args.config, '--data', data, '--sequence', '00', '--frames', '0:8', '--out', early]);
+  // `lidarmesh run --live-mesh 4`: live_mesh.ply appears while the run goes, is gone at the
+  // end, and the run's poses are those of the run without it, byte for byte.
+  const liveRun = path.join(work, 'run_live_mesh');
+  const child = spawn(args.lidarmesh, ['run', '--config', args.config, '--data', data, '--sequence', '00', '--out', liveRun, '--live-mesh', '4'], { stdio: 'ignore' });
+  let sawLiveMesh = false;
+  const exit = new Promise((resolve) => child.on('exit', resolve));
+  let code = null;
+  exit.then((c) => { code = c; });
+  while (code === null) {
+    sawLiveMesh ||= fs.existsSync(path.join(liveRun, 'live_mesh.ply')) && fs.existsSync(path.join(liveRun, 'poses.txt.partial'));
+    await sleep(25);
+  }
+  check(code === 0 && sawLiveMesh && !fs.existsSync(path.join(liveRun, 'live_mesh.ply')) &&
+    fs.readFileSync(path.join(liveRun, 'poses.txt'), 'utf8') === fs.readFileSync(path.join(runDir, 'poses.txt'), 'utf8'),
+    `run --live-mesh 4: live_mesh.ply while it ran (${sawLiveMesh}), gone at the end, the same poses (exit ${code})`);
   console.log(`data and runs ready after ${((Date.now() - started) / 1000).toFixed(1)} s`);
 
   // A folder that is neither a run nor an experiment: exit 2, one line naming it.
