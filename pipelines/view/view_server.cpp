@@ -1,6 +1,7 @@
 #include "pipelines/view/view_server.hpp"
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -106,7 +107,6 @@ struct ViewServer::Impl {
     std::mutex mesh_mutex;   // guards the maps and the entries' fields
     std::map<fs::path, std::shared_ptr<MeshEntry>> meshes;
     std::map<fs::path, std::shared_ptr<const GroundTruth>> ground_truth;
-    std::vector<std::thread> workers;
     std::thread warm;
     std::map<fs::path, std::shared_ptr<RunScans>> scans;  // guarded by mesh_mutex
 
@@ -183,43 +183,69 @@ struct ViewServer::Impl {
         {
             std::lock_guard<std::mutex> lock(mesh_mutex);
             meshes[dir] = entry;
-            workers.emplace_back([this, entry, input, gt, origin] {
-                const auto t0 = std::chrono::steady_clock::now();
-                std::shared_ptr<const BrowserMesh> fine;
-                std::string error;
-                // On one core, at a lower priority: the browser on the same machine (and the
-                // run a live view follows) keep the others. Measured on a 600-frame drive on
-                // 2 cores: with both cores, the page took 6 s instead of 2 to open.
-                setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
-                tbb::task_arena one_core(1);
-                try {
-                    one_core.execute([&] {
-                        MeshDecimationConfig config;
-                        config.max_error = options.mesh.max_error;
-                        fine = std::make_shared<BrowserMesh>(
-                            makeBrowserLevel(*input, decimateMesh(*input, config),
-                                             gt->tree.get(), origin, options.mesh));
-                    });
-                } catch (const std::exception& e) {
-                    error = e.what();
-                }
-                std::lock_guard<std::mutex> lock(mesh_mutex);
-                entry->fine = fine;
-                entry->fine_error = error;
-                entry->fine_seconds = seconds(t0);
-                if (fine) {
-                    std::fprintf(stderr,
-                                 "lidarmesh view: fine level (within %.3f m, %zu triangles) "
-                                 "%.1f s\n",
-                                 options.mesh.max_error, fine->triangles, entry->fine_seconds);
-                }
-            });
+            // A newer mesh of the same run replaces a job not yet started (a live run).
+            fine_jobs[dir] = FineJob{entry, input, gt, origin};
+            if (!fine_worker.joinable()) fine_worker = std::thread([this] { fineLoop(); });
         }
+        fine_ready.notify_one();
         return *entry;
     }
 
     static double seconds(std::chrono::steady_clock::time_point since) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+    }
+
+    // The fine levels, made one at a time by one thread, the newest mesh of each run only.
+    struct FineJob {
+        std::shared_ptr<MeshEntry> entry;
+        std::shared_ptr<const TriangleMesh> input;
+        std::shared_ptr<const GroundTruth> gt;
+        Eigen::Vector3d origin;
+    };
+    std::map<fs::path, FineJob> fine_jobs;  // guarded by mesh_mutex
+    std::condition_variable fine_ready;
+    bool stopping = false;
+    std::thread fine_worker;
+
+    void fineLoop() {
+        // On one core, at a lower priority: the browser on the same machine (and the run a
+        // live view follows) keep the others. Measured on a 600-frame drive on 2 cores: with
+        // both cores, the page took 6 s instead of 2 to open.
+        setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+        tbb::task_arena one_core(1);
+        for (;;) {
+            FineJob job;
+            {
+                std::unique_lock<std::mutex> lock(mesh_mutex);
+                fine_ready.wait(lock, [this] { return stopping || !fine_jobs.empty(); });
+                if (stopping) return;
+                job = std::move(fine_jobs.begin()->second);
+                fine_jobs.erase(fine_jobs.begin());
+            }
+            const auto t0 = std::chrono::steady_clock::now();
+            std::shared_ptr<const BrowserMesh> fine;
+            std::string error;
+            try {
+                one_core.execute([&] {
+                    MeshDecimationConfig config;
+                    config.max_error = options.mesh.max_error;
+                    fine = std::make_shared<BrowserMesh>(
+                        makeBrowserLevel(*job.input, decimateMesh(*job.input, config),
+                                         job.gt->tree.get(), job.origin, options.mesh));
+                });
+            } catch (const std::exception& e) {
+                error = e.what();
+            }
+            std::lock_guard<std::mutex> lock(mesh_mutex);
+            job.entry->fine = fine;
+            job.entry->fine_error = error;
+            job.entry->fine_seconds = seconds(t0);
+            if (fine) {
+                std::fprintf(stderr,
+                             "lidarmesh view: fine level (within %.3f m, %zu triangles) %.1f s\n",
+                             options.mesh.max_error, fine->triangles, job.entry->fine_seconds);
+            }
+        }
     }
 
     static nlohmann::json levelJson(const std::shared_ptr<const BrowserMesh>& level) {
@@ -397,12 +423,12 @@ ViewServer::ViewServer(ViewFolder folder, fs::path web, ViewOptions options)
 ViewServer::~ViewServer() {
     stop();
     if (impl_->warm.joinable()) impl_->warm.join();
-    std::vector<std::thread> workers;
     {
         std::lock_guard<std::mutex> lock(impl_->mesh_mutex);
-        workers.swap(impl_->workers);
+        impl_->stopping = true;
     }
-    for (auto& worker : workers) worker.join();
+    impl_->fine_ready.notify_all();
+    if (impl_->fine_worker.joinable()) impl_->fine_worker.join();
 }
 
 void ViewServer::run(const std::function<void(const std::string&)>& on_ready) {
