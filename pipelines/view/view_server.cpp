@@ -259,9 +259,10 @@ struct ViewServer::Impl {
         nlohmann::json j;
         j["kind"] = folder.kind == FolderKind::Run ? "run" : "experiment";
         j["name"] = folder.root.filename().string();
-        if (folder.kind == FolderKind::Experiment) folder.runs = findRuns(folder.root);
+        // An experiment's runs as they are now (a run may have started since).
+        const auto runs = folder.kind == FolderKind::Experiment ? findRuns(folder.root) : folder.runs;
         j["runs"] = nlohmann::json::array();
-        for (const auto& run : folder.runs) {
+        for (const auto& run : runs) {
             const fs::path dir = run.empty() ? folder.root : folder.root / run;
             nlohmann::json r = runStatus(dir);
             r["path"] = run;
