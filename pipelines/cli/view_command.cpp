@@ -39,8 +39,8 @@ int runView(const ViewCommandOptions& o) {
     const std::string name = folder.root.string();
     view::ViewServer server(std::move(folder), web, o.server);
     server.run([&](const std::string& url) {
-        std::printf("lidarmesh view: %s (%s) at %s (Ctrl-C to stop)\n", name.c_str(),
-                    what.c_str(), url.c_str());
+        std::printf("lidarmesh view: %s (%s) at %s (Ctrl-C to stop)\n", name.c_str(), what.c_str(),
+                    url.c_str());
         std::fflush(stdout);
     });
     return 0;

@@ -125,7 +125,8 @@ BrowserMesh makeBrowserLevel(const TriangleMesh& input, const TriangleMesh& mesh
         const auto& tri = mesh.triangles[t];
         const Eigen::Vector3d c = (mesh.vertices[static_cast<std::size_t>(tri[0])] +
                                    mesh.vertices[static_cast<std::size_t>(tri[1])] +
-                                   mesh.vertices[static_cast<std::size_t>(tri[2])]) / 3.0;
+                                   mesh.vertices[static_cast<std::size_t>(tri[2])]) /
+                                  3.0;
         columns[{std::lround(std::floor(c.x() / options.tile)),
                  std::lround(std::floor(c.y() / options.tile))}]
             .push_back(static_cast<int>(t));
@@ -136,8 +137,7 @@ BrowserMesh makeBrowserLevel(const TriangleMesh& input, const TriangleMesh& mesh
     tbb::parallel_for(std::size_t{0}, lists.size(), [&](std::size_t i) {
         out.tiles[i] = encodeTile(mesh, *lists[i], error, out.origin);
     });
-    out.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
 }
 

@@ -33,10 +33,10 @@ class KdTree3d;
 namespace lidarmesh::view {
 
 struct BrowserMeshOptions {
-    double max_error = 0.02;    // the fine level's decimation bound [m]; 0 = weld only
-    double coarse_cell = 0.4;   // the coarse level's finest grid [m]
+    double max_error = 0.02;                // the fine level's decimation bound [m]; 0 = weld only
+    double coarse_cell = 0.4;               // the coarse level's finest grid [m]
     std::size_t coarse_triangles = 150000;  // the coarse level's budget (the grid grows to fit)
-    double tile = 32.0;         // tile edge [m]
+    double tile = 32.0;                     // tile edge [m]
 };
 
 // One level of detail.

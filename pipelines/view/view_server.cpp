@@ -62,11 +62,16 @@ constexpr const char* kJavaScript = "application/x-javascript; charset=utf-8";
 constexpr const char* kJson = "application/x-json";
 
 std::string contentType(const fs::path& file) {
-    static const std::map<std::string, std::string> types = {
-        {".html", "text/html; charset=utf-8"}, {".js", kJavaScript}, {".mjs", kJavaScript},
-        {".css", "text/css; charset=utf-8"}, {".json", kJson}, {".png", "image/png"},
-        {".txt", "text/plain; charset=utf-8"}, {".csv", "text/plain; charset=utf-8"},
-        {".yaml", "text/plain; charset=utf-8"}, {".md", "text/plain; charset=utf-8"}};
+    static const std::map<std::string, std::string> types = {{".html", "text/html; charset=utf-8"},
+                                                             {".js", kJavaScript},
+                                                             {".mjs", kJavaScript},
+                                                             {".css", "text/css; charset=utf-8"},
+                                                             {".json", kJson},
+                                                             {".png", "image/png"},
+                                                             {".txt", "text/plain; charset=utf-8"},
+                                                             {".csv", "text/plain; charset=utf-8"},
+                                                             {".yaml", "text/plain; charset=utf-8"},
+                                                             {".md", "text/plain; charset=utf-8"}};
     const auto it = types.find(file.extension().string());
     // Anything else (PLY, *.partial, ...) as bytes.
     return it == types.end() ? "application/octet-stream" : it->second;
@@ -260,7 +265,8 @@ struct ViewServer::Impl {
         j["kind"] = folder.kind == FolderKind::Run ? "run" : "experiment";
         j["name"] = folder.root.filename().string();
         // An experiment's runs as they are now (a run may have started since).
-        const auto runs = folder.kind == FolderKind::Experiment ? findRuns(folder.root) : folder.runs;
+        const auto runs =
+            folder.kind == FolderKind::Experiment ? findRuns(folder.root) : folder.runs;
         j["runs"] = nlohmann::json::array();
         for (const auto& run : runs) {
             const fs::path dir = run.empty() ? folder.root : folder.root / run;
@@ -448,8 +454,8 @@ void ViewServer::run(const std::function<void(const std::string&)>& on_ready) {
     impl_->warm = std::thread([this] {
         try {
             const auto& runs = impl_->folder.runs;
-            if (!runs.empty()) impl_->mesh(runs[0].empty() ? impl_->folder.root
-                                                           : impl_->folder.root / runs[0]);
+            if (!runs.empty())
+                impl_->mesh(runs[0].empty() ? impl_->folder.root : impl_->folder.root / runs[0]);
         } catch (const std::exception&) {
             // Reported to the page when it asks for the mesh.
         }

@@ -43,8 +43,8 @@ TEST_CASE("view resolver: '..', absolute paths and encoded '..' are refused", "[
     touch(root / "a/poses.txt");
     touch(root.parent_path() / "view_outside_secret.txt");
     for (const char* request :
-         {"../view_outside_secret.txt", "a/../../view_outside_secret.txt", "a/../poses.txt",
-          "..", "/etc/passwd", "//etc/passwd", "%2e%2e/view_outside_secret.txt",
+         {"../view_outside_secret.txt", "a/../../view_outside_secret.txt", "a/../poses.txt", "..",
+          "/etc/passwd", "//etc/passwd", "%2e%2e/view_outside_secret.txt",
           "%2E%2E%2fview_outside_secret.txt", "a/%2e%2e/%2e%2e/view_outside_secret.txt",
           "%252e%252e/view_outside_secret.txt", "%2fetc%2fpasswd", "a\\..\\..\\x",
           "a/poses.txt%00.png", "%", "%zz", "a/%2"}) {
