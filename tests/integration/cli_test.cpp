@@ -32,7 +32,7 @@ std::size_t countLines(const fs::path& p) {
 
 TEST_CASE("--help works for the tool and every subcommand", "[cli]") {
     for (const std::string cmd :
-         {"", "run", "simulate", "evaluate", "bench", "stages", "experiment", "decimate"}) {
+         {"", "run", "simulate", "evaluate", "bench", "stages", "experiment", "decimate", "view"}) {
         std::string out;
         INFO(cmd);
         CHECK(runCli(cmd + " --help", &out) == 0);
