@@ -11,7 +11,8 @@ namespace fs = std::filesystem;
 
 bool isRunFolder(const fs::path& dir) {
     std::error_code ec;
-    for (const char* name : {"poses.txt", "poses.txt.partial", "run.json"}) {
+    // config.yaml.partial: a run that has started but not finished its first frame.
+    for (const char* name : {"poses.txt", "poses.txt.partial", "run.json", "config.yaml.partial"}) {
         if (fs::is_regular_file(dir / name, ec)) return true;
     }
     return false;

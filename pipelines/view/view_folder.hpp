@@ -19,7 +19,8 @@ struct ViewFolder {
     std::vector<std::string> runs;
 };
 
-// A folder with poses.txt, poses.txt.partial or run.json.
+// A folder with poses.txt, poses.txt.partial, run.json or config.yaml.partial (a run that has
+// not finished its first frame).
 bool isRunFolder(const std::filesystem::path& dir);
 
 // The runs below `dir` (up to three levels down, not following symlinks), relative, sorted.

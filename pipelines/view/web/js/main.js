@@ -137,14 +137,14 @@ function describe(index, traj) {
 // While the run writes, poll what it writes: new poses grow the trajectory, a new
 // live_mesh.ply replaces the mesh. The mesh (decimated by the server, a second or more for a
 // large one) loads on its own, so the trajectory keeps growing meanwhile.
-function follow(view, run) {
-  let frames = state.traj.frames, mesh = state.traj.mesh;
+function follow(view, run, traj0, primary = true) {
+  let frames = traj0.frames, mesh = traj0.mesh;
   let busy = false, meshBusy = false;
   const refreshMesh = async () => {
     meshBusy = true;
     try {
       const index = await loadMesh(view, run);
-      describe(index, state.traj);
+      if (primary) describe(index, state.traj);
       ++window.lidarmeshView.updates;
     } catch (error) {
       fail(error);
@@ -161,8 +161,10 @@ function follow(view, run) {
         const traj = await api.trajectory(run);
         frames = s.frames;
         view.setTrajectory(traj);
-        showTrajectory(traj);
-        describe(null, traj);
+        if (primary) {
+          showTrajectory(traj);
+          describe(null, traj);
+        }
         ++window.lidarmeshView.updates;
       }
       if (s.mesh !== mesh && !meshBusy) {
@@ -188,7 +190,7 @@ async function showRun(run, name) {
   setupControls();
   showTrajectory(traj);
   describe(index, traj);
-  if (traj.live) follow(view, run);
+  if (traj.live) follow(view, run, traj);
 }
 
 function number(value, digits) {
@@ -232,6 +234,10 @@ async function showExperiment(folder) {
     setupControls();
     showTrajectory(loaded[0].traj);
     describe(loaded[0].index, loaded[0].traj);
+    // Runs still going are followed; the left one drives the slider and the plot.
+    loaded.forEach(({ traj }, side) => {
+      if (traj.live) follow(views[side], runs[chosen[side]].path, traj, side === 0);
+    });
     table.querySelectorAll('tr[data-i]').forEach((tr) => {
       const i = Number(tr.dataset.i);
       tr.className = i === chosen[0] ? 'left' : i === chosen[1] ? 'right' : '';
