@@ -60,6 +60,11 @@ void addViewCommand(CLI::App& app, Action& action) {
     cmd->add_option("--bind", o->server.bind,
                     "address to listen on (127.0.0.1: this machine only; 0.0.0.0: every network)")
         ->capture_default_str();
+    cmd->add_option("--data", o->server.data,
+                    "the data of a run in progress (run.json names it only at the end): "
+                    "ground-truth colours, trajectory and scans while it goes")
+        ->check(CLI::ExistingPath);
+    cmd->add_option("--sequence", o->server.sequence, "the KITTI sequence of --data, e.g. 00");
     cmd->add_option("--max-error", o->server.mesh.max_error,
                     "decimation bound of the mesh sent to the browser [m] (0: weld only)")
         ->check(CLI::NonNegativeNumber)

@@ -1,6 +1,7 @@
 #include "pipelines/view/view_server.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <fstream>
@@ -118,7 +119,7 @@ struct ViewServer::Impl {
     std::shared_ptr<RunScans> runScans(const fs::path& dir) {
         std::lock_guard<std::mutex> lock(mesh_mutex);
         auto& s = scans[dir];
-        if (!s) s = std::make_shared<RunScans>(dir);
+        if (!s) s = std::make_shared<RunScans>(dir, options.data, options.sequence);
         return s;
     }
 
@@ -140,7 +141,13 @@ struct ViewServer::Impl {
             if (const auto it = ground_truth.find(dir); it != ground_truth.end()) return it->second;
         }
         auto gt = std::make_shared<GroundTruth>();
-        if (const auto file = groundTruthCloud(dir)) {
+        auto file = groundTruthCloud(dir);
+        std::error_code ec;
+        if (!file && !options.data.empty() &&
+            fs::is_regular_file(fs::path(options.data) / "ground_truth.ply", ec)) {
+            file = fs::path(options.data) / "ground_truth.ply";  // a run in progress, --data
+        }
+        if (file) {
             gt->points = readPointCloud(file->string());
             gt->tree = std::make_unique<KdTree3d>(gt->points);
         }
@@ -327,7 +334,30 @@ struct ViewServer::Impl {
         server.Get("/api/trajectory", [this](const httplib::Request& req, httplib::Response& res) {
             const auto dir = runDir(req);
             if (!dir) return refuse(res, 404, "no such run in the served folder");
-            sendJson(res, runTrajectory(*dir));
+            nlohmann::json j = runTrajectory(*dir);
+            if (j["ground_truth"].is_null()) {
+                // A run in progress: the ground truth from its data (--data), if known.
+                try {
+                    const std::vector<double> truth =
+                        runScans(*dir)->groundTruth(j["frames"].get<std::size_t>());
+                    const auto& estimate = j["estimate"];
+                    if (!truth.empty()) {
+                        nlohmann::json error = nlohmann::json::array();
+                        for (std::size_t i = 0; i + 2 < truth.size() && i + 2 < estimate.size();
+                             i += 3) {
+                            error.push_back(
+                                std::hypot(estimate[i].get<double>() - truth[i],
+                                           estimate[i + 1].get<double>() - truth[i + 1],
+                                           estimate[i + 2].get<double>() - truth[i + 2]));
+                        }
+                        j["ground_truth"] = truth;
+                        j["error_m"] = error;
+                    }
+                } catch (const DataError&) {
+                    // No data known (yet): the trajectory alone.
+                }
+            }
+            sendJson(res, j);
         });
         server.Get("/api/status", [this](const httplib::Request& req, httplib::Response& res) {
             const auto dir = runDir(req);

@@ -28,6 +28,9 @@ struct ViewOptions {
     std::string bind = "127.0.0.1";
     int port = 8080;  // 0: any free port (printed)
     BrowserMeshOptions mesh;
+    // The data of a run in progress (which names it in run.json only at the end): ground-truth
+    // colours, positions and scans while it goes. Empty: none.
+    std::string data, sequence;
 };
 
 // The page's files: PREFIX/share/lidarmesh/view next to an installed binary, else the source

@@ -281,13 +281,17 @@ async function main() {
       fs.renameSync(path.join(live, 'live_mesh.ply.tmp'), path.join(live, 'live_mesh.ply'));
     };
     step(8, path.join(early, 'mesh.ply'));
-    const liveViewer = await startViewer(live);
+    // --data: the run in progress's data (its run.json, naming it, comes at the end).
+    const liveViewer = await startViewer(live, ['--data', data, '--sequence', '00']);
     viewers.push(liveViewer);
     const l = await open(browser, liveViewer.url);
     check(l.ready === true, 'the page of a run in progress gets ready');
     const a = await l.page.evaluate(() => ({ frames: window.lidarmeshView.frames(), length: window.lidarmeshView.trajectoryLength(),
       live: document.getElementById('live').textContent, stats: window.lidarmeshView.pixelStats(), stamp: window.lidarmeshView.meshStamp() }));
     check(a.frames === 8 && a.live.includes('live'), `shows the run in progress at ${a.frames} frames, marked live`);
+    const liveTruth = await l.page.evaluate(() => ({ colour: document.getElementById('colour').value,
+      truth: window.lidarmeshView.views()[0].trajectory.ground_truth?.length ?? 0 }));
+    check(liveTruth.colour === 'error' && liveTruth.truth === 24, `with --data, the run in progress has its ground truth: error colours, ${liveTruth.truth / 3} true positions`);
     const shotA = await l.page.screenshot({ path: path.join(work, 'live_a.png') });
     step(20, path.join(runDir, 'mesh.ply'));
     const grew = await waitFor(l.page, () => window.lidarmeshView.frames() === 20);
