@@ -165,6 +165,16 @@ export class SceneView {
       }
       g.attributes.color.needsUpdate = true;
     }
+    // A point map (a run without a mesh) by height; in the other modes, a neutral grey.
+    if (this.points && !level) {
+      const colour = this.points.geometry.attributes.color.array;
+      const p = this.points.geometry.attributes.position.array;
+      for (let v = 0; v < colour.length / 3; ++v) {
+        const c = mode.title === 'height' ? turbo((p[3 * v + 2] - mode.min) / (mode.max - mode.min || 1)) : [0.7, 0.75, 0.8];
+        colour.set(c, 3 * v);
+      }
+      this.points.geometry.attributes.color.needsUpdate = true;
+    }
     drawLegend(this.legend, mode);
     this.legendMode = mode;
     this.requestRender();
@@ -177,6 +187,10 @@ export class SceneView {
     for (const tile of this.levels.coarse) {
       const p = tile.geometry.attributes.position.array;
       for (let i = 2; i < p.length; i += 3 * 7) z.push(p[i] + tile.position.z);
+    }
+    if (!z.length && this.points) {
+      const p = this.points.geometry.attributes.position.array;
+      for (let i = 2; i < p.length; i += 3 * 7) z.push(p[i]);
     }
     if (!z.length) return [0, 1];
     z.sort((a, b) => a - b);
@@ -252,8 +266,11 @@ export class SceneView {
     for (let i = 0; i < xyz.length; ++i) p[i] = xyz[i] + pointsOrigin[i % 3] - this.origin[i % 3];
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(p, 3));
-    this.points = new THREE.Points(g, new THREE.PointsMaterial({ color: 0x9db4cc, size: 0.08 }));
+    g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(p.length).fill(0.7), 3));
+    this.points = new THREE.Points(g, new THREE.PointsMaterial({ vertexColors: true, size: 0.08 }));
     this.scene.add(this.points);
+    this.heightRange = null;
+    this.recolour();
     if (!this.framed) this.frameAll();
     this.requestRender();
   }
