@@ -10,6 +10,7 @@
 //   - a run in progress (its *.partial files and live_mesh.ply, written as `lidarmesh run
 //     --live-mesh` does, in two steps) is followed: two screenshots differ, the trajectory grows,
 //     and following stops when the run's files get their final names;
+//   - a point map's run (no mesh) draws its points;
 //   - an experiment folder: the table of its runs, two runs side by side, cameras linked.
 // Exit 77 (ctest: skipped) with the reason when chromium or node_modules are missing.
 //
@@ -312,6 +313,17 @@ async function main() {
     check(ended, 'following ends with the run: all 24 frames, no longer marked live');
     check(l.errors.length === 0, `no console errors while following (${l.errors.join(' | ')})`);
     await l.page.close();
+
+    // --- a point map (frame_to_map.yaml: map.ply, no mesh) ---
+    const f2m = path.join(work, 'point_map');
+    run([args.lidarmesh, 'run', '--config', path.join(path.dirname(args.config), 'frame_to_map.yaml'), '--data', data, '--sequence', '00', '--frames', '0:6', '--out', f2m]);
+    const pmViewer = await startViewer(f2m);
+    viewers.push(pmViewer);
+    const pm = await open(browser, pmViewer.url);
+    const pmStats = await pm.page.evaluate(() => window.lidarmeshView.pixelStats());
+    check(pm.ready === true && pmStats.drawn > 0.03 && pm.errors.length === 0,
+      `a point map's run: the points drawn (${(100 * pmStats.drawn).toFixed(1)} %), no console errors (${pm.errors.join(' | ')})`);
+    await pm.page.close();
 
     // --- an experiment: two runs side by side, linked cameras ---
     const exp = path.join(work, 'experiment');
