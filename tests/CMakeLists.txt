@@ -62,8 +62,9 @@ set_tests_properties(resume_after_kill PROPERTIES LABELS "resume;experiment;scri
 # `lidarmesh view` in a real browser (tests/browser/view_browser_test.mjs): Debian's chromium
 # headless (SwiftShader's WebGL), driven by puppeteer-core from pipelines/view/web/node_modules:
 # a simulated 24-frame run's mesh drawn in the error colours, paths out of the folder refused,
-# a run in progress followed, a point map, an experiment's runs side by side. About 30 s. Skipped (exit 77,
-# saying why) without node, chromium or node_modules (scripts/install_deps.sh installs them).
+# a run in progress followed, a point map, an experiment's runs side by side. About 30 s.
+# Skipped (exit 77, saying why) without node, chromium or node_modules (scripts/install_deps.sh
+# installs them).
 find_program(LIDARMESH_NODE node)
 if(LIDARMESH_NODE)
   add_test(NAME view_browser
