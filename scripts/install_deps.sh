@@ -8,8 +8,9 @@
 # the CLI's allocator, pipelines/cli/allocator.cpp; dpkg-dev: dpkg-source, which unpacks
 # Debian's oneTBB source for the TSan build of scripts/onetbb_tsan.sh; libcpp-httplib-dev:
 # the HTTP server of `lidarmesh view`, pipelines/view/; chromium: the browser its test drives
-# headless. The machine's nodejs package brings npm, which installs the page's three.js and the
-# test's puppeteer-core from pipelines/view/web/package-lock.json, see the end of this script).
+# headless; npm (with Debian's nodejs), unless an npm is already on PATH (a nodejs of another
+# origin that bundles npm conflicts with Debian's npm package): it installs the page's three.js
+# and the test's puppeteer-core from pipelines/view/web/package-lock.json, see the end).
 # Idempotent: when every package is present it returns in about a second without calling apt.
 # Run as root (or with sudo available).
 set -euo pipefail
@@ -28,6 +29,7 @@ PACKAGES=(
   clang libfuzzer-14-dev dpkg-dev
   libcpp-httplib-dev chromium
 )
+if ! command -v npm >/dev/null; then PACKAGES+=(npm); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -56,7 +58,12 @@ install_web() {
     return 0
   fi
   echo "install_deps: npm ci in $web"
-  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+  # Not fatal: without the registry the build and every other test still run, and
+  # `lidarmesh view` and its browser test say that node_modules is missing.
+  if ! (cd "$web" && npm ci --no-audit --no-fund --loglevel=error); then
+    echo "install_deps: npm ci failed in $web (no npm registry?): lidarmesh view and its" \
+         "browser test need it; run scripts/install_deps.sh again with the registry" >&2
+  fi
 }
 
 if [ ${#missing[@]} -eq 0 ]; then
