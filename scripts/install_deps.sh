@@ -60,7 +60,8 @@ install_web() {
   echo "install_deps: npm ci in $web"
   # Not fatal: without the registry the build and every other test still run, and
   # `lidarmesh view` and its browser test say that node_modules is missing.
-  if ! (cd "$web" && npm ci --no-audit --no-fund --loglevel=error); then
+  if ! (cd "$web" && npm ci --no-audit --no-fund --loglevel=error --fetch-timeout=20000 \
+                                --fetch-retries=1); then
     echo "install_deps: npm ci failed in $web (no npm registry?): lidarmesh view and its" \
          "browser test need it; run scripts/install_deps.sh again with the registry" >&2
   fi
