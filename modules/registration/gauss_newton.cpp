@@ -36,7 +36,6 @@ RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
     double widen = config.kernel_start;  // the kernel's scale factor this iteration
     std::unique_ptr<Kernel> wide;
     std::array<SE3, kCycle> recent;  // the poses before the last update, newest at it % kCycle
-    int kept = 0;
     for (int it = 0; it < config.max_iterations; ++it) {
         const SE3& T = result.pose;
         for (std::size_t i = 0; i < points.size(); ++i) world[i] = T * points[i];
@@ -63,7 +62,7 @@ RegistrationResult registerScan(const std::vector<Eigen::Vector3d>& points,
         }
         if (!dx.allFinite()) break;
         recent[it % kCycle] = result.pose;
-        kept = std::min(kept + 1, kCycle);
+        const int kept = std::min(it + 1, kCycle);  // poses in `recent`
         result.pose = SE3::exp(dx) * result.pose;
         bool settled = dx.norm() < config.convergence;
         // The newest kept pose is the one just left (that is dx itself); the others are

@@ -17,6 +17,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <ostream>
 #include <string>
 
 #include "core/config_node.hpp"
@@ -34,6 +35,11 @@ struct DriveResult {
     int not_tracked = 0;
     double mean_step_error = 0.0;  // m, per frame
 };
+
+std::ostream& operator<<(std::ostream& os, const DriveResult& r) {
+    return os << r.at_cap << " frames at the cap, " << r.not_tracked << " not tracked, "
+              << r.mean_step_error << " m a frame";
+}
 
 // `reference`: the fraction of the sweep whose pose the pipeline estimates (its
 // preprocess.deskew_reference when it deskews; the sweep's start, the truth's, when not).
@@ -76,8 +82,7 @@ TEST_CASE("the hard simulated drive: the ICP converges where a solver without it
 
     const std::string realtime = test::shippedConfig("realtime.yaml");
     const DriveResult now = drive(realtime, sim);
-    INFO("realtime.yaml: " << now.at_cap << " frames at the cap, " << now.not_tracked
-                           << " not tracked, " << now.mean_step_error << " m a frame");
+    INFO("realtime.yaml: " << now);
     CHECK(now.at_cap <= 1);
     CHECK(now.not_tracked == 0);
     CHECK(now.mean_step_error < 0.01);
@@ -97,13 +102,10 @@ TEST_CASE("the hard simulated drive: the ICP converges where a solver without it
         return file;
     };
     const DriveResult before = drive(pumaIcp("puma_icp_reference.yaml", false), sim);
-    INFO("PUMA's ICP, no cycle stop: " << before.at_cap << " frames at the cap, "
-                                       << before.not_tracked << " not tracked, "
-                                       << before.mean_step_error << " m a frame");
+    INFO("PUMA's ICP, no cycle stop: " << before);
     CHECK(before.at_cap >= 4);
     const DriveResult cycles = drive(pumaIcp("puma_icp.yaml", true), sim);
-    INFO("PUMA's ICP: " << cycles.at_cap << " frames at the cap, " << cycles.not_tracked
-                        << " not tracked, " << cycles.mean_step_error << " m a frame");
+    INFO("PUMA's ICP: " << cycles);
     CHECK(cycles.at_cap <= 1);
     CHECK(cycles.not_tracked == 0);
     std::filesystem::remove_all(dir);
@@ -118,9 +120,7 @@ TEST_CASE("the hard simulated drive: deskewed realtime.yaml converges through a 
     const sim::Simulator sim(c);
     // The poses are those of the middle of each sweep (deskew_reference 0.5).
     const DriveResult turn = drive(test::shippedConfig("kitti/realtime.yaml"), sim, 118, 0.5);
-    INFO("kitti/realtime.yaml in the turn: " << turn.at_cap << " frames at the cap, "
-                                             << turn.not_tracked << " not tracked, "
-                                             << turn.mean_step_error << " m a frame");
+    INFO("kitti/realtime.yaml in the turn: " << turn);
     CHECK(turn.at_cap <= 1);
     CHECK(turn.not_tracked == 0);
     CHECK(turn.mean_step_error < 0.025);  // 17 mm measured; frame_to_map.yaml's is larger
