@@ -2,18 +2,20 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
+#include <memory>
 #include <unordered_map>
 
 #include <meshoptimizer.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
-#include "fusion/detail/surface_index.hpp"
+#include "core/radix_sort.hpp"
+#include "fusion/detail/surface_samples.hpp"
 
 namespace lidarmesh {
 
@@ -23,6 +25,13 @@ namespace {
 constexpr int kMaxAttempts = 6;
 constexpr double kMinSplitTile = 1.0;  // metres: the smallest quarter a kept tile splits into
 
+// SplitMix64's finaliser (Steele et al., OOPSLA 2014): every input bit moves every output bit.
+std::uint64_t mix(std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+
 // The triangle's indices rotated so that the smallest comes first (same winding): two copies
 // of one triangle compare equal, its flipped twin (the other face of a thin wall) does not.
 std::array<int, 3> canonical(const Eigen::Vector3i& t) {
@@ -30,6 +39,35 @@ std::array<int, 3> canonical(const Eigen::Vector3i& t) {
     if (t[1] < t[k]) k = 1;
     if (t[2] < t[k]) k = 2;
     return {t[k], t[(k + 1) % 3], t[(k + 2) % 3]};
+}
+
+// A 64-bit hash of a position's bits (-0.0 as +0.0, which compares equal to it).
+std::uint64_t positionHash(const Eigen::Vector3d& v) {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (int k = 0; k < 3; ++k) {
+        const double x = v[k] == 0.0 ? 0.0 : v[k];
+        std::uint64_t bits;
+        std::memcpy(&bits, &x, sizeof bits);
+        h = mix(h ^ bits);
+    }
+    return h;
+}
+
+std::uint64_t cornersHash(const std::array<int, 3>& t) {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (const int v : t) h = mix(h ^ static_cast<std::uint32_t>(v));
+    return h;
+}
+
+// Calls f(first, last) for each run of equal keys of the sorted pairs.
+template <class F>
+void forEachRun(const std::vector<std::pair<std::uint64_t, int>>& sorted, F&& f) {
+    for (std::size_t first = 0; first < sorted.size();) {
+        std::size_t last = first + 1;
+        while (last < sorted.size() && sorted[last].first == sorted[first].first) ++last;
+        f(first, last);
+        first = last;
+    }
 }
 
 void recomputeNormals(TriangleMesh& mesh, bool vertex_normals) {
@@ -44,52 +82,57 @@ void recomputeNormals(TriangleMesh& mesh, bool vertex_normals) {
 }  // namespace
 
 TriangleMesh weldVertices(const TriangleMesh& mesh) {
-    // By sorting rather than hash tables: a tile batch welds ~1 M vertices, and node-based
-    // tables of them were 113 MB of a realtime.yaml run's peak heap; sorted indices take 4
-    // bytes each. Equal positions end adjacent, lowest index first (stable sort), so each
-    // vertex maps to its first copy as a table of first occurrences would map it. (+0.0 and
-    // -0.0 compare equal under both < and ==.)
+    // By hashes sorted rather than hash tables: a tile batch welds ~1 M vertices, and
+    // node-based tables of them were 113 MB of a realtime.yaml run's peak heap; a radix sort of
+    // (hash, index) takes 16 bytes each, and beat sorting the positions themselves 3 to 1. Equal
+    // positions have equal hashes and end adjacent, lowest index first (the sort is stable), so
+    // each vertex maps to its first copy as a table of first occurrences would map it; within a
+    // run of equal hashes positions are compared exactly. (+0.0 and -0.0 are one position.)
     const std::size_t n = mesh.vertices.size();
     const auto& p = mesh.vertices;
-    std::vector<int> order(n);
-    for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<int>(i);
-    std::stable_sort(order.begin(), order.end(), [&p](int a, int b) {
-        return std::lexicographical_compare(p[a].data(), p[a].data() + 3, p[b].data(),
-                                            p[b].data() + 3);
-    });
+    std::vector<std::pair<std::uint64_t, int>> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = {positionHash(p[i]), static_cast<int>(i)};
+    radixSort(order, [](const std::pair<std::uint64_t, int>& e) { return e.first; });
     std::vector<int> remap(n);
     std::vector<bool> keep(n, false);
-    for (std::size_t k = 0; k < n;) {
-        const int first = order[k];
-        keep[first] = true;
-        std::size_t j = k;
-        for (; j < n && p[order[j]] == p[first]; ++j) remap[order[j]] = first;
-        k = j;
-    }
-    // The triangles' first copies, in their order: sorted by welded corners (canonical
-    // rotation) and then index, the first of each run is kept.
+    forEachRun(order, [&](std::size_t first, std::size_t last) {
+        for (std::size_t k = first; k < last; ++k) {
+            const int v = order[k].second;
+            std::size_t j = first;
+            while (p[order[j].second] != p[v]) ++j;  // stops at k at the latest
+            remap[v] = order[j].second;
+            if (j == k) keep[v] = true;
+        }
+    });
+    // The triangles' first copies, in their order: the same by hash of their welded corners
+    // (canonical rotation), then exactly, lowest index first.
     std::vector<std::array<int, 3>> welded(mesh.triangles.size());
-    std::vector<int> candidates;
+    std::vector<std::pair<std::uint64_t, int>> candidates;
     candidates.reserve(mesh.triangles.size());
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
         const auto& t = mesh.triangles[i];
         const Eigen::Vector3i w(remap[t[0]], remap[t[1]], remap[t[2]]);
         if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) continue;
         welded[i] = canonical(w);
-        candidates.push_back(static_cast<int>(i));
+        candidates.emplace_back(cornersHash(welded[i]), static_cast<int>(i));
     }
-    std::vector<int> sorted = candidates;
-    std::sort(sorted.begin(), sorted.end(), [&welded](int a, int b) {
-        return welded[a] != welded[b] ? welded[a] < welded[b] : a < b;
-    });
     std::vector<bool> first_copy(mesh.triangles.size(), false);
-    for (std::size_t k = 0; k < sorted.size(); ++k) {
-        if (k == 0 || welded[sorted[k]] != welded[sorted[k - 1]]) first_copy[sorted[k]] = true;
+    {
+        std::vector<std::pair<std::uint64_t, int>> sorted = candidates;
+        radixSort(sorted, [](const std::pair<std::uint64_t, int>& e) { return e.first; });
+        forEachRun(sorted, [&](std::size_t first, std::size_t last) {
+            for (std::size_t k = first; k < last; ++k) {
+                const int i = sorted[k].second;
+                std::size_t j = first;
+                while (welded[sorted[j].second] != welded[i]) ++j;
+                if (j == k) first_copy[i] = true;
+            }
+        });
     }
     TriangleMesh out = mesh;
     out.triangles.clear();
     out.triangle_normals.clear();
-    for (const int i : candidates) {
+    for (const auto& [hash, i] : candidates) {
         if (!first_copy[i]) continue;
         const auto& t = mesh.triangles[i];
         out.triangles.emplace_back(remap[t[0]], remap[t[1]], remap[t[2]]);
@@ -103,57 +146,14 @@ TriangleMesh weldVertices(const TriangleMesh& mesh) {
 double sampledDistance(const TriangleMesh& from, const TriangleMesh& to, double limit) {
     if (from.triangles.empty()) return 0.0;
     if (to.triangles.empty()) return std::numeric_limits<double>::infinity();
-    std::vector<Eigen::Vector3d> samples = from.vertices;
-    samples.reserve(from.vertices.size() + 4 * from.triangles.size());
-    for (const auto& t : from.triangles) {
-        const Eigen::Vector3d& a = from.vertices[t[0]];
-        const Eigen::Vector3d& b = from.vertices[t[1]];
-        const Eigen::Vector3d& c = from.vertices[t[2]];
-        samples.push_back((a + b + c) / 3.0);
-        samples.push_back(0.5 * (a + b));
-        samples.push_back(0.5 * (b + c));
-        samples.push_back(0.5 * (c + a));
-    }
+    const std::vector<Eigen::Vector3d> samples =
+        fusion_detail::surfaceSamples(from, fusion_detail::MeshParts(from), nullptr, {});
     Eigen::Vector3d lo = samples.front(), hi = samples.front();
     for (const auto& p : samples) {
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
     }
-    // Cells about as large as the triangles of `to` (the median extent of their boxes), or
-    // twice the limit if that is larger: a 10 cm mesh then tests a few triangles a sample
-    // instead of the ~100 of a 0.5 m cell, and a decimated one with metre-long triangles is
-    // not filed under hundreds of cells each.
-    std::vector<double> extents(to.triangles.size());
-    for (std::size_t i = 0; i < extents.size(); ++i) {
-        const auto& t = to.triangles[i];
-        const Eigen::Vector3d a = to.vertices[t[0]], b = to.vertices[t[1]], c = to.vertices[t[2]];
-        extents[i] = (a.cwiseMax(b).cwiseMax(c) - a.cwiseMin(b).cwiseMin(c)).maxCoeff();
-    }
-    std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
-    const double cell = std::max(2.0 * limit, extents[extents.size() / 2]);
-    std::vector<int> ids(to.triangles.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
-    const fusion_detail::SurfaceIndex index(to, ids, limit, lo, hi, cell);
-    // Once one sample is beyond the limit the answer is +infinity: every task stops.
-    std::atomic<bool> beyond{false};
-    const double worst = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, samples.size(), 4096), 0.0,
-        [&](const tbb::blocked_range<std::size_t>& range, double worst) {
-            if (beyond.load(std::memory_order_relaxed)) return worst;
-            for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                // A sample nearer than the worst so far cannot change the result, so its
-                // search may stop at the first triangle that near (the result stays exact).
-                const double best = index.nearestSquaredDistance(samples[i], worst);
-                if (!std::isfinite(best)) {
-                    beyond.store(true, std::memory_order_relaxed);
-                    return worst;
-                }
-                worst = std::max(worst, best);
-            }
-            return worst;
-        },
-        [](double a, double b) { return std::max(a, b); });
-    return beyond.load() ? std::numeric_limits<double>::infinity() : std::sqrt(worst);
+    return fusion_detail::farthestSample(samples, fusion_detail::distanceIndex(to, limit, lo, hi));
 }
 
 namespace {
@@ -205,6 +205,19 @@ TileResult decimateSingleTile(const TriangleMesh& mesh, const std::vector<int>& 
         meshopt_simplifyScale(positions.data(), local.vertices.size(), 3 * sizeof(float));
     if (!(scale > 0.0F)) return result;
     std::vector<unsigned> out(indices.size());
+    // What the attempts share: the tile's parts, its box (which holds every sample of both
+    // meshes, the candidates' vertices being the tile's own) and its index, built once.
+    const fusion_detail::MeshParts local_parts(local);
+    const bool skip_shared = fusion_detail::MeshParts::fits(local.vertices.size());
+    Eigen::Vector3d lo = local.vertices.front(), hi = lo;
+    for (const auto& p : local.vertices) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    std::unique_ptr<fusion_detail::SurfaceIndex> local_index;
+    const std::vector<bool> every_vertex(local.vertices.size(), true);
+    TriangleMesh candidate;
+    candidate.vertices = local.vertices;
     double target = max_error;
     for (int attempt = 0; attempt < kMaxAttempts; ++attempt, target *= 0.5) {
         ++result.attempts;
@@ -213,16 +226,31 @@ TileResult decimateSingleTile(const TriangleMesh& mesh, const std::vector<int>& 
             3 * sizeof(float), 0, static_cast<float>(target / scale), meshopt_SimplifyLockBorder,
             nullptr);
         if (count == indices.size()) return result;  // nothing to collapse at this target
-        TriangleMesh candidate = local;
         candidate.triangles.clear();
+        std::vector<bool> kept(local.vertices.size(), false);
         for (std::size_t i = 0; i + 2 < count; i += 3) {
             candidate.triangles.emplace_back(static_cast<int>(out[i]), static_cast<int>(out[i + 1]),
                                              static_cast<int>(out[i + 2]));
+            for (std::size_t k = 0; k < 3; ++k) kept[out[i + k]] = true;
         }
-        // A sample beyond max_error rejects the candidate, so the search stops there.
-        const double there = sampledDistance(local, candidate, max_error);
+        // The symmetric sampled distance; samples on both meshes (kept vertices, edges and
+        // triangles) are 0 and left out. A sample beyond max_error rejects the candidate, so
+        // the search stops there.
+        const fusion_detail::MeshParts candidate_parts(candidate);
+        const double there = fusion_detail::farthestSample(
+            fusion_detail::surfaceSamples(local, local_parts,
+                                          skip_shared ? &candidate_parts : nullptr, kept),
+            fusion_detail::distanceIndex(candidate, max_error, lo, hi));
         if (there > max_error) continue;
-        const double error = std::max(there, sampledDistance(candidate, local, max_error));
+        if (!local_index) {
+            local_index = std::make_unique<fusion_detail::SurfaceIndex>(
+                fusion_detail::distanceIndex(local, max_error, lo, hi));
+        }
+        const double back = fusion_detail::farthestSample(
+            fusion_detail::surfaceSamples(candidate, candidate_parts,
+                                          skip_shared ? &local_parts : nullptr, every_vertex),
+            *local_index);
+        const double error = std::max(there, back);
         if (error > max_error) continue;
         result.triangles.clear();
         for (const auto& t : candidate.triangles) {

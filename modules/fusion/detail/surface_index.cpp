@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/radix_sort.hpp"
+
 namespace lidarmesh::fusion_detail {
 
 Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
@@ -31,13 +33,6 @@ Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Ve
     return a + v * ab + w * ac;
 }
 
-std::size_t SurfaceIndex::KeyHash::operator()(const Eigen::Vector3i& v) const {
-    const auto x = static_cast<std::uint32_t>(v.x());
-    const auto y = static_cast<std::uint32_t>(v.y());
-    const auto z = static_cast<std::uint32_t>(v.z());
-    return static_cast<std::size_t>((x * 73856093u) ^ (y * 19349669u) ^ (z * 83492791u));
-}
-
 Eigen::Vector3i SurfaceIndex::cellOf(const Eigen::Vector3d& p) const {
     return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell_)),
                            static_cast<int>(std::floor(p.y() / cell_)),
@@ -47,9 +42,14 @@ Eigen::Vector3i SurfaceIndex::cellOf(const Eigen::Vector3d& p) const {
 SurfaceIndex::SurfaceIndex(const TriangleMesh& mesh, const std::vector<int>& ids, double distance,
                            const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double cell)
     : mesh_(mesh), distance_(distance), cell_(cell > 0.0 ? cell : std::max(2.0 * distance, 0.5)) {
-    const Eigen::Vector3i box_lo = cellOf(lo), box_hi = cellOf(hi);
+    box_lo_ = cellOf(lo);
+    const Eigen::Vector3i box_hi = cellOf(hi);
+    box_size_ = (box_hi - box_lo_).array() + 1;
     ids_ = ids;
     spheres_.resize(ids.size());
+    // (cell key, slot) for every cell a triangle is filed under, then sorted by cell.
+    std::vector<std::pair<std::uint64_t, int>> filed;
+    filed.reserve(2 * ids.size());
     for (std::size_t slot = 0; slot < ids.size(); ++slot) {
         const int id = ids[slot];
         const auto& t = mesh.triangles[id];
@@ -63,24 +63,54 @@ SurfaceIndex::SurfaceIndex(const TriangleMesh& mesh, const std::vector<int>& ids
             t_lo = t_lo.cwiseMin(mesh.vertices[t[k]]);
             t_hi = t_hi.cwiseMax(mesh.vertices[t[k]]);
         }
-        const Eigen::Vector3i a = cellOf(t_lo.array() - distance).cwiseMax(box_lo);
-        const Eigen::Vector3i b = cellOf(t_hi.array() + distance).cwiseMin(box_hi);
+        const Eigen::Vector3i a = cellOf(t_lo.array() - distance).cwiseMax(box_lo_) - box_lo_;
+        const Eigen::Vector3i b = cellOf(t_hi.array() + distance).cwiseMin(box_hi) - box_lo_;
         for (int x = a.x(); x <= b.x(); ++x) {
             for (int y = a.y(); y <= b.y(); ++y) {
                 for (int z = a.z(); z <= b.z(); ++z) {
-                    cells_[Eigen::Vector3i(x, y, z)].push_back(static_cast<int>(slot));
+                    const std::uint64_t key =
+                        (static_cast<std::uint64_t>(x) * static_cast<std::uint64_t>(box_size_.y()) +
+                         static_cast<std::uint64_t>(y)) *
+                            static_cast<std::uint64_t>(box_size_.z()) +
+                        static_cast<std::uint64_t>(z);
+                    filed.emplace_back(key, static_cast<int>(slot));
                 }
             }
         }
     }
+    // Slots stay in order within a cell (the sort is stable), as the lists had them.
+    radixSort(filed, [](const std::pair<std::uint64_t, int>& p) { return p.first; });
+    slots_.reserve(filed.size());
+    for (std::size_t i = 0; i < filed.size(); ++i) {
+        if (i == 0 || filed[i].first != filed[i - 1].first) {
+            cell_keys_.push_back(filed[i].first);
+            cell_start_.push_back(static_cast<std::uint32_t>(i));
+        }
+        slots_.push_back(filed[i].second);
+    }
+    cell_start_.push_back(static_cast<std::uint32_t>(filed.size()));
+}
+
+std::pair<const int*, const int*> SurfaceIndex::cellSlots(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3i c = cellOf(p) - box_lo_;
+    if ((c.array() < 0).any() || (c.array() >= box_size_.array()).any()) return {nullptr, nullptr};
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(c.x()) * static_cast<std::uint64_t>(box_size_.y()) +
+         static_cast<std::uint64_t>(c.y())) *
+            static_cast<std::uint64_t>(box_size_.z()) +
+        static_cast<std::uint64_t>(c.z());
+    const auto it = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), key);
+    if (it == cell_keys_.end() || *it != key) return {nullptr, nullptr};
+    const std::size_t k = static_cast<std::size_t>(it - cell_keys_.begin());
+    return {slots_.data() + cell_start_[k], slots_.data() + cell_start_[k + 1]};
 }
 
 void SurfaceIndex::forEachNear(const Eigen::Vector3d& p,
                                const std::function<void(int)>& visit) const {
-    const auto it = cells_.find(cellOf(p));
-    if (it == cells_.end()) return;
+    const auto [first, last] = cellSlots(p);
     const double d2 = distance_ * distance_;
-    for (const int slot : it->second) {
+    for (const int* s = first; s != last; ++s) {
+        const int slot = *s;
         const int id = ids_[slot];
         const auto& t = mesh_.triangles[id];
         const Eigen::Vector3d q = closestPointOnTriangle(
@@ -92,9 +122,9 @@ void SurfaceIndex::forEachNear(const Eigen::Vector3d& p,
 double SurfaceIndex::nearestSquaredDistance(const Eigen::Vector3d& p, double good_enough) const {
     const double limit = distance_ * distance_;
     double best = std::numeric_limits<double>::infinity();
-    const auto it = cells_.find(cellOf(p));
-    if (it == cells_.end()) return best;
-    for (const int slot : it->second) {
+    const auto [first, last] = cellSlots(p);
+    for (const int* s = first; s != last; ++s) {
+        const int slot = *s;
         // The sphere's distance bounds the triangle's from below: skip what cannot be nearer.
         const Eigen::Vector4d& sphere = spheres_[slot];
         const double gap = (p - sphere.head<3>()).norm() - sphere[3];
@@ -110,11 +140,11 @@ double SurfaceIndex::nearestSquaredDistance(const Eigen::Vector3d& p, double goo
 
 int SurfaceIndex::nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& normal, double min_cos,
                           double max_lateral) const {
-    const auto it = cells_.find(cellOf(p));
-    if (it == cells_.end()) return -1;
+    const auto [first, last] = cellSlots(p);
     double best = distance_ * distance_;
     int best_id = -1;
-    for (const int slot : it->second) {
+    for (const int* s = first; s != last; ++s) {
+        const int slot = *s;
         const int id = ids_[slot];
         if (mesh_.triangle_normals[id].dot(normal) < min_cos) continue;
         const auto& t = mesh_.triangles[id];

@@ -1,11 +1,13 @@
 #pragma once
-// Which triangles of a mesh lie within `distance` of a point: a voxel hash of triangles
-// (each one filed under every cell its bounding box, grown by `distance`, touches) and the
-// exact point-triangle distance (Ericson, "Real-Time Collision Detection", Sec. 5.1.5).
+// Which triangles of a mesh lie within `distance` of a point: a grid of triangles (each one
+// filed under every cell its bounding box, grown by `distance`, touches) and the exact
+// point-triangle distance (Ericson, "Real-Time Collision Detection", Sec. 5.1.5). The grid is
+// flat: the occupied cells' keys sorted, each with its range of one list of triangles (one
+// sort where a hash table of lists made an allocation a cell: that was a third of the
+// decimation's error check, fusion/mesh_decimation.hpp).
 
 #include <cstdint>
 #include <functional>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -44,10 +46,9 @@ public:
                 double max_lateral) const;
 
 private:
-    struct KeyHash {
-        std::size_t operator()(const Eigen::Vector3i& v) const;
-    };
     Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const;
+    // The slots filed under p's cell: [first, last) of slots_, empty outside the box.
+    std::pair<const int*, const int*> cellSlots(const Eigen::Vector3d& p) const;
 
     const TriangleMesh& mesh_;
     double distance_;
@@ -57,7 +58,10 @@ private:
     // cheaper than the exact one).
     std::vector<int> ids_;
     std::vector<Eigen::Vector4d> spheres_;
-    std::unordered_map<Eigen::Vector3i, std::vector<int>, KeyHash> cells_;
+    Eigen::Vector3i box_lo_, box_size_;     // the box's first cell and its extent in cells
+    std::vector<std::uint64_t> cell_keys_;  // occupied cells, sorted
+    std::vector<std::uint32_t> cell_start_; // cell k's slots: [cell_start_[k], cell_start_[k+1])
+    std::vector<int> slots_;
 };
 
 }  // namespace lidarmesh::fusion_detail
