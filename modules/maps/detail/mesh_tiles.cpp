@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include <tbb/parallel_for.h>
+
 #include "core/error.hpp"
 #include "fusion/mesh_decimation.hpp"
 #include "io/atomic_file.hpp"
@@ -271,18 +273,25 @@ TriangleMesh MeshTiles::take(const Eigen::Vector3d& lo, const Eigen::Vector3d& h
 
 void MeshTiles::finalizeFarFrom(const std::vector<Eigen::Vector3d>& positions, double distance,
                                 double max_error) {
-    bool spilled = false;
+    std::vector<std::pair<Key, Tile*>> finals;
     for (auto& [key, tile] : tiles_) {
         if (tile.final) continue;
         const Eigen::Vector2i c = columnOf(key);
         const double x0 = c.x() * size_, y0 = c.y() * size_;
         bool far = true;
         for (const auto& p : positions) far = far && columnDistance(p, x0, y0, size_) > distance;
-        if (!far) continue;
-        tile.final = true;
-        // Coarse vertices (0.24 mm, tile_codec.hpp) take their share of the bound; a bound too
-        // small to share keeps the vertices exact.
-        const bool coarse = max_error >= 2.0 * kCoarseError;
+        if (far) finals.emplace_back(key, &tile);
+    }
+    if (finals.empty()) return;
+    // Coarse vertices (0.24 mm, tile_codec.hpp) take their share of the bound; a bound too
+    // small to share keeps the vertices exact.
+    const bool coarse = max_error >= 2.0 * kCoarseError;
+    // Each tile on its own, so in parallel (each decimation is parallel over its 8 m columns
+    // too): at the end of a drive most tiles become final at once, and one at a time left a
+    // core idle while the largest column of each tile finished.
+    tbb::parallel_for(std::size_t{0}, finals.size(), [&](std::size_t i) {
+        const Key key = finals[i].first;
+        Tile& tile = *finals[i].second;
         if (max_error > 0.0 && !tile.triangles.empty()) {
             // Cut vertices lie on the tile's open border, which the decimation keeps.
             TriangleMesh mesh;
@@ -290,21 +299,23 @@ void MeshTiles::finalizeFarFrom(const std::vector<Eigen::Vector3d>& positions, d
             appendTo(mesh, key, tile, welded, true);
             MeshDecimationConfig decimation;
             decimation.max_error = coarse ? max_error - kCoarseError : max_error;
-            Tile small = tileOf(key, decimateMesh(mesh, decimation), false);
-            small.final = true;
-            tile = std::move(small);
+            tile = tileOf(key, decimateMesh(mesh, decimation), false);
         }
+        tile.final = true;
         tile.encoded = std::make_shared<const EncodedTile>(encodeTile(tile, coarse));
         tile.encoded_bytes = tile.encoded->bytes();
+    });
+    // Written in key order, as before.
+    for (auto& [key, tile_ptr] : finals) {
+        Tile& tile = *tile_ptr;
         if (folder_) {
             spill(key, tile);
-            spilled = true;
         } else {
             static_cast<TileGeometry&>(tile) = TileGeometry{};
             for (const auto& [name, stream] : tile.encoded->attributes) tile.attributes[name];
         }
     }
-    if (spilled) writeIndex();
+    if (folder_) writeIndex();
 }
 
 MeshTiles::Tile MeshTiles::load(Key key, const Tile& tile) const {
