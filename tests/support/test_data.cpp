@@ -2,10 +2,14 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <system_error>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -19,12 +23,38 @@ std::optional<std::filesystem::path> sharedData(const std::string& name) {
     return std::nullopt;
 }
 
+namespace {
+
+// The scratch folders this process made, removed when it exits (ctest runs each test case in
+// a process of its own): left behind, one run of the suite left 2 GB in the temp folder.
+// LIDARMESH_KEEP_SCRATCH=1 keeps them, to look at what a failing test wrote.
+struct ScratchFolders {
+    std::vector<std::filesystem::path> made;
+    ~ScratchFolders() {
+        const char* keep = std::getenv("LIDARMESH_KEEP_SCRATCH");
+        if (keep && std::string(keep) == "1") return;
+        for (const auto& dir : made) {
+            std::error_code ec;
+            std::filesystem::remove_all(dir, ec);
+        }
+    }
+};
+
+ScratchFolders& scratchFolders() {
+    static ScratchFolders folders;
+    return folders;
+}
+
+}  // namespace
+
 std::filesystem::path scratchDir(const std::string& tag) {
     // The process id keeps test cases that ctest runs in parallel out of each other's way.
     const auto dir = std::filesystem::temp_directory_path() /
                      ("lidarmesh_test_" + tag + "_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
+    auto& made = scratchFolders().made;
+    if (std::find(made.begin(), made.end(), dir) == made.end()) made.push_back(dir);
     return dir;
 }
 

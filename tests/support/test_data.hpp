@@ -12,7 +12,8 @@ namespace lidarmesh::test {
 // ../shared/data/<name>, or nullopt after a WARN saying the test is skipped.
 std::optional<std::filesystem::path> sharedData(const std::string& name);
 
-// A fresh empty folder under the system temp dir, named after `tag` and the process.
+// A fresh empty folder under the system temp dir, named after `tag` and the process; removed
+// when the process exits, unless LIDARMESH_KEEP_SCRATCH=1.
 std::filesystem::path scratchDir(const std::string& tag);
 
 // Runs the lidarmesh CLI with `args`, returns its exit code; stdout+stderr go to `output`.
