@@ -9,7 +9,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "core/kdtree.hpp"
+#include "pipelines/view/capped_nearest.hpp"
 
 namespace lidarmesh::view {
 
@@ -98,7 +98,7 @@ Eigen::Vector3d meshOrigin(const TriangleMesh& mesh) {
 }
 
 BrowserMesh makeBrowserLevel(const TriangleMesh& input, const TriangleMesh& mesh,
-                             const KdTree3d* ground_truth, const Eigen::Vector3d& origin,
+                             const CappedNearest* ground_truth, const Eigen::Vector3d& origin,
                              const BrowserMeshOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     BrowserMesh out;
@@ -111,10 +111,7 @@ BrowserMesh makeBrowserLevel(const TriangleMesh& input, const TriangleMesh& mesh
     if (ground_truth && ground_truth->size() > 0 && !mesh.vertices.empty()) {
         error.resize(mesh.vertices.size());
         tbb::parallel_for(std::size_t{0}, mesh.vertices.size(), [&](std::size_t i) {
-            std::size_t nearest = 0;
-            double d2 = 0.0;
-            ground_truth->nearest(mesh.vertices[i], nearest, d2);
-            error[i] = static_cast<float>(std::sqrt(d2));
+            error[i] = static_cast<float>(ground_truth->distance(mesh.vertices[i]));
         });
         out.has_error = true;
     }

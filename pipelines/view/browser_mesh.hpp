@@ -8,7 +8,8 @@
 //   made in the background after the coarse level (seconds for a large mesh), drawn when
 //   the camera stops.
 // Each vertex carries its distance to the ground-truth points where the data has them (as
-// scripts/render_mesh_errors.py measures the mesh: the nearest ground-truth point).
+// scripts/render_mesh_errors.py measures the mesh: the nearest ground-truth point), up to
+// kErrorCap, where the page's colours saturate.
 //
 // A tile on the wire, little endian: uint32 vertex count V, uint32 triangle count T,
 // uint32 1 if errors follow (else 0); float32 x y z [V], float32 error [V] if any,
@@ -26,11 +27,13 @@
 
 #include "core/triangle_mesh.hpp"
 
-namespace lidarmesh {
-class KdTree3d;
-}
-
 namespace lidarmesh::view {
+
+class CappedNearest;
+
+// Errors at and above this distance are sent as this distance: the page's error colours
+// saturate there (web/js/scene_view.js, ERROR_SCALE_M, must agree).
+constexpr double kErrorCap = 0.10;  // m
 
 struct BrowserMeshOptions {
     double max_error = 0.02;                // the fine level's decimation bound [m]; 0 = weld only
@@ -58,7 +61,7 @@ Eigen::Vector3d meshOrigin(const TriangleMesh& mesh);
 // `simplified` (a level of `input`) measured against the ground truth (`ground_truth` may be
 // null) and tiled.
 BrowserMesh makeBrowserLevel(const TriangleMesh& input, const TriangleMesh& simplified,
-                             const KdTree3d* ground_truth, const Eigen::Vector3d& origin,
+                             const CappedNearest* ground_truth, const Eigen::Vector3d& origin,
                              const BrowserMeshOptions& options);
 
 // The points of a point map (map.ply), relative to origin, as float32 x y z.

@@ -20,10 +20,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "core/kdtree.hpp"
 #include "fusion/mesh_decimation.hpp"
 #include "io/mesh_io.hpp"
 #include "io/point_cloud_io.hpp"
+#include "pipelines/view/capped_nearest.hpp"
 #include "pipelines/view/run_files.hpp"
 #include "pipelines/view/run_scans.hpp"
 #include "pipelines/view/safe_path.hpp"
@@ -106,8 +106,8 @@ struct ViewServer::Impl {
         std::string fine_error;  // why the fine level failed, if it did
     };
     struct GroundTruth {
-        std::vector<Eigen::Vector3d> points;
-        std::unique_ptr<KdTree3d> tree;
+        std::unique_ptr<CappedNearest> tree;
+        double read_seconds = 0.0, index_seconds = 0.0;
     };
     std::mutex build_mutex;  // one run's mesh read and made at a time
     std::mutex mesh_mutex;   // guards the maps and the entries' fields
@@ -148,8 +148,11 @@ struct ViewServer::Impl {
             file = fs::path(options.data) / "ground_truth.ply";  // a run in progress, --data
         }
         if (file) {
-            gt->points = readPointCloud(file->string());
-            gt->tree = std::make_unique<KdTree3d>(gt->points);
+            const auto start = std::chrono::steady_clock::now();
+            const std::vector<Eigen::Vector3d> points = readPointCloud(file->string());
+            gt->read_seconds = seconds(start);
+            gt->tree = std::make_unique<CappedNearest>(points, kErrorCap);
+            gt->index_seconds = seconds(start) - gt->read_seconds;
         }
         std::lock_guard<std::mutex> lock(mesh_mutex);
         return ground_truth[dir] = gt;
@@ -188,10 +191,13 @@ struct ViewServer::Impl {
             makeBrowserLevel(*input, coarse, gt->tree.get(), origin, options.mesh));
         entry->read_seconds = seconds(start);
         std::fprintf(stderr,
-                     "lidarmesh view: %s: %zu triangles read in %.1f s, ground truth %.1f s, "
+                     "lidarmesh view: %s: %zu triangles read in %.1f s, ground truth %.1f s "
+                     "(%zu points read in %.1f s, indexed in %.1f s), "
                      "coarse level (%.2f m grid, %zu triangles) %.1f s\n",
-                     file->string().c_str(), input->triangles.size(), read_s, gt_s, cell,
-                     coarse.triangles.size(), entry->read_seconds - read_s - gt_s);
+                     file->string().c_str(), input->triangles.size(), read_s, gt_s,
+                     gt->tree ? gt->tree->size() : std::size_t{0}, gt->read_seconds,
+                     gt->index_seconds, cell, coarse.triangles.size(),
+                     entry->read_seconds - read_s - gt_s);
         {
             std::lock_guard<std::mutex> lock(mesh_mutex);
             meshes[dir] = entry;

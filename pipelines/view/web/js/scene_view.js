@@ -6,7 +6,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { turbo, drawLegend } from './colours.js';
 
 export const BACKGROUND = 0x101418;
-const ERROR_SCALE_M = 0.10; // error colours saturate at 10 cm (render_mesh_errors.py's 3 cm is mid-scale)
+const ERROR_SCALE_M = 0.10; // error colours saturate at 10 cm (render_mesh_errors.py's 3 cm is mid-scale); the server caps errors there (browser_mesh.hpp, kErrorCap)
 
 export class SceneView {
   constructor(container, caption) {
