@@ -36,6 +36,7 @@ find_package(CLI11 REQUIRED)
 find_package(Open3D REQUIRED)
 find_package(OpenVDB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Ceres 2.1 REQUIRED)  # the loop-closure pose graph (modules/loop_closure)
 
 # Third-party headers are SYSTEM so that -Werror judges our code only.
 add_library(lidarmesh_third_party INTERFACE)

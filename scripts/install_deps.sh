@@ -10,7 +10,8 @@
 # the HTTP server of `lidarmesh view`, pipelines/view/; chromium: the browser its test drives
 # headless; npm (with Debian's nodejs), unless an npm is already on PATH (a nodejs of another
 # origin that bundles npm conflicts with Debian's npm package): it installs the page's three.js
-# and the test's puppeteer-core from pipelines/view/web/package-lock.json, see the end).
+# and the test's puppeteer-core from pipelines/view/web/package-lock.json, see the end);
+# libceres-dev: the loop-closure pose graph, optimised on SE(3), modules/loop_closure/).
 # Idempotent: when every package is present it returns in about a second without calling apt.
 # Run as root (or with sudo available).
 set -euo pipefail
@@ -28,6 +29,7 @@ PACKAGES=(
   slurm-wlm munge
   clang libfuzzer-14-dev dpkg-dev
   libcpp-httplib-dev chromium
+  libceres-dev
 )
 if ! command -v npm >/dev/null; then PACKAGES+=(npm); fi
 

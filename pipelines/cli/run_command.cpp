@@ -91,6 +91,14 @@ void addRunCommand(CLI::App& app, Action& action) {
                     e.ate_rmse, e.rpe_t_mean, e.rpe_t_max, e.rpe_r_mean, e.rpe_r_max,
                     e.path_length);
             }
+            if (s.loop_closure) {
+                std::printf("loop closure: %zu loops proposed, %zu accepted", s.loops_found,
+                            s.loops_accepted);
+                if (s.errors_optimized) {
+                    std::printf("; optimised poses: ATE %.4f m", s.errors_optimized->ate_rmse);
+                }
+                std::printf("\n");
+            }
             std::printf("results in %s\n", options->out_dir.c_str());
             return 0;
         };

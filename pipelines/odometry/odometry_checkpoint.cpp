@@ -1,6 +1,7 @@
 // OdometryPipeline's part of a run checkpoint (pipelines/odometry/run_checkpoint.hpp).
 
 #include "core/checkpoint_archive.hpp"
+#include "core/error.hpp"
 #include "core/timings.hpp"
 #include "pipelines/odometry/odometry_pipeline.hpp"
 
@@ -27,6 +28,12 @@ bool loadMap(CheckpointReader& in, Map& map, const char* which) {
 }  // namespace
 
 void OdometryPipeline::saveState(CheckpointWriter& out) const {
+    if (loop_closer_) {
+        // The keyframes, their scans and the pose graph are not in a checkpoint yet.
+        throw ConfigError(
+            "loop_closure: checkpoints (--checkpoint-every, --resume) are not "
+            "supported with loop closure yet; run without them");
+    }
     out.section("odometry");
     out.u64(poses_.size());
     for (const SE3& pose : poses_) out.se3(pose);

@@ -1,6 +1,7 @@
 #include "pipelines/odometry/odometry_pipeline.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <optional>
 
 #include "core/deskew.hpp"
@@ -96,6 +97,11 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
     resolved_["poses"] = config.poses.toYaml();
     // Only when there are any, so that configurations without plugins resolve as before.
     for (const auto& plugin : config.plugins) resolved_["plugins"].push_back(plugin);
+    // Likewise: a configuration without loop_closure resolves (and runs) as before.
+    if (config.loop_closure) {
+        loop_closer_ = std::make_unique<LoopCloser>(*config.loop_closure);
+        resolved_["loop_closure"] = loop_closer_->resolved();
+    }
 
     // Do the stages fit together? Each failure names both sides and what would fit.
     const std::string assoc = typeOf(reg["association"]);
@@ -148,6 +154,19 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
             "metric '" + metric +
             "' needs target normals for frame-to-frame ICP, but normals.type is '" + normals +
             "'; use normals range_image or pca");
+    }
+    if (loop_closer_ && config.poses.groundTruth()) {
+        config.loop_closure->node.fail(
+            "loop_closure needs poses.source: estimated (with ground-truth poses there is no "
+            "drift to correct); remove loop_closure or use poses.source: estimated");
+    }
+    if (loop_closer_ && config.loop_closure->rebuild_map &&
+        !overlaps(map_->provides(), points_kinds)) {
+        config.loop_closure->node["rebuild_map"].fail(
+            "true, but map '" + map + "' is a surface (" + join(map_->provides()) +
+            "), not points that a rebuild from the keyframes "
+            "reproduces; set rebuild_map: false (only the pose graph is corrected) or use "
+            "map: points");
     }
 }
 
@@ -272,7 +291,38 @@ FrameResult OdometryPipeline::processFrame(const Scan& input,
         if (!usesGroundTruthPoses()) previous_->integrate(scan, out.pose);
     }
     poses_.push_back(out.pose);
+    if (loop_closer_) {
+        ScopedTimer t(out.timings, "loop_closure");
+        const Scan& mapped = config_.preprocess.map_points == "source" ? source : scan;
+        const LoopCloser::Update update =
+            loop_closer_->addFrame(poses_.size() - 1, out.pose, mapped);
+        if (update.correct) applyLoopCorrection(update.correction, scan);
+    }
     return out;
+}
+
+void OdometryPipeline::applyLoopCorrection(const SE3& correction, const Scan& scan) {
+    const auto t0 = std::chrono::steady_clock::now();
+    // Let go of the old targets first: a new map at the old one's address must not be taken
+    // for it by an association's cache.
+    association_->setTarget(RegistrationTarget{});
+    frame_to_frame_->setTarget(RegistrationTarget{});
+    map_.reset();
+    map_ = mapRegistry().create(config_.map, default_stage::map);
+    const auto& keyframes = loop_closer_->keyframes();
+    for (const std::size_t k : loop_closer_->keyframesNear(keyframes.size() - 1)) {
+        map_->integrate(loop_closer_->keyframeScan(k), keyframes[k].pose);
+    }
+    for (SE3& pose : poses_) pose = correction * pose;
+    previous_ = mapRegistry().create(config_.bootstrap_map, default_stage::bootstrap_map);
+    previous_->integrate(scan, poses_.back());
+    ++map_rebuilds_;
+    map_rebuild_seconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void OdometryPipeline::finishLoopClosure() {
+    if (loop_closer_) loop_closer_->finish();
 }
 
 }  // namespace lidarmesh

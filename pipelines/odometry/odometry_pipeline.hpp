@@ -15,6 +15,7 @@
 #include "core/scan.hpp"
 #include "core/se3.hpp"
 #include "core/timings.hpp"
+#include "loop_closure/loop_closer.hpp"
 #include "maps/map.hpp"
 #include "normals/normal_estimator.hpp"
 #include "pipelines/odometry/pipeline_config.hpp"
@@ -62,7 +63,18 @@ public:
     const YAML::Node& resolvedConfig() const { return resolved_; }
     static const std::vector<std::string>& stageNames();
     Map& map() { return *map_; }
+    // The poses processFrame returned; with loop_closure.rebuild_map, each optimisation moves
+    // them all into the corrected frame the odometry continues in (poses.txt keeps what was
+    // returned).
     const std::vector<SE3>& poses() const { return poses_; }
+
+    // Loop closure (loop_closure section), or null. finishLoopClosure() runs its last
+    // optimisation; then loopCloser()->optimizedPoses() holds one pose a frame.
+    const LoopCloser* loopCloser() const { return loop_closer_.get(); }
+    void finishLoopClosure();
+    // Rebuilds of the map at corrected poses (rebuild_map) and their time.
+    std::size_t mapRebuilds() const { return map_rebuilds_; }
+    double mapRebuildSeconds() const { return map_rebuild_seconds_; }
 
     // Checkpoints (odometry_checkpoint.cpp): everything the next frame depends on - the poses
     // (the constant-velocity model and the bootstrap count are read from them), the adaptive
@@ -88,6 +100,10 @@ private:
     // The scan motion-compensated as preprocess.deskew says, under `motion` per sweep.
     Scan deskewed(const Scan& scan, const SE3& motion, std::size_t previous) const;
     bool lost(const RegistrationResult& r, const SE3& prediction) const;
+    // After an optimisation with rebuild_map: the map rebuilt from the keyframes near the
+    // sensor at their optimised poses, the bootstrap map from `scan` at its corrected pose, and
+    // every pose moved by `correction`.
+    void applyLoopCorrection(const SE3& correction, const Scan& scan);
 
     PipelineConfig config_;
     YAML::Node resolved_;
@@ -104,6 +120,9 @@ private:
     std::unique_ptr<Map> previous_;
     bool replay_map_ = false, replay_bootstrap_map_ = false;  // loaded without these maps
     bool trace_ = false;
+    std::unique_ptr<LoopCloser> loop_closer_;
+    std::size_t map_rebuilds_ = 0;
+    double map_rebuild_seconds_ = 0.0;
 };
 
 }  // namespace lidarmesh

@@ -46,7 +46,7 @@ std::vector<std::string> pluginPaths(const ConfigNode& node, const std::string& 
 
 PipelineConfig PipelineConfig::fromYaml(const ConfigNode& root, const std::string& relative_to) {
     checkKeys(root, {"preprocess", "normals", "registration", "bootstrap", "tracking", "map",
-                     "poses", "plugins"});
+                     "poses", "plugins", "loop_closure"});
     PipelineConfig c;
     c.plugins = pluginPaths(root["plugins"], relative_to);
     c.preprocess = PreprocessConfig::fromYaml(root["preprocess"]);
@@ -69,6 +69,9 @@ PipelineConfig PipelineConfig::fromYaml(const ConfigNode& root, const std::strin
     c.tracking = TrackingConfig::fromYaml(root["tracking"]);
     c.map = root["map"];
     c.poses = PosesConfig::fromYaml(root["poses"]);
+    if (root["loop_closure"].defined()) {
+        c.loop_closure = LoopClosureConfig::parse(root["loop_closure"]);
+    }
     return c;
 }
 

@@ -12,9 +12,13 @@
 //   tracking:     {min_correspondences, max_jump}
 //   map:          {type: points | ..., ...}
 //   poses:        {source: estimated | ground_truth}
+//   loop_closure: optional: {keyframe_distance, ..., detector: {type: scan_context, ...},
+//                  verifier: {type: icp, ...}, optimizer: {type: ceres_pose_graph, ...}}
+//                  (loop_closure/loop_closure_config.hpp); absent: no loop closure
 //   plugins:      optional: stage plugins to load first, [libmy_stage.so, ...] (plugins.hpp)
 //   base:         optional: another pipeline file that this one changes (config_layers.hpp)
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +26,7 @@
 
 #include "core/config.hpp"
 #include "core/config_node.hpp"
+#include "loop_closure/loop_closure_config.hpp"
 #include "registration/adaptive_gate.hpp"
 #include "registration/gauss_newton.hpp"
 
@@ -111,6 +116,8 @@ struct PipelineConfig {
     TrackingConfig tracking;
     ConfigNode map;
     PosesConfig poses;
+    // Loop closure and pose-graph SLAM; absent unless the YAML has a loop_closure section.
+    std::optional<LoopClosureConfig> loop_closure;
     // Absolute paths of the stage plugins the pipeline loads before it builds its stages.
     std::vector<std::string> plugins;
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -11,10 +12,12 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "io/atomic_file.hpp"
 #include "io/mesh_io.hpp"
 #include "io/point_cloud_io.hpp"
 #include "io/scan_source.hpp"
 #include "io/trajectory_io.hpp"
+#include "loop_closure/loop_evaluation.hpp"
 #include "pipelines/odometry/icp_trace_file.hpp"
 #include "pipelines/odometry/odometry_pipeline.hpp"
 #include "pipelines/odometry/process_memory.hpp"
@@ -82,12 +85,63 @@ private:
     std::size_t seen_ = 0, saved_ = 0;
 };
 
+nlohmann::json odometryErrorsJson(const OdometryErrors& e) {
+    return {{"kitti_t_err_percent", e.kitti_t_err}, {"kitti_r_err_deg_per_100m", e.kitti_r_err},
+            {"kitti_segments", e.segments},         {"ate_rmse_m", e.ate_rmse},
+            {"rpe_t_mean_m", e.rpe_t_mean},         {"rpe_r_mean_deg", e.rpe_r_mean},
+            {"rpe_t_max_m", e.rpe_t_max},           {"rpe_r_max_deg", e.rpe_r_max},
+            {"path_length_m", e.path_length}};
+}
+
+// run.json's loop_closure: what was found and accepted, and what it cost.
+nlohmann::json loopClosureJson(const LoopCloser& closer, const OdometryPipeline& pipeline,
+                               double wall_seconds) {
+    const LoopClosureTimes& t = closer.times();
+    const double total = t.search_s + t.verification_s + t.optimization_s;
+    return {{"keyframes", closer.keyframes().size()},
+            {"loops_found", closer.loops().size()},
+            {"loops_accepted", closer.acceptedLoops()},
+            {"optimizations", t.optimizations},
+            {"search_s", t.search_s},
+            {"verification_s", t.verification_s},
+            {"optimization_s", t.optimization_s},
+            {"map_rebuilds", pipeline.mapRebuilds()},
+            {"map_rebuild_s", pipeline.mapRebuildSeconds()},
+            {"share_of_run", wall_seconds > 0 ? total / wall_seconds : 0.0},
+            {"share_of_run_with_rebuilds",
+             wall_seconds > 0 ? (total + pipeline.mapRebuildSeconds()) / wall_seconds : 0.0}};
+}
+
+// loops.csv: every loop the detector proposed and what the verifier said of it.
+void writeLoopsCsv(const std::string& path, const LoopCloser& closer) {
+    AtomicFile file(path);
+    std::ostream& out = file.stream();
+    out << "query_frame,candidate_frame,query_keyframe,candidate_keyframe,score,yaw_deg,"
+           "inlier_ratio,rmse_m,offset_m,iterations,accepted,reason,optimized\n";
+    char line[512];
+    for (const LoopRecord& l : closer.loops()) {
+        const LoopVerification& v = l.verification;
+        std::snprintf(line, sizeof(line), "%zu,%zu,%zu,%zu,%.6f,%.3f,%.6f,%.6f,%.6f,%d,%d,%s,%d\n",
+                      l.query_frame, l.candidate_frame, l.query_keyframe, l.candidate_keyframe,
+                      l.score, l.yaw * 180.0 / M_PI, v.inlier_ratio, v.rmse, v.offset, v.iterations,
+                      v.accepted ? 1 : 0, v.reason.c_str(), l.optimized ? 1 : 0);
+        out << line;
+    }
+    file.commit();
+}
+
 }  // namespace
 
 RunSummary runSequence(const RunOptions& options) {
     // Everything that can be checked without data is checked first.
     const PipelineConfig config = PipelineConfig::load(options.config_file);
     OdometryPipeline pipeline(config);
+    if (pipeline.loopCloser() && (options.checkpoint_every > 0 || options.resume)) {
+        // The keyframes, their scans and the pose graph are not in a checkpoint yet.
+        throw ConfigError(options.config_file +
+                          ": loop_closure cannot be combined with --checkpoint-every or "
+                          "--resume yet; run without them");
+    }
     if (options.icp_trace && options.resume) {
         // The trace is a diagnosis of whole runs: a resumed run would trace only its tail.
         throw ConfigError("--icp-trace cannot be combined with --resume; run without --resume");
@@ -150,6 +204,7 @@ RunSummary runSequence(const RunOptions& options) {
     // timings.csv: reading the frame, then the pipeline's stages (the whole frame's cost).
     std::vector<std::string> stages{"read"};
     for (const auto& stage : OdometryPipeline::stageNames()) stages.push_back(stage);
+    if (pipeline.loopCloser()) stages.push_back("loop_closure");
     RunWriter writer(options.out_dir, stages);
     writer.writeConfig(pipeline.resolvedConfig());
     pipeline.map().setTileFolder(writer.stagedFolder("mesh_tiles", options.resume));
@@ -276,6 +331,7 @@ RunSummary runSequence(const RunOptions& options) {
         }
     }
     const auto finish_start = std::chrono::steady_clock::now();
+    pipeline.finishLoopClosure();
     pipeline.map().finish();
     const double finish_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - finish_start).count();
@@ -331,12 +387,36 @@ RunSummary runSequence(const RunOptions& options) {
         writeKittiPoses(writer.staged("ground_truth.txt"), truth);
         const OdometryErrors e = evaluateOdometry(estimate, truth);
         summary.errors = e;
-        info["metrics"] = {
-            {"kitti_t_err_percent", e.kitti_t_err}, {"kitti_r_err_deg_per_100m", e.kitti_r_err},
-            {"kitti_segments", e.segments},         {"ate_rmse_m", e.ate_rmse},
-            {"rpe_t_mean_m", e.rpe_t_mean},         {"rpe_r_mean_deg", e.rpe_r_mean},
-            {"rpe_t_max_m", e.rpe_t_max},           {"rpe_r_max_deg", e.rpe_r_max},
-            {"path_length_m", e.path_length}};
+        info["metrics"] = odometryErrorsJson(e);
+    }
+    if (const LoopCloser* closer = pipeline.loopCloser()) {
+        info["loop_closure"] = loopClosureJson(*closer, pipeline, summary.wall_seconds);
+        summary.loop_closure = true;
+        summary.loops_found = closer->loops().size();
+        summary.loops_accepted = closer->acceptedLoops();
+        Trajectory optimized;
+        optimized.poses = closer->optimizedPoses();
+        writeKittiPoses(writer.staged("poses_optimized.txt"), optimized);
+        writeLoopsCsv(writer.staged("loops.csv"), *closer);
+        if (gt) {
+            const OdometryErrors e = evaluateOdometry(optimized, truth);
+            info["metrics_optimized"] = odometryErrorsJson(e);
+            summary.errors_optimized = e;
+            const LoopEvaluation loops = evaluateLoops(*closer, truth.poses);
+            info["loop_closure"]["ground_truth"] = {
+                {"revisit_radius_m", 5.0},
+                {"min_separation_m", 100.0},
+                {"keyframes_with_revisit", loops.keyframes_with_revisit},
+                {"keyframes_closed", loops.keyframes_closed},
+                {"accepted", loops.accepted},
+                {"accepted_true", loops.accepted_true},
+                {"precision", loops.precision},
+                {"recall", loops.recall},
+                {"max_translation_error_m", loops.max_translation_error},
+                {"max_rotation_error_deg", loops.max_rotation_error_deg}};
+        }
+        info["metrics_of"] = {{"metrics", "poses.txt (online)"},
+                              {"metrics_optimized", "poses_optimized.txt (pose graph)"}};
     }
     if (options.checkpoint_every > 0 || options.resume) {
         // Timing and size only: no result depends on them.

@@ -47,6 +47,11 @@ struct RunSummary {
     double wall_seconds = 0.0;
     std::optional<OdometryErrors> errors;  // when the data has ground truth
     std::size_t lost_frames = 0;
+    // With loop_closure: the loops proposed and accepted, and the errors of the optimised
+    // poses (poses_optimized.txt) when the data has ground truth.
+    bool loop_closure = false;
+    std::size_t loops_found = 0, loops_accepted = 0;
+    std::optional<OdometryErrors> errors_optimized;
     // Points the readers left out for NaN / Inf coordinates: in all, scans with any, most in one.
     std::size_t non_finite_dropped = 0, scans_with_non_finite = 0, non_finite_max = 0;
 };

@@ -2,6 +2,9 @@
 
 #include "association/association.hpp"
 #include "fusion/fuser.hpp"
+#include "loop_closure/detector.hpp"
+#include "loop_closure/optimizer.hpp"
+#include "loop_closure/verifier.hpp"
 #include "maps/map.hpp"
 #include "meshing/mesher.hpp"
 #include "normals/normal_estimator.hpp"
@@ -38,6 +41,9 @@ void forEachStageKind(const std::function<void(const StageKindInfo&)>& visit) {
     visit(describe(prunerRegistry()));
     visit(describe(fuserRegistry()));
     visit(describe(mapRegistry()));
+    visit(describe(loopDetectorRegistry()));
+    visit(describe(loopVerifierRegistry()));
+    visit(describe(poseGraphOptimizerRegistry()));
 }
 
 }  // namespace lidarmesh
