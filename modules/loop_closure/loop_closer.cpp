@@ -44,11 +44,13 @@ void LoopCloser::addKeyframe(std::size_t frame, const SE3& pose, const Scan& map
         kf.pose = keyframes_.back().pose * odometry;
         graph_.edges.push_back({kf.id - 1, kf.id, odometry, false});
     }
-    kf.points.reserve(mapped.size());
-    for (const auto& p : mapped.points) kf.points.push_back(p.cast<float>());
-    if (mapped.hasNormals()) {
-        kf.normals.reserve(mapped.size());
-        for (const auto& n : mapped.normals) kf.normals.push_back(n.cast<float>());
+    if (config_.rebuild_map) {  // kept only to rebuild the map from
+        kf.points.reserve(mapped.size());
+        for (const auto& p : mapped.points) kf.points.push_back(p.cast<float>());
+        if (mapped.hasNormals()) {
+            kf.normals.reserve(mapped.size());
+            for (const auto& n : mapped.normals) kf.normals.push_back(n.cast<float>());
+        }
     }
     kf.origin = mapped.origin;
     const Scan coarse = voxelDownsample(mapped, verifier_->voxel());
