@@ -19,7 +19,10 @@ public:
         double loop_sigma_translation = 0.05;      // m
         double loop_sigma_rotation = 0.005;        // rad
         std::string loop_loss = "cauchy";
-        double loop_loss_scale = 1.0;  // in standard deviations
+        // In standard deviations. The trade-off (tests/unit/loop_closure/pose_graph_test.cpp):
+        // a wider loss pulls a single large true correction home, but lets a wrong loop pull
+        // harder (15 m off: 0.45 m of movement at 1, 3.5 m at 3, 14.6 m with no loss).
+        double loop_loss_scale = 1.0;
         int max_iterations = 100;
         template <class V>
         void fields(V& v) {

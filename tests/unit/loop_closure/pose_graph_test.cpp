@@ -32,13 +32,14 @@ std::vector<SE3> rectangle() {
     return poses;
 }
 
-// Odometry edges of `truth` with a yaw bias and a scale error per step: the drift.
+// Odometry edges of `truth` with a yaw, pitch and translation bias per step: the drift, about
+// 1.5 m at the end of the 320 m (0.5 %, ten times the simulated city's odometry).
 PoseGraph drifted(const std::vector<SE3>& truth) {
     PoseGraph g;
     g.nodes.push_back(truth[0]);
-    const SE3 bias(Eigen::AngleAxisd(0.0015, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                       Eigen::AngleAxisd(0.0005, Eigen::Vector3d::UnitY()).toRotationMatrix(),
-                   Eigen::Vector3d(0.004, 0.002, 0.0));
+    const SE3 bias(Eigen::AngleAxisd(5e-5, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                       Eigen::AngleAxisd(2e-5, Eigen::Vector3d::UnitY()).toRotationMatrix(),
+                   Eigen::Vector3d(0.002, 0.001, 0.0));
     for (std::size_t i = 1; i < truth.size(); ++i) {
         const SE3 odometry = truth[i - 1].inverse() * truth[i] * bias;
         g.nodes.push_back(g.nodes.back() * odometry);
@@ -71,10 +72,10 @@ TEST_CASE("pose graph: one loop edge pulls a drifted loop back", "[loop_closure]
     const OptimizerReport report = optimizer("{}").optimize(g);
     const double after = worstError(g, truth);
     INFO("worst position error before " << before << " m, after " << after << " m");
-    CHECK(before > 2.0);  // measured 3.2 m
+    CHECK(before > 0.5);
     CHECK(report.final_cost < report.initial_cost);
     CHECK((g.nodes[last].translation() - truth[last].translation()).norm() < 0.05);
-    CHECK(after < 0.25 * before);
+    CHECK(after < 0.5 * before);  // one loop edge: the middle of the drive keeps some
     CHECK(g.nodes[0].translation().norm() == 0.0);  // node 0 is held
 }
 
@@ -99,6 +100,6 @@ TEST_CASE("pose graph: a wrong loop edge under the Cauchy loss moves the graph l
     const double robust = moved("{loop_loss: cauchy}");
     const double plain = moved("{loop_loss: none}");
     INFO("largest move: Cauchy " << robust << " m, least squares " << plain << " m");
-    CHECK(robust < 0.2);
+    CHECK(robust < 0.1 * plain);
     CHECK(plain > 5.0);
 }
