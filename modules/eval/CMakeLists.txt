@@ -1,1 +1,1 @@
-lidarmesh_module(eval DEPENDS lidarmesh_core TBB::tbb)
+lidarmesh_module(eval DEPENDS lidarmesh_core lidarmesh_raycast TBB::tbb)

@@ -14,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "core/kdtree.hpp"
+#include "eval/doubled_surface.hpp"
 
 namespace lidarmesh {
 
@@ -25,6 +26,13 @@ void MapMetricsConfig::validate(const ConfigNode& node) const {
             truncation_completeness);
     require(far_distance > 0.0, node, "far_distance", "> 0", far_distance);
     require(mesh_samples > 0, node, "mesh_samples", "> 0", mesh_samples);
+    require(ghost_min > 0.0, node, "ghost_min", "> 0 m", ghost_min);
+    require(ghost_max > ghost_min, node, "ghost_max", "> ghost_min", ghost_max);
+    require(ghost_angle >= 0.0 && ghost_angle < 90.0, node, "ghost_angle", "in [0, 90) deg",
+            ghost_angle);
+    require(ghost_patch >= 0.0, node, "ghost_patch", ">= 0 m (0 = a point)", ghost_patch);
+    require(ghost_density >= 0.0, node, "ghost_density", ">= 0 per m^2 (0 = off)",
+            ghost_density);
 }
 
 namespace {
@@ -58,7 +66,8 @@ std::uint64_t spreadBits(std::uint64_t v) {
 }  // namespace
 
 std::vector<Eigen::Vector3d> sampleMeshUniformly(const TriangleMesh& mesh, std::size_t count,
-                                                 unsigned seed) {
+                                                 unsigned seed,
+                                                 std::vector<std::size_t>* triangle_of_sample) {
     mesh.validate("mesh to sample");
     const std::size_t n = mesh.triangles.size();
     // Open3D's sample_points_uniformly: triangle i receives round(N * c_i) - round(N * c_{i-1})
@@ -83,6 +92,7 @@ std::vector<Eigen::Vector3d> sampleMeshUniformly(const TriangleMesh& mesh, std::
                                                         std::llround(N * cumulative[i] / total)));
     }
     std::vector<Eigen::Vector3d> samples(count);
+    if (triangle_of_sample) triangle_of_sample->assign(count, 0);
     const std::uint64_t base = splitMix64(seed);
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -96,6 +106,7 @@ std::vector<Eigen::Vector3d> sampleMeshUniformly(const TriangleMesh& mesh, std::
                     const double s = std::sqrt(unitInterval(splitMix64(base + 2 * j)));
                     const double u = unitInterval(splitMix64(base + 2 * j + 1));
                     samples[j] = (1.0 - s) * a + s * (1.0 - u) * b + s * u * c;
+                    if (triangle_of_sample) (*triangle_of_sample)[j] = i;
                 }
             }
         });
@@ -261,7 +272,14 @@ MapMetrics evaluateMesh(const TriangleMesh& mesh, const std::vector<Eigen::Vecto
         throw DataError("map evaluation: the mesh has no triangle with a positive area (" +
                         std::to_string(mesh.triangles.size()) + " triangles)");
     }
-    return evaluateMap(samples, ground_truth, config);
+    MapMetrics m = evaluateMap(samples, ground_truth, config);
+    if (config.ghost_density > 0.0) {
+        const DoubledSurface d = evaluateDoubledSurface(mesh, config);
+        m.doubled_surface = d.percent;
+        m.doubled_area = d.doubled_area;
+        m.mesh_area = d.mesh_area;
+    }
+    return m;
 }
 
 }  // namespace lidarmesh

@@ -2,7 +2,8 @@
 //   evaluate odometry --est POSES... --gt POSES...   KITTI t_err / r_err (pooled over the
 //                                                   sequences and per length), ATE, RPE
 //   evaluate map --gt CLOUD (--mesh PLY | --cloud FILE)   accuracy, completeness, Chamfer,
-//                                                   precision / recall / F-score, % beyond 3 cm
+//                                                   precision / recall / F-score, % beyond 3 cm,
+//                                                   % of a mesh's area doubled (ghost surfaces)
 
 #include <chrono>
 #include <cstdio>
@@ -95,7 +96,7 @@ struct Override {
 struct MapOptions {
     std::string truth, mesh, cloud, config_file, json;
     Override<double> resolution, threshold, truncation_accuracy, truncation_completeness,
-        far_distance;
+        far_distance, ghost_min, ghost_max, ghost_angle, ghost_patch, ghost_density;
     Override<int> samples, seed;
 };
 
@@ -112,6 +113,11 @@ MapMetricsConfig resolveMapConfig(const MapOptions& o) {
     apply(o.far_distance, c.far_distance);
     apply(o.samples, c.mesh_samples);
     apply(o.seed, c.seed);
+    apply(o.ghost_min, c.ghost_min);
+    apply(o.ghost_max, c.ghost_max);
+    apply(o.ghost_angle, c.ghost_angle);
+    apply(o.ghost_patch, c.ghost_patch);
+    apply(o.ghost_density, c.ghost_density);
     // Checked again with the flags applied, so a bad flag is named like a bad key.
     const std::string origin =
         o.config_file.empty() ? "command line" : o.config_file + " with the command line";
@@ -157,6 +163,12 @@ int evaluateMapFiles(const MapOptions& o) {
     std::printf("F-score       %8.2f %%\n", m.fscore);
     std::printf("beyond %-6g %8.2f %%   of ground-truth points farther from the model\n",
                 config.far_distance, m.far_fraction);
+    if (!o.mesh.empty() && config.ghost_density > 0.0) {
+        std::printf("doubled       %8.2f %%   of the mesh's %.0f m^2 (%.0f m^2) has a parallel "
+                    "surface %g-%g m behind or in front\n",
+                    m.doubled_surface, m.mesh_area, m.doubled_area, config.ghost_min,
+                    config.ghost_max);
+    }
     std::printf("(%.1f s)\n", seconds);
     if (!o.json.empty()) {
         nlohmann::json j = {{"model", o.mesh.empty() ? o.cloud : o.mesh},
@@ -192,7 +204,8 @@ void addMap(CLI::App* parent, Action& action) {
     auto* cmd = parent->add_subcommand(
         "map",
         "accuracy, completeness, Chamfer-L1/L2, precision, recall, F-score (SHINE-Mapping / "
-        "PIN-SLAM protocol, Mai City defaults) and the % of ground truth beyond 3 cm");
+        "PIN-SLAM protocol, Mai City defaults), the % of ground truth beyond 3 cm and, of a "
+        "mesh, the % of its area doubled by a parallel surface 0.1-0.5 m away (ghost walls)");
     auto o = std::make_shared<MapOptions>();
     cmd->add_option("-g,--gt", o->truth, "ground-truth point cloud (.ply, .pcd or KITTI .bin)")
         ->required()
@@ -206,7 +219,8 @@ void addMap(CLI::App* parent, Action& action) {
     cloud->excludes(mesh);
     cmd->add_option("--config", o->config_file,
                     "YAML with the keys resolution, threshold, truncation_accuracy, "
-                    "truncation_completeness, far_distance, mesh_samples, seed")
+                    "truncation_completeness, far_distance, mesh_samples, seed, ghost_min, "
+                    "ghost_max, ghost_angle, ghost_patch, ghost_density")
         ->check(CLI::ExistingFile);
     o->resolution.option =
         cmd->add_option("--resolution", o->resolution.value, "voxel downsampling [m], 0 = none");
@@ -222,6 +236,19 @@ void addMap(CLI::App* parent, Action& action) {
     o->samples.option =
         cmd->add_option("--samples", o->samples.value, "uniform samples on the mesh");
     o->seed.option = cmd->add_option("--seed", o->seed.value, "seed of the mesh sampling");
+    o->ghost_min.option = cmd->add_option("--ghost-min", o->ghost_min.value,
+                                          "doubled surface: nearest second surface [m] (0.1)");
+    o->ghost_max.option = cmd->add_option("--ghost-max", o->ghost_max.value,
+                                          "doubled surface: farthest second surface [m] (0.5)");
+    o->ghost_angle.option =
+        cmd->add_option("--ghost-angle", o->ghost_angle.value,
+                        "doubled surface: largest angle between the two normals [deg] (25)");
+    o->ghost_patch.option = cmd->add_option(
+        "--ghost-patch", o->ghost_patch.value,
+        "doubled surface: the second surface must cover a disc of this radius [m] (0.1)");
+    o->ghost_density.option =
+        cmd->add_option("--ghost-density", o->ghost_density.value,
+                        "doubled surface: samples per m^2 of mesh, 0 = off (20)");
     cmd->add_option("--json", o->json, "also write the metrics to this JSON file");
     cmd->callback([&action, o] {
         if (o->mesh.empty() && o->cloud.empty()) {

@@ -11,6 +11,9 @@ nlohmann::json mapMetricsJson(const MapMetrics& m) {
             {"recall_percent", m.recall},
             {"fscore_percent", m.fscore},
             {"far_percent", m.far_fraction},
+            {"doubled_surface_percent", m.doubled_surface},
+            {"doubled_area_m2", m.doubled_area},
+            {"mesh_area_m2", m.mesh_area},
             {"reconstruction_points", m.reconstruction_points},
             {"ground_truth_points", m.ground_truth_points}};
 }

@@ -54,6 +54,7 @@ const std::vector<MetricInfo>& knownMetrics() {
         {"recall_percent", +1, true},
         {"fscore_percent", +1, true},
         {"far_percent", -1, true},
+        {"doubled_surface_percent", -1, true},
         // consistency.json (eval/map_consistency.hpp: no ground truth needed)
         {"mean_map_entropy", -1, false},
         {"mean_plane_variance_m2", -1, false},

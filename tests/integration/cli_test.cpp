@@ -199,6 +199,32 @@ TEST_CASE("evaluate map: a mesh or a cloud against a ground-truth cloud", "[cli]
     j = nlohmann::json::parse(std::ifstream(dir / "mesh.json"));
     CHECK(j["accuracy_m"].get<double>() == Approx(0.05).margin(0.001));
     CHECK(j["config"]["mesh_samples"] == 200000);
+    // A single square has no ghost; a point map has no doubled-surface figure.
+    CHECK(j["doubled_surface_percent"].get<double>() == 0.0);
+    CHECK(j["mesh_area_m2"].get<double>() == Approx(0.99 * 0.99));
+    CHECK(j["config"]["ghost_max"] == 0.5);
+    CHECK(nlohmann::json::parse(std::ifstream(dir / "cloud.json"))["doubled_surface_percent"]
+              .is_null());
+    // The square and a copy 0.3 m below it: both layers doubled (all but a 0.1 m band at the
+    // edges with the default patch, none beyond --ghost-max).
+    lidarmesh::TriangleMesh two = square, below = square;
+    for (auto& v : below.vertices) v.z() -= 0.3;
+    two.append(below);
+    const std::string t = (dir / "two.ply").string();
+    lidarmesh::writePly(t, two);
+    REQUIRE(runCli("evaluate map --gt " + g + " --mesh " + t + " --samples 10000 --ghost-patch 0 "
+                   "--json " + (dir / "two.json").string(),
+                   &out) == 0);
+    CHECK_THAT(out, Catch::Contains("doubled"));
+    j = nlohmann::json::parse(std::ifstream(dir / "two.json"));
+    CHECK(j["doubled_surface_percent"].get<double>() == Approx(100.0));
+    REQUIRE(runCli("evaluate map --gt " + g + " --mesh " + t +
+                       " --samples 10000 --ghost-max 0.25 --json " + (dir / "two.json").string(),
+                   &out) == 0);
+    j = nlohmann::json::parse(std::ifstream(dir / "two.json"));
+    CHECK(j["doubled_surface_percent"].get<double>() == 0.0);
+    CHECK(runCli("evaluate map --gt " + g + " --mesh " + t + " --ghost-max 0.05", &out) == 2);
+    CHECK_THAT(out, Catch::Contains("ghost_max"));
     // Usage and configuration errors exit 2.
     CHECK(runCli("evaluate map --gt " + g, &out) == 2);
     CHECK_THAT(out, Catch::Contains("--mesh") && Catch::Contains("--cloud"));
