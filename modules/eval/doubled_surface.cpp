@@ -113,10 +113,11 @@ DoubledSurface evaluateDoubledSurface(const TriangleMesh& mesh, const MapMetrics
                 if (covered) doubled[candidates[c] / 2] = 1;
             }
         }
-        out.doubled_samples += static_cast<std::size_t>(std::count(doubled.begin(), doubled.end(), 1));
+        out.doubled_samples +=
+            static_cast<std::size_t>(std::count(doubled.begin(), doubled.end(), 1));
     }
-    out.percent = 100.0 * static_cast<double>(out.doubled_samples) /
-                  static_cast<double>(out.samples);
+    out.percent =
+        100.0 * static_cast<double>(out.doubled_samples) / static_cast<double>(out.samples);
     out.doubled_area = out.percent / 100.0 * out.mesh_area;
     return out;
 }

@@ -31,8 +31,7 @@ void MapMetricsConfig::validate(const ConfigNode& node) const {
     require(ghost_angle >= 0.0 && ghost_angle < 90.0, node, "ghost_angle", "in [0, 90) deg",
             ghost_angle);
     require(ghost_patch >= 0.0, node, "ghost_patch", ">= 0 m (0 = a point)", ghost_patch);
-    require(ghost_density >= 0.0, node, "ghost_density", ">= 0 per m^2 (0 = off)",
-            ghost_density);
+    require(ghost_density >= 0.0, node, "ghost_density", ">= 0 per m^2 (0 = off)", ghost_density);
 }
 
 namespace {

@@ -80,7 +80,7 @@ struct MapMetrics {
     std::size_t reconstruction_points = 0, ground_truth_points = 0;  // after downsampling
     // Of a mesh with ghost_density > 0 (eval/doubled_surface.hpp), else NaN and 0.
     double doubled_surface = std::numeric_limits<double>::quiet_NaN();  // percent of area
-    double doubled_area = 0.0, mesh_area = 0.0;                          // m^2
+    double doubled_area = 0.0, mesh_area = 0.0;                         // m^2
 };
 
 // Area-uniform samples on the triangles (deterministic for a seed): a triangle is drawn with

@@ -164,10 +164,10 @@ int evaluateMapFiles(const MapOptions& o) {
     std::printf("beyond %-6g %8.2f %%   of ground-truth points farther from the model\n",
                 config.far_distance, m.far_fraction);
     if (!o.mesh.empty() && config.ghost_density > 0.0) {
-        std::printf("doubled       %8.2f %%   of the mesh's %.0f m^2 (%.0f m^2) has a parallel "
-                    "surface %g-%g m behind or in front\n",
-                    m.doubled_surface, m.mesh_area, m.doubled_area, config.ghost_min,
-                    config.ghost_max);
+        std::printf(
+            "doubled       %8.2f %%   of the mesh's %.0f m^2 (%.0f m^2) has a parallel "
+            "surface %g-%g m behind or in front\n",
+            m.doubled_surface, m.mesh_area, m.doubled_area, config.ghost_min, config.ghost_max);
     }
     std::printf("(%.1f s)\n", seconds);
     if (!o.json.empty()) {

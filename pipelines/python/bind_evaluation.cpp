@@ -103,7 +103,8 @@ void bindEvaluation(py::module_& m) {
     m.def("evaluate_map", &evaluateMapArrays, py::arg("gt"), py::arg("model"),
           py::arg("config") = py::none(),
           "Accuracy, completeness, Chamfer, F-score (and, of a mesh, doubled_surface_percent) of "
-          "a mesh (vertices, triangles) or an N x 3 cloud against ground-truth points: the dict of `lidarmesh evaluate map --json`. "
+          "a mesh (vertices, triangles) or an N x 3 cloud against ground-truth points: the dict of "
+          "`lidarmesh evaluate map --json`. "
           "config: MapMetricsConfig keys, e.g. {'mesh_samples': 100000}.");
 }
 

@@ -212,8 +212,10 @@ TEST_CASE("evaluate map: a mesh or a cloud against a ground-truth cloud", "[cli]
     two.append(below);
     const std::string t = (dir / "two.ply").string();
     lidarmesh::writePly(t, two);
-    REQUIRE(runCli("evaluate map --gt " + g + " --mesh " + t + " --samples 10000 --ghost-patch 0 "
-                   "--json " + (dir / "two.json").string(),
+    REQUIRE(runCli("evaluate map --gt " + g + " --mesh " + t +
+                       " --samples 10000 --ghost-patch 0 "
+                       "--json " +
+                       (dir / "two.json").string(),
                    &out) == 0);
     CHECK_THAT(out, Catch::Contains("doubled"));
     j = nlohmann::json::parse(std::ifstream(dir / "two.json"));
