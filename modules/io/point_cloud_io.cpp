@@ -1,9 +1,81 @@
 #include "io/point_cloud_io.hpp"
 
+#include <cstdint>
+#include <cstring>
+#include <optional>
+
+#include <tbb/parallel_for.h>
+
+#include "core/scan.hpp"
+#include "io/detail/files.hpp"
+#include "io/detail/ply_header.hpp"
 #include "io/detail/ply_writer.hpp"
+#include "io/detail/scan_checks.hpp"
 #include "io/scan_file.hpp"
 
 namespace lidarmesh {
+
+namespace {
+
+double valueAt(const char* p, io_detail::PlyType type) {
+    using io_detail::PlyType;
+    auto get = [p](auto v) {
+        std::memcpy(&v, p, sizeof v);
+        return static_cast<double>(v);
+    };
+    switch (type) {
+        case PlyType::Int8: return get(std::int8_t{});
+        case PlyType::UInt8: return get(std::uint8_t{});
+        case PlyType::Int16: return get(std::int16_t{});
+        case PlyType::UInt16: return get(std::uint16_t{});
+        case PlyType::Int32: return get(std::int32_t{});
+        case PlyType::UInt32: return get(std::uint32_t{});
+        case PlyType::Float32: return get(float{});
+        case PlyType::Float64: return get(double{});
+    }
+    return 0.0;
+}
+
+// The positions of a binary little-endian PLY whose first element is a vertex element of
+// fixed-size rows (no list property) with x, y and z, read straight from its rows in parallel;
+// nullopt for any other file, which the general reader then reads (and reports on). The
+// general reader keeps every property as a column of doubles first: for a 19.7 M-point ground
+// truth (x y z float64, nx ny nz float32) 944 MB of columns and 2.2 s, where the view server
+// needs only the positions.
+std::optional<std::vector<Eigen::Vector3d>> binaryPlyPositions(const std::string& bytes,
+                                                               const std::string& path) {
+    const io_detail::PlyHeader header = io_detail::parsePlyHeader(path, bytes);
+    if (header.format != io_detail::PlyFormat::BinaryLittleEndian || header.elements.empty())
+        return std::nullopt;
+    const io_detail::PlyElement& vertex = header.elements.front();
+    if (vertex.name != "vertex") return std::nullopt;
+    std::size_t stride = 0;
+    std::size_t offset[3] = {0, 0, 0};
+    io_detail::PlyType type[3] = {};
+    int found = 0;
+    for (const auto& property : vertex.properties) {
+        if (property.is_list) return std::nullopt;
+        for (int a = 0; a < 3; ++a) {
+            if (property.name == std::string(1, "xyz"[a])) {
+                offset[a] = stride;
+                type[a] = property.type;
+                found |= 1 << a;
+            }
+        }
+        stride += io_detail::plySizeOf(property.type);
+    }
+    if (found != 7 || stride == 0) return std::nullopt;
+    if (bytes.size() < header.body_offset + vertex.count * stride) return std::nullopt;
+    std::vector<Eigen::Vector3d> points(vertex.count);
+    const char* body = bytes.data() + header.body_offset;
+    tbb::parallel_for(std::size_t{0}, vertex.count, [&](std::size_t i) {
+        const char* row = body + i * stride;
+        for (int a = 0; a < 3; ++a) points[i][a] = valueAt(row + offset[a], type[a]);
+    });
+    return points;
+}
+
+}  // namespace
 
 void writePointCloudPly(const std::string& path, const std::vector<Eigen::Vector3d>& points,
                         const std::vector<Eigen::Vector3d>* normals,
@@ -12,6 +84,17 @@ void writePointCloudPly(const std::string& path, const std::vector<Eigen::Vector
 }
 
 std::vector<Eigen::Vector3d> readPointCloud(const std::string& path) {
+    if (io_detail::extensionOf(path) == ".ply") {
+        const std::string bytes = io_detail::readFileBytes(path);
+        if (auto points = binaryPlyPositions(bytes, path)) {
+            // The checks every reader applies (at least one point; non-finite ones dropped).
+            Scan scan;
+            scan.points = std::move(*points);
+            io_detail::dropNonFinitePoints(scan, path);
+            return std::move(scan.points);
+        }
+        return parsePlyScan(bytes, path).points;
+    }
     return readScanFile(path).points;
 }
 

@@ -28,24 +28,52 @@ CappedNearest::CappedNearest(const std::vector<Eigen::Vector3d>& points, double 
     for (int a = 0; a < 3; ++a) {
         size_[a] = static_cast<int>(std::floor((hi[a] - lo_[a]) / cap_)) + 1;
     }
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> order(points.size());
-    tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
-        Eigen::Vector3i c;
-        cellOf(points[i], c);
-        order[i] = {keyOf(c), static_cast<std::uint32_t>(i)};
-    });
-    radixSort(order, [](const std::pair<std::uint64_t, std::uint32_t>& e) { return e.first; });
+    // (cell key, point index) packed into one word when both fit (a 600 m drive's 0.1 m cells
+    // and 20 M points take 59 bits), sorted on the key's bits only: half the bytes moved by
+    // each pass of the sort of (key, index) pairs.
+    const std::uint64_t cells = keyOf(size_ - Eigen::Vector3i::Ones()) + 1;
+    int index_bits = 1, key_bits = 1;
+    while ((std::uint64_t{1} << index_bits) < points.size()) ++index_bits;
+    while (key_bits < 64 && (std::uint64_t{1} << key_bits) < cells) ++key_bits;
+    std::vector<std::uint64_t> cell_of(points.size());
+    std::vector<std::uint32_t> index(points.size());
+    if (index_bits + key_bits <= 64) {
+        std::vector<std::uint64_t> packed(points.size());
+        tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
+            Eigen::Vector3i c;
+            cellOf(points[i], c);
+            packed[i] = (keyOf(c) << index_bits) | i;
+        });
+        radixSort(packed, [index_bits](std::uint64_t v) { return v >> index_bits; });
+        const std::uint64_t mask = (std::uint64_t{1} << index_bits) - 1;
+        tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
+            cell_of[i] = packed[i] >> index_bits;
+            index[i] = static_cast<std::uint32_t>(packed[i] & mask);
+        });
+    } else {
+        std::vector<std::pair<std::uint64_t, std::uint32_t>> order(points.size());
+        tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
+            Eigen::Vector3i c;
+            cellOf(points[i], c);
+            order[i] = {keyOf(c), static_cast<std::uint32_t>(i)};
+        });
+        radixSort(order, [](const std::pair<std::uint64_t, std::uint32_t>& e) { return e.first; });
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            cell_of[i] = order[i].first;
+            index[i] = order[i].second;
+        }
+    }
     points_.resize(points.size());
     tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
-        points_[i] = (points[order[i].second] - lo_).cast<float>();
+        points_[i] = (points[index[i]] - lo_).cast<float>();
     });
-    for (std::size_t i = 0; i < order.size(); ++i) {
-        if (i == 0 || order[i].first != order[i - 1].first) {
-            keys_.push_back(order[i].first);
+    for (std::size_t i = 0; i < cell_of.size(); ++i) {
+        if (i == 0 || cell_of[i] != cell_of[i - 1]) {
+            keys_.push_back(cell_of[i]);
             start_.push_back(static_cast<std::uint32_t>(i));
         }
     }
-    start_.push_back(static_cast<std::uint32_t>(order.size()));
+    start_.push_back(static_cast<std::uint32_t>(cell_of.size()));
 }
 
 bool CappedNearest::cellOf(const Eigen::Vector3d& p, Eigen::Vector3i& cell) const {

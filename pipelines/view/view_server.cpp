@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -171,10 +172,12 @@ struct ViewServer::Impl {
             if (it != meshes.end() && it->second->stamp == stamp) return *it->second;
         }
         const auto start = std::chrono::steady_clock::now();
+        // The ground truth (points and their grid: the longest part) meanwhile, on a thread
+        // of its own: read and indexed while the mesh is read and clustered.
+        std::future<std::shared_ptr<const GroundTruth>> gt_future =
+            std::async(std::launch::async, [this, dir] { return groundTruth(dir); });
         auto input = std::make_shared<const TriangleMesh>(readPly(file->string()));
         const double read_s = seconds(start);
-        const auto gt = groundTruth(dir);
-        const double gt_s = seconds(start) - read_s;
         auto entry = std::make_shared<MeshEntry>();
         entry->stamp = stamp;
         const Eigen::Vector3d origin = meshOrigin(*input);
@@ -187,17 +190,20 @@ struct ViewServer::Impl {
             coarse = clusterVertices(*input, cell);
         }
         entry->coarse_cell = cell;
+        const double cluster_s = seconds(start) - read_s;
+        const auto gt = gt_future.get();
+        const double gt_wait_s = seconds(start) - read_s - cluster_s;
         entry->coarse = std::make_shared<BrowserMesh>(
             makeBrowserLevel(*input, coarse, gt->tree.get(), origin, options.mesh));
         entry->read_seconds = seconds(start);
         std::fprintf(stderr,
-                     "lidarmesh view: %s: %zu triangles read in %.1f s, ground truth %.1f s "
-                     "(%zu points read in %.1f s, indexed in %.1f s), "
-                     "coarse level (%.2f m grid, %zu triangles) %.1f s\n",
-                     file->string().c_str(), input->triangles.size(), read_s, gt_s,
+                     "lidarmesh view: %s: %zu triangles read in %.1f s, coarse level (%.2f m "
+                     "grid, %zu triangles) %.1f s; ground truth (%zu points read in %.1f s, "
+                     "indexed in %.1f s, alongside) waited for %.1f s; mesh ready in %.1f s\n",
+                     file->string().c_str(), input->triangles.size(), read_s, cell,
+                     coarse.triangles.size(), cluster_s,
                      gt->tree ? gt->tree->size() : std::size_t{0}, gt->read_seconds,
-                     gt->index_seconds, cell, coarse.triangles.size(),
-                     entry->read_seconds - read_s - gt_s);
+                     gt->index_seconds, gt_wait_s, entry->read_seconds);
         {
             std::lock_guard<std::mutex> lock(mesh_mutex);
             meshes[dir] = entry;

@@ -1,5 +1,10 @@
 // Point cloud PLY round trips and PCD files written by PCL.
+#include <array>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <limits>
 
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
@@ -112,4 +117,51 @@ TEST_CASE("io: a PCD with only NaN points or a bad header is refused", "[io][pcd
     REQUIRE_DATA_ERROR(readScanFile((dir / "short.pcd").string()),
                        Catch::Contains("short.pcd") && Catch::Contains("declares 3 points") &&
                            Catch::Contains("truncated"));
+}
+
+TEST_CASE("io: readPointCloud reads every PLY layout as the scan reader does", "[io][ply]") {
+    // Binary little endian with x y z in any order and type among other properties (read
+    // from the rows directly), big endian, ASCII and a vertex element after another (read by
+    // the general reader): the same points as readScanFile, NaN points left out in both.
+    const fs::path dir = test::scratchDir("io_cloud_layouts");
+    auto write = [&](const std::string& name, const std::string& header, const std::string& body) {
+        const std::string path = (dir / name).string();
+        std::ofstream(path, std::ios::binary) << header << body;
+        return path;
+    };
+    auto le = [](auto v) {
+        std::string s(sizeof v, '\0');
+        std::memcpy(s.data(), &v, sizeof v);
+        return s;
+    };
+    std::string rows;
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const std::vector<std::array<float, 3>> xyz = {{1.5F, -2.0F, 3.25F}, {nan, 0.0F, 0.0F},
+                                                   {-7.0F, 8.5F, 0.125F}};
+    for (const auto& p : xyz) {
+        rows += le(std::uint8_t{7}) + le(p[2]) + le(double{p[0]}) + le(std::int16_t{-3}) + le(p[1]);
+    }
+    const std::string binary = write(
+        "binary.ply",
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty uchar label\n"
+        "property float z\nproperty double x\nproperty short tag\nproperty float y\nend_header\n",
+        rows);
+    const std::string ascii = write(
+        "ascii.ply",
+        "ply\nformat ascii 1.0\nelement camera 1\nproperty float f\nelement vertex 3\n"
+        "property float x\nproperty float y\nproperty float z\nend_header\n",
+        "1\n1.5 -2 3.25\nnan 0 0\n-7 8.5 0.125\n");
+    const std::vector<Eigen::Vector3d> expected = {{1.5, -2.0, 3.25}, {-7.0, 8.5, 0.125}};
+    for (const std::string& path : {binary, ascii}) {
+        INFO(path);
+        CHECK(readPointCloud(path) == expected);
+        CHECK(readScanFile(path).points == expected);
+    }
+    // A body shorter than its rows: the general reader's error, naming the file.
+    const std::string cut = write(
+        "cut.ply",
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty uchar label\n"
+        "property float z\nproperty double x\nproperty short tag\nproperty float y\nend_header\n",
+        rows.substr(0, rows.size() - 5));
+    CHECK_THROWS_WITH(readPointCloud(cut), Catch::Contains("cut.ply"));
 }
