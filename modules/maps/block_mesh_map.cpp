@@ -474,28 +474,35 @@ void BlockMeshMap::releaseScenes() {
 void BlockMeshMap::evictAll() {
     // The drive is over: every block joins the tiles, and every tile is final.
     if (config_.evict_distance <= 0.0) return;
-    // The blocks one tile column at a time, in column order, rather than the window's
-    // mesh welded at once (that was 180-540 MB over the largest per-frame RSS of a city run).
-    // A column's blocks reach its own tiles and their neighbours' (cut vertices), so after
-    // each column the tiles farther than a tile from every column still to come are final.
+    // The blocks a group of 2 x 2 tile columns at a time, in group order, rather than the
+    // window's mesh welded at once (that was 180-540 MB over the largest per-frame RSS of a
+    // city run). A group's blocks reach its own tiles and their neighbours' (cut vertices),
+    // which are taken back and welded with them, so after each group the tiles farther than
+    // a tile from every column still to come are final. Groups, not single columns: each
+    // batch takes back the tiles around it, and column by column every tile was taken and
+    // welded about nine times (a fifth of a 150-frame city run's finish).
+    constexpr int kGroup = 2;
     const double tile = config_.global_mesh.tile;
     const double block = maps_detail::kBlockSize * config_.voxel_size;
-    std::map<std::pair<long, long>, std::vector<BlockKey>> columns;
+    std::map<std::pair<long, long>, std::vector<BlockKey>> groups;
     for (const BlockKey key : volume_->blockKeys()) {
         const Eigen::Vector3d centre =
             (blockCoord(key).cast<double>() + Eigen::Vector3d::Constant(0.5)) * block;
-        columns[{static_cast<long>(std::floor(centre.x() / tile)),
-                 static_cast<long>(std::floor(centre.y() / tile))}]
+        groups[{static_cast<long>(std::floor(centre.x() / (kGroup * tile))),
+                static_cast<long>(std::floor(centre.y() / (kGroup * tile)))}]
             .push_back(key);
     }
-    while (!columns.empty()) {
-        const auto first = columns.begin();
+    while (!groups.empty()) {
+        const auto first = groups.begin();
         std::vector<BlockKey> keys = std::move(first->second);
-        columns.erase(first);
+        groups.erase(first);
         std::vector<Eigen::Vector3d> later;
-        for (const auto& [column, column_keys] : columns) {
-            later.emplace_back((static_cast<double>(column.first) + 0.5) * tile,
-                               (static_cast<double>(column.second) + 0.5) * tile, 0.0);
+        for (const auto& [group, group_keys] : groups) {
+            for (int i = 0; i < kGroup * kGroup; ++i) {
+                later.emplace_back(
+                    (static_cast<double>(group.first * kGroup + i % kGroup) + 0.5) * tile,
+                    (static_cast<double>(group.second * kGroup + i / kGroup) + 0.5) * tile, 0.0);
+            }
         }
         evictBlocks(keys, later, config_.global_mesh.final_distance > 0.0 ? tile : 0.0);
         releaseFreeHeap();
