@@ -16,7 +16,7 @@
 //
 //   node view_browser_test.mjs --lidarmesh BUILD/pipelines/lidarmesh --web pipelines/view/web
 //       --config configs/realtime.yaml --work DIR [--screenshots DIR]
-//   node view_browser_test.mjs --lidarmesh ... --web ... --measure RUN_DIR   (load time, fps)
+//   node view_browser_test.mjs --lidarmesh ... --web ... --measure RUN_DIR [--cold 1]  (load time, fps)
 //   node view_browser_test.mjs --lidarmesh ... --web ... --follow RUN_DIR --screenshots DIR
 //       (a run in progress: its frames, trajectory length and mesh every 5 s until it ends)
 import { spawn, spawnSync } from 'node:child_process';
@@ -136,14 +136,24 @@ function writeAtomically(file, text) {
 }
 
 // --measure RUN: the time until the mesh is drawn and the frames per second while it turns.
+// With --cold, the page is opened as soon as the server listens, as a user who starts the
+// server and opens its page at once: cold_start_s runs from the server's start (the browser
+// already up) until the mesh is drawn.
 async function measure(runDir) {
-  const viewer = await startViewer(runDir);
   const browser = await launch();
-  try {
+  const spawned = Date.now();
+  const viewer = await startViewer(runDir);
+  let prepared = null;
+  if (!args.cold) {
     const t0 = Date.now();
-    const index = await (await fetch(`${viewer.url}api/mesh`)).json();
-    const prepared = (Date.now() - t0) / 1000;
+    await (await fetch(`${viewer.url}api/mesh`)).json();
+    prepared = (Date.now() - t0) / 1000;
+  }
+  try {
+    const opened = Date.now();
     const { page, errors, ready, seconds, fineSeconds } = await open(browser, viewer.url);
+    const cold = args.cold ? (opened - spawned) / 1000 + seconds : null;
+    const index = await (await fetch(`${viewer.url}api/mesh`)).json();
     const figures = await page.evaluate(() => ({
       load: window.lidarmeshView.loadSeconds, module: window.lidarmeshView.moduleSeconds,
       fine: window.lidarmeshView.triangles(0, 'fine'), coarse: window.lidarmeshView.triangles(0, 'coarse'),
@@ -153,7 +163,7 @@ async function measure(runDir) {
     const final = await (await fetch(`${viewer.url}api/mesh`)).json();
     await page.screenshot({ path: path.join(path.resolve(args.screenshots || '.'), 'measure.png') });
     console.log(JSON.stringify({ run: runDir, ready, errors, server_read_and_coarse_s: index.read_and_coarse_s,
-      server_fine_s: final.fine_s, first_mesh_request_s: prepared, page_ready_s: seconds, page_load_s: figures.load, page_module_to_drawn_s: figures.module,
+      server_fine_s: final.fine_s, first_mesh_request_s: prepared, cold_start_s: cold, page_ready_s: seconds, page_load_s: figures.load, page_module_to_drawn_s: figures.module,
       fine_drawn_s: fineSeconds, input_triangles: index.input_triangles, coarse_triangles: figures.coarse,
       fine_triangles: figures.fine, fps_fine: figures.fpsFine, fps_coarse: figures.fpsCoarse,
       drawn_share: figures.stats.drawn, viewport: [figures.stats.width, figures.stats.height] }, null, 1));
