@@ -6,8 +6,10 @@ namespace lidarmesh {
 
 void PointMapAssociation::setTarget(const RegistrationTarget& target) {
     const bool flat = target.has(TargetKind::Points) || !target.voxels;
-    const void* source = flat ? static_cast<const void*>(target.points.get()) : target.voxels.get();
-    if (cloud_ && source == source_ && target.version == version_) return;
+    const std::shared_ptr<const void> source =
+        flat ? std::shared_ptr<const void>(target.points) : std::shared_ptr<const void>(target.voxels);
+    const bool same_source = !source_.owner_before(source) && !source.owner_before(source_);
+    if (cloud_ && source && same_source && target.version == version_) return;
     cloud_ = flat ? target.points : std::make_shared<const PointCloud>(target.voxels->toCloud());
     source_ = source;
     version_ = target.version;

@@ -32,7 +32,10 @@ public:
 private:
     Config config_;
     std::shared_ptr<const PointCloud> cloud_;
-    const void* source_ = nullptr;  // the target's cloud or voxel hash the tree was built from
+    // The target's cloud or voxel hash the tree was built from, held weakly and compared by
+    // owner, not address: a map made after this one was freed may sit at its address with
+    // the same version (a map rebuilt after a loop closure), and must not reuse its tree.
+    std::weak_ptr<const void> source_;
     std::uint64_t version_ = 0;
     std::unique_ptr<KdTree3d> tree_;
 };
