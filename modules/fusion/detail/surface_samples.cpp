@@ -105,7 +105,7 @@ SurfaceIndex distanceIndex(const TriangleMesh& to, double limit, const Eigen::Ve
     double cell = 2.0 * limit;
     if (!extents.empty()) {
         std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
-        cell = std::max(cell, extents[extents.size() / 2]);
+        cell = std::max(cell, 2.0 * extents[extents.size() / 2]);
     }
     std::vector<int> ids(to.triangles.size());
     for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);

@@ -44,10 +44,11 @@ std::vector<Eigen::Vector3d> surfaceSamples(const TriangleMesh& from, const Mesh
                                             const MeshParts* other,
                                             const std::vector<bool>& from_vertex_shared);
 
-// The index of `to`'s triangles for queries within `limit` inside [lo, hi], its cells about as
-// large as the triangles (the median extent of their boxes), or 2 limit if that is larger: a
-// 10 cm mesh then tests a few triangles a sample instead of the ~100 of a 0.5 m cell, and a
-// decimated one with metre-long triangles is not filed under hundreds of cells each.
+// The index of `to`'s triangles for queries within `limit` inside [lo, hi], its cells twice
+// the triangles' median extent (of their boxes), or 2 limit if that is larger: a 10 cm mesh
+// then tests a few triangles a sample instead of the ~100 of a 0.5 m cell, and a decimated one
+// with metre-long triangles is not filed under hundreds of cells each. Twice rather than once
+// the extent files each triangle under fewer cells: the decimation 5 % faster (3x: no faster).
 SurfaceIndex distanceIndex(const TriangleMesh& to, double limit, const Eigen::Vector3d& lo,
                            const Eigen::Vector3d& hi);
 
