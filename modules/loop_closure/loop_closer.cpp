@@ -44,13 +44,18 @@ void LoopCloser::addKeyframe(std::size_t frame, const SE3& pose, const Scan& map
         kf.pose = keyframes_.back().pose * odometry;
         graph_.edges.push_back({kf.id - 1, kf.id, odometry, false});
     }
-    if (config_.rebuild_map) {  // kept only to rebuild the map from
-        kf.points.reserve(mapped.size());
-        for (const auto& p : mapped.points) kf.points.push_back(p.cast<float>());
-        if (mapped.hasNormals()) {
-            kf.normals.reserve(mapped.size());
-            for (const auto& n : mapped.normals) kf.normals.push_back(n.cast<float>());
+    if (config_.rebuild_map || config_.rebuild_mesh) {  // kept only to rebuild the map from
+        const auto t0 = std::chrono::steady_clock::now();
+        Scan reduced;
+        if (keep_) reduced = keep_(mapped);
+        const Scan& kept = keep_ ? reduced : mapped;
+        kf.points.reserve(kept.size());
+        for (const auto& p : kept.points) kf.points.push_back(p.cast<float>());
+        if (kept.hasNormals()) {
+            kf.normals.reserve(kept.size());
+            for (const auto& n : kept.normals) kf.normals.push_back(n.cast<float>());
         }
+        times_.keep_s += secondsSince(t0);
     }
     kf.origin = mapped.origin;
     const Scan coarse = voxelDownsample(mapped, verifier_->voxel());

@@ -10,6 +10,7 @@
 // as it is and only optimizedPoses() are corrected.
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,7 @@ struct LoopClosureTimes {
     double search_s = 0.0;        // descriptors and candidate search
     double verification_s = 0.0;  // registration of the candidates
     double optimization_s = 0.0;  // the pose graph solves
+    double keep_s = 0.0;          // keyframe scans kept for a rebuild (rebuild_map, rebuild_mesh)
     std::size_t optimizations = 0;
 };
 
@@ -59,6 +61,9 @@ public:
     // After frame `frame` is registered at `pose` (in the caller's current frame), with the
     // scan its map integrated (sensor frame).
     Update addFrame(std::size_t frame, const SE3& pose, const Scan& mapped);
+    // With rebuild_map or rebuild_mesh a keyframe keeps its mapped scan, or what `keep` makes
+    // of it (the map's keyframeScan(): the rays a TSDF casts); set before the first frame.
+    void keepScansAs(std::function<Scan(const Scan&)> keep) { keep_ = std::move(keep); }
     // A last optimisation when loops were added since the last one.
     void finish();
 
@@ -82,6 +87,7 @@ private:
     std::unique_ptr<LoopDetector> detector_;
     std::unique_ptr<LoopVerifier> verifier_;
     std::unique_ptr<PoseGraphOptimizer> optimizer_;
+    std::function<Scan(const Scan&)> keep_;
     YAML::Node resolved_;
 
     std::vector<Keyframe> keyframes_;

@@ -9,6 +9,8 @@
 //                               # is optimised at once; nearer ones wait for the run's end
 //     rebuild_map: true         # after an optimisation, rebuild the map from the keyframes
 //     rebuild_radius: 100.0     # ... within this distance of the sensor
+//     rebuild_mesh: false       # at the end, re-fuse the surface map from every keyframe at
+//                               # its optimised pose (maps that can: tsdf_blocks)
 //     detector:  {type: scan_context, ...}
 //     verifier:  {type: icp, ...}
 //     optimizer: {type: ceres_pose_graph, ...}
@@ -23,6 +25,7 @@ struct LoopClosureConfig : Config<LoopClosureConfig> {
     double optimize_above = 0.05;    // m
     bool rebuild_map = true;
     double rebuild_radius = 100.0;  // m
+    bool rebuild_mesh = false;
     ConfigNode detector, verifier, optimizer;
     ConfigNode node;  // the section itself, for errors found when the pipeline is built
 
@@ -34,6 +37,9 @@ struct LoopClosureConfig : Config<LoopClosureConfig> {
         v("rebuild_map", rebuild_map,
           "rebuild the map from the keyframes at their corrected poses after an optimisation");
         v("rebuild_radius", rebuild_radius, "keyframes within this of the sensor rebuild it [m]");
+        v("rebuild_mesh", rebuild_mesh,
+          "at the end of the run, re-fuse the surface map (tsdf_blocks) from every keyframe at "
+          "its optimised pose: mesh.ply is that mesh");
     }
     void validate(const ConfigNode& node) const {
         require(keyframe_distance > 0.0, node, "keyframe_distance", "> 0", keyframe_distance);

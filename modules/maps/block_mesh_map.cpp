@@ -184,6 +184,11 @@ void BlockMeshMap::evictFarBlocks(double distance) {
             keys.push_back(key);
         }
     }
+    evictLeaving(keys, {origin_}, config_.global_mesh.final_distance);
+}
+
+void BlockMeshMap::evictLeaving(const std::vector<BlockKey>& keys,
+                                std::vector<Eigen::Vector3d> positions, double final_distance) {
     // Pending changes first: what leaves is the surface of the TSDF as it is now. So are the
     // pending blocks whose cells read an evicted block's samples (a block reads its +x, +y, +z
     // neighbours' and `margin` more each way): they can no longer change, but a block due
@@ -205,7 +210,78 @@ void BlockMeshMap::evictFarBlocks(double distance) {
     }
     for (const BlockKey key : due) pending_.erase(key);
     remesh(due);
-    evictBlocks(keys, {origin_}, config_.global_mesh.final_distance);
+    evictBlocks(keys, std::move(positions), final_distance);
+}
+
+Scan BlockMeshMap::keyframeScan(const Scan& scan) const {
+    maps_detail::IntegrationPoints rays;
+    rays.select(scan, SE3::identity(), config_.max_range, config_.integration_voxel,
+                config_.min_cosine < 1.0);
+    Scan out;
+    out.points = rays.points();
+    out.normals = rays.normals();
+    out.origin = scan.origin;
+    return out;
+}
+
+void BlockMeshMap::rebuildSurface(const std::vector<SE3>& poses,
+                                  const std::function<Scan(std::size_t)>& scan_of) {
+    rebuilding_ = true;
+    // The last keyframe that comes near each 8 m column (x-y), within evict_distance of any
+    // point of it: a block whose chunk centre lies in a column no later keyframe comes near
+    // can leave.
+    constexpr double kCell = 8.0;
+    constexpr std::int64_t kBias = 1 << 30;
+    auto cellOf = [](const Eigen::Vector3d& p) {
+        return std::pair<std::int64_t, std::int64_t>(
+            static_cast<std::int64_t>(std::floor(p.x() / kCell)),
+            static_cast<std::int64_t>(std::floor(p.y() / kCell)));
+    };
+    auto cellKey = [](std::int64_t x, std::int64_t y) {
+        return (static_cast<std::uint64_t>(x + kBias) << 32) |
+               static_cast<std::uint64_t>((y + kBias) & 0xffffffff);
+    };
+    const bool evict = config_.evict_distance > 0.0;
+    std::unordered_map<std::uint64_t, std::size_t> last_near;
+    if (evict) {
+        const double reach = config_.evict_distance + kCell * std::sqrt(0.5);
+        const auto r = static_cast<std::int64_t>(std::ceil(reach / kCell)) + 1;
+        for (std::size_t k = 0; k < poses.size(); ++k) {
+            const Eigen::Vector3d p = poses[k].translation();
+            const auto [cx, cy] = cellOf(p);
+            for (std::int64_t x = cx - r; x <= cx + r; ++x) {
+                for (std::int64_t y = cy - r; y <= cy + r; ++y) {
+                    const double dx = (static_cast<double>(x) + 0.5) * kCell - p.x();
+                    const double dy = (static_cast<double>(y) + 0.5) * kCell - p.y();
+                    if (std::hypot(dx, dy) <= reach) last_near[cellKey(x, y)] = k;
+                }
+            }
+        }
+    }
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+        const Scan scan = scan_of(k);
+        origin_ = poses[k] * scan.origin;
+        // The keyframe's rays are already selected (keyframeScan): each is cast as it is.
+        rays_->select(scan, poses[k], 0.0, 0.0, config_.min_cosine < 1.0);
+        maps_detail::TsdfVolume::BlockChanges changed;
+        arena_->execute([&] {
+            volume_->integrate(rays_->points(), rays_->normals(), origin_, margin(), changed);
+        });
+        for (const auto& [key, c] : changed) pending_[key] = kDue;
+        if (!evict || (k + 1) % kEvictEvery != 0 || k + 1 == poses.size()) continue;
+        std::vector<BlockKey> keys;
+        for (const BlockKey key : volume_->blockKeys()) {
+            const auto [x, y] = cellOf(chunkCentre(chunkOf(key)));
+            const auto it = last_near.find(cellKey(x, y));
+            if (it == last_near.end() || it->second <= k) keys.push_back(key);
+        }
+        // Tiles become final once no later keyframe comes within final_distance.
+        std::vector<Eigen::Vector3d> later;
+        for (std::size_t j = k + 1; j < poses.size(); ++j) later.push_back(poses[j].translation());
+        evictLeaving(keys, std::move(later), config_.global_mesh.final_distance);
+        releaseFreeHeap();
+    }
+    integrated_ += poses.size();
 }
 
 void BlockMeshMap::evictBlocks(const std::vector<BlockKey>& keys,
@@ -303,6 +379,7 @@ void BlockMeshMap::replaceBlock(BlockKey key, maps_detail::BlockMesh mesh) {
         count += has ? 1 : -1;
         if (count == 0) chunk_blocks_.erase(chunk);
     }
+    if (rebuilding_) return;  // no scene to bring up to date
     for (auto& slot : slots_) slot->stale.insert(chunk);
 }
 
@@ -399,8 +476,8 @@ void BlockMeshMap::report(const SceneSlot& slot) {
     UpdateReport& r = next_report_;
     r.pending = pending_.size();
     r.blocks = blocks_.size();
-    r.chunks = slot.scene->numBlocks();
-    r.triangles = slot.scene->numTriangles();
+    r.chunks = slot.scene ? slot.scene->numBlocks() : 0;  // none while rebuilding
+    r.triangles = slot.scene ? slot.scene->numTriangles() : 0;
     std::size_t meshes = 0;
     for (const auto& [key, block] : blocks_) meshes += block.memoryBytes();
     r.evicted = evicted_;
@@ -449,7 +526,7 @@ void BlockMeshMap::finish() {
     next_report_.extraction_ms = msSince(start);
     start = std::chrono::steady_clock::now();
     // With eviction the scenes are gone (above): nothing to bring up to date.
-    if (config_.evict_distance <= 0.0) syncScene(*slots_[front_]);
+    if (config_.evict_distance <= 0.0 && !rebuilding_) syncScene(*slots_[front_]);
     next_report_.commit_ms = msSince(start);
     next_report_.remeshed = keys.size();
     report(*slots_[front_]);

@@ -187,6 +187,17 @@ public:
     bool writeMesh(const std::string& path) const override;
     void setTileFolder(const std::string& folder) override;
 
+    // loop_closure.rebuild_mesh: a keyframe keeps the rays this map casts (its points within
+    // max_range, one a voxel of integration_voxel, in the sensor frame), and rebuildSurface()
+    // fuses them at the corrected poses into this fresh map without any scene or per-scan
+    // re-meshing: each block is meshed once, when it leaves the TSDF or at finish(). Knowing
+    // every pose, a block leaves only once no later keyframe comes within evict_distance of
+    // it, so a place the drive returns to is one volume, fused from both visits.
+    bool rebuildsSurface() const override { return true; }
+    Scan keyframeScan(const Scan& scan) const override;
+    void rebuildSurface(const std::vector<SE3>& poses,
+                        const std::function<Scan(std::size_t)>& scan_of) override;
+
     // The TSDF's marching cubes from scratch: every block re-meshed (what the blocks kept
     // incrementally must equal).
     TriangleMesh extractAll() const;
@@ -215,6 +226,11 @@ private:
     // Moves the blocks farther than `distance` from origin_ out of the TSDF into the tiles;
     // then finalises the tiles beyond final_distance.
     void evictFarBlocks(double distance);
+    // Moves `keys` out of the TSDF into the tiles, re-meshing first the pending blocks that
+    // read their samples; then the tiles farther than final_distance from every one of
+    // `positions` become final.
+    void evictLeaving(const std::vector<maps_detail::BlockKey>& keys,
+                      std::vector<Eigen::Vector3d> positions, double final_distance);
     // finish(), with nothing pending and the scenes released: with evict_distance > 0, every
     // block, every tile final.
     void evictAll();
@@ -267,6 +283,7 @@ private:
     maps_detail::MeshTiles::Sizes tile_sizes_;  // guarded by tiles_mutex_
     std::size_t evicted_ = 0;
     std::uint64_t integrated_ = 0;
+    bool rebuilding_ = false;  // rebuildSurface(): no scene is kept
 };
 
 }  // namespace lidarmesh

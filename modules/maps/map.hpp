@@ -4,6 +4,7 @@
 // and offers a registration target for the next scan.
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -59,6 +60,19 @@ public:
     // as mesh_tiles.partial until the run is complete. Callers without an output folder
     // (benchmarks, Python) do not call it.
     virtual void setTileFolder(const std::string& /*folder*/) {}
+
+    // The surface rebuilt at corrected poses at the end of a run (loop_closure.rebuild_mesh).
+    // A map that can do so more cheaply than integrate() returns true: keyframeScan() is what
+    // a keyframe keeps of a scan this map integrates (sensor frame; e.g. only the rays it
+    // would cast), and rebuildSurface() integrates such scans at `poses`, in order, into this
+    // fresh map, knowing every pose in advance and keeping no registration target; finish()
+    // then completes its mesh. The defaults keep the scan and integrate() it.
+    virtual bool rebuildsSurface() const { return false; }
+    virtual Scan keyframeScan(const Scan& scan) const { return scan; }
+    virtual void rebuildSurface(const std::vector<SE3>& poses,
+                                const std::function<Scan(std::size_t)>& scan_of) {
+        for (std::size_t k = 0; k < poses.size(); ++k) integrate(scan_of(k), poses[k]);
+    }
 
     // Checkpoints (lidarmesh run --checkpoint-every K, --resume). A map that returns true
     // saves its whole state, and a map of the same configuration load()s it and continues

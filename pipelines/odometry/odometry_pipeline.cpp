@@ -168,6 +168,16 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config) : config_(confi
             "reproduces; set rebuild_map: false (only the pose graph is corrected) or use "
             "map: points");
     }
+    if (loop_closer_ && config.loop_closure->rebuild_mesh) {
+        if (!map_->rebuildsSurface()) {
+            config.loop_closure->node["rebuild_mesh"].fail(
+                "true, but map '" + map +
+                "' cannot re-fuse its surface from keyframes; set rebuild_mesh: false or use "
+                "map: tsdf_blocks");
+        }
+        // A keyframe keeps only what the map would integrate of its scan.
+        loop_closer_->keepScansAs([this](const Scan& s) { return map_->keyframeScan(s); });
+    }
 }
 
 bool OdometryPipeline::lost(const RegistrationResult& r, const SE3& prediction) const {
@@ -322,7 +332,35 @@ void OdometryPipeline::applyLoopCorrection(const SE3& correction, const Scan& sc
 }
 
 void OdometryPipeline::finishLoopClosure() {
-    if (loop_closer_) loop_closer_->finish();
+    if (!loop_closer_) return;
+    loop_closer_->finish();
+    // Without an optimisation the keyframes are where the online map put them.
+    if (loop_closer_->config().rebuild_mesh && loop_closer_->times().optimizations > 0) {
+        rebuildMesh();
+    }
+}
+
+void OdometryPipeline::rebuildMesh() {
+    const auto t0 = std::chrono::steady_clock::now();
+    association_->setTarget(RegistrationTarget{});
+    frame_to_frame_->setTarget(RegistrationTarget{});
+    map_.reset();  // first: the online map's TSDF and tiles need not sit beside the new ones
+    map_ = mapRegistry().create(config_.map, default_stage::map);
+    if (!tile_folder_.empty()) map_->setTileFolder(tile_folder_);
+    const auto& keyframes = loop_closer_->keyframes();
+    std::vector<SE3> poses;
+    poses.reserve(keyframes.size());
+    for (const Keyframe& kf : keyframes) poses.push_back(kf.pose);
+    map_->rebuildSurface(poses, [&](std::size_t k) { return loop_closer_->keyframeScan(k); });
+    map_->finish();
+    mesh_rebuild_keyframes_ = keyframes.size();
+    mesh_rebuild_seconds_ =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void OdometryPipeline::setTileFolder(const std::string& folder) {
+    tile_folder_ = folder;
+    map_->setTileFolder(folder);
 }
 
 }  // namespace lidarmesh

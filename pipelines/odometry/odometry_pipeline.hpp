@@ -50,6 +50,9 @@ public:
     // Builds every stage and checks that they fit together; a ConfigError otherwise. No data
     // is touched here.
     explicit OdometryPipeline(const PipelineConfig& config);
+    // Not moved: the loop closer keeps a callback into this pipeline's map.
+    OdometryPipeline(OdometryPipeline&&) = delete;
+    OdometryPipeline& operator=(OdometryPipeline&&) = delete;
 
     // `ground_truth` is the frame's pose (sensor to world, relative to the first frame) when
     // the data has one; with poses.source: ground_truth it replaces registration, and a
@@ -75,6 +78,13 @@ public:
     // Rebuilds of the map at corrected poses (rebuild_map) and their time.
     std::size_t mapRebuilds() const { return map_rebuilds_; }
     double mapRebuildSeconds() const { return map_rebuild_seconds_; }
+    // loop_closure.rebuild_mesh: finishLoopClosure() replaced the map by one fused from the
+    // keyframes at their optimised poses, and finished it; the keyframes it fused (0: the
+    // online map was kept, as when no loop was accepted) and the time, finish() included.
+    std::size_t meshRebuildKeyframes() const { return mesh_rebuild_keyframes_; }
+    double meshRebuildSeconds() const { return mesh_rebuild_seconds_; }
+    // The map's tile folder (Map::setTileFolder), kept for a map rebuilt at the end.
+    void setTileFolder(const std::string& folder);
 
     // Checkpoints (odometry_checkpoint.cpp): everything the next frame depends on - the poses
     // (the constant-velocity model and the bootstrap count are read from them), the adaptive
@@ -104,6 +114,9 @@ private:
     // sensor at their optimised poses, the bootstrap map from `scan` at its corrected pose, and
     // every pose moved by `correction`.
     void applyLoopCorrection(const SE3& correction, const Scan& scan);
+    // rebuild_mesh, after the last optimisation: a fresh map fused from every keyframe at its
+    // optimised pose (Map::rebuildSurface) and finished, in place of the online one.
+    void rebuildMesh();
 
     PipelineConfig config_;
     YAML::Node resolved_;
@@ -123,6 +136,9 @@ private:
     std::unique_ptr<LoopCloser> loop_closer_;
     std::size_t map_rebuilds_ = 0;
     double map_rebuild_seconds_ = 0.0;
+    std::size_t mesh_rebuild_keyframes_ = 0;
+    double mesh_rebuild_seconds_ = 0.0;
+    std::string tile_folder_;
 };
 
 }  // namespace lidarmesh

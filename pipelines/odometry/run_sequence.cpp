@@ -98,7 +98,11 @@ nlohmann::json loopClosureJson(const LoopCloser& closer, const OdometryPipeline&
                                double wall_seconds) {
     const LoopClosureTimes& t = closer.times();
     const double total = t.search_s + t.verification_s + t.optimization_s;
-    return {{"keyframes", closer.keyframes().size()},
+    // Every correction of the map: point-map rebuilds, the keyframe scans kept for them, and
+    // the surface re-fused at the end.
+    const double corrections =
+        pipeline.mapRebuildSeconds() + t.keep_s + pipeline.meshRebuildSeconds();
+    nlohmann::json out = {{"keyframes", closer.keyframes().size()},
             {"loops_found", closer.loops().size()},
             {"loops_accepted", closer.acceptedLoops()},
             {"optimizations", t.optimizations},
@@ -109,7 +113,18 @@ nlohmann::json loopClosureJson(const LoopCloser& closer, const OdometryPipeline&
             {"map_rebuild_s", pipeline.mapRebuildSeconds()},
             {"share_of_run", wall_seconds > 0 ? total / wall_seconds : 0.0},
             {"share_of_run_with_rebuilds",
-             wall_seconds > 0 ? (total + pipeline.mapRebuildSeconds()) / wall_seconds : 0.0}};
+             wall_seconds > 0 ? (total + corrections) / wall_seconds : 0.0}};
+    if (closer.config().rebuild_map || closer.config().rebuild_mesh) {
+        out["keyframe_scans_s"] = t.keep_s;
+        std::size_t points = 0;
+        for (const Keyframe& kf : closer.keyframes()) points += kf.points.size();
+        out["keyframe_scan_points"] = points;
+    }
+    if (closer.config().rebuild_mesh) {
+        out["mesh_rebuild_keyframes"] = pipeline.meshRebuildKeyframes();
+        out["mesh_rebuild_s"] = pipeline.meshRebuildSeconds();
+    }
+    return out;
 }
 
 // loops.csv: every loop the detector proposed and what the verifier said of it.
@@ -207,7 +222,7 @@ RunSummary runSequence(const RunOptions& options) {
     if (pipeline.loopCloser()) stages.push_back("loop_closure");
     RunWriter writer(options.out_dir, stages);
     writer.writeConfig(pipeline.resolvedConfig());
-    pipeline.map().setTileFolder(writer.stagedFolder("mesh_tiles", options.resume));
+    pipeline.setTileFolder(writer.stagedFolder("mesh_tiles", options.resume));
     const auto start = std::chrono::steady_clock::now();
     Progress progress("run", end - options.frames.first);
     RunSummary summary;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/doubled_surface.hpp"
 #include "eval/odometry_metrics.hpp"
 #include "loop_closure/loop_evaluation.hpp"
 #include "pipelines/odometry/odometry_pipeline.hpp"
@@ -69,4 +70,39 @@ TEST_CASE("slam/frame_to_map.yaml closes a small simulated loop without a false 
     CHECK(loops.max_translation_error < 0.05);
     CHECK(ate_optimized < 0.04);
     CHECK(ate_optimized < 0.5 * ate_online);
+}
+
+// configs/slam/realtime.yaml on the same small loop: the TSDF block mesh at the online poses
+// (the odometry alone, as without rebuild_mesh) meshes the start a second time beside its
+// evicted first pass; re-fused from the keyframes at their optimised poses (rebuild_mesh), the
+// return fuses into the first pass. Doubled surface as `lidarmesh evaluate map` measures it.
+TEST_CASE("slam/realtime.yaml re-fuses its mesh at the optimised poses without doubled surface",
+          "[loop_closure][pipeline][maps]") {
+    const sim::Simulator city(smallLoop());
+    PipelineConfig config =
+        PipelineConfig::load(std::string(LIDARMESH_SOURCE_DIR) + "/configs/slam/realtime.yaml");
+    config.normals = ConfigNode::parse("{type: range_image, width: 1000, height: 32}");
+    OdometryPipeline pipeline(config);
+    for (std::size_t i = 0; i < city.numFrames(); ++i) pipeline.processFrame(city.frame(i).scan);
+    // The online map's mesh: every evicted tile and the blocks still in the TSDF.
+    const TriangleMesh online = *pipeline.map().mesh();
+    pipeline.finishLoopClosure();
+    REQUIRE(pipeline.loopCloser()->times().optimizations > 0);
+    REQUIRE(pipeline.meshRebuildKeyframes() == pipeline.loopCloser()->keyframes().size());
+    pipeline.map().finish();
+    const TriangleMesh rebuilt = *pipeline.map().mesh();
+
+    MapMetricsConfig metrics;
+    const DoubledSurface before = evaluateDoubledSurface(online, metrics);
+    const DoubledSurface after = evaluateDoubledSurface(rebuilt, metrics);
+    INFO("doubled surface online " << before.percent << " % of " << before.mesh_area
+                                   << " m2, re-fused " << after.percent << " % of "
+                                   << after.mesh_area << " m2; re-fusion "
+                                   << pipeline.meshRebuildSeconds() << " s");
+    CHECK(before.percent > 2.0);
+    CHECK(after.percent < 0.5);
+    CHECK(after.percent < 0.2 * before.percent);
+    // One surface: the re-fused mesh covers the world with no more area than the online one
+    // less its second layer.
+    CHECK(after.mesh_area < before.mesh_area - 0.25 * before.doubled_area);
 }
