@@ -7,12 +7,9 @@
 
 #include <catch2/catch.hpp>
 
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
-#include "eval/doubled_surface.hpp"
 #include "eval/odometry_metrics.hpp"
 #include "loop_closure/loop_evaluation.hpp"
 #include "pipelines/odometry/odometry_pipeline.hpp"
@@ -72,59 +69,4 @@ TEST_CASE("slam/frame_to_map.yaml closes a small simulated loop without a false 
     CHECK(loops.max_translation_error < 0.05);
     CHECK(ate_optimized < 0.04);
     CHECK(ate_optimized < 0.5 * ate_online);
-}
-
-// configs/slam/realtime.yaml on the same small loop, with a drift in pitch injected (scan i
-// turned by i x 4e-6 rad about the sensor's y axis (pitch), 0.09 deg at the end: the odometry follows
-// the turned scans, so its poses climb about 0.3 m by the return, as a real drift would). The
-// TSDF block mesh at the online poses (the odometry alone: rebuild_map is false, so the online
-// map is realtime.yaml's) meshes the start a second time beside its evicted first pass;
-// re-fused from the keyframes at their optimised poses (rebuild_mesh), it is one surface.
-// Doubled surface as `lidarmesh evaluate map` measures it; final tiles not decimated, to keep
-// the test short.
-// Hidden ([.]): as it stands its premise fails - measured at 31f4d9e the online mesh doubles
-// only 0.008 % of its 17,889 m^2 (the re-fused one 0.0008 %), so the injected drift does not
-// yet double the start; it needs a drift that does (or a loop whose first pass is evicted
-// earlier) before it can join the suite. About 50 s of CPU.
-TEST_CASE("slam/realtime.yaml re-fuses its mesh at the optimised poses without doubled surface",
-          "[.][loop_closure_mesh]") {
-    const sim::Simulator city(smallLoop());
-    const std::filesystem::path yaml =
-        std::filesystem::temp_directory_path() / "lidarmesh_test_slam_realtime.yaml";
-    {
-        std::ofstream out(yaml);
-        out << "base: " << LIDARMESH_SOURCE_DIR << "/configs/slam/realtime.yaml\n"
-            << "normals: {type: range_image, width: 1000, height: 32}\n"
-            << "map: {global_mesh: {max_error: 0.0}}\n";
-    }
-    const PipelineConfig config = PipelineConfig::load(yaml.string());
-    std::filesystem::remove(yaml);
-    OdometryPipeline pipeline(config);
-    for (std::size_t i = 0; i < city.numFrames(); ++i) {
-        Scan scan = city.frame(i).scan;
-        const Eigen::Matrix3d tilt =
-            Eigen::AngleAxisd(4e-6 * static_cast<double>(i), Eigen::Vector3d::UnitY())
-                .toRotationMatrix();
-        for (auto& p : scan.points) p = tilt * p;
-        for (auto& n : scan.normals) n = tilt * n;
-        pipeline.processFrame(scan);
-    }
-    // The online map's mesh: every evicted tile and the blocks still in the TSDF.
-    const TriangleMesh online = *pipeline.map().mesh();
-    pipeline.finishLoopClosure();
-    REQUIRE(pipeline.loopCloser()->times().optimizations > 0);
-    REQUIRE(pipeline.meshRebuildKeyframes() == pipeline.loopCloser()->keyframes().size());
-    pipeline.map().finish();
-    const TriangleMesh rebuilt = *pipeline.map().mesh();
-
-    MapMetricsConfig metrics;
-    const DoubledSurface before = evaluateDoubledSurface(online, metrics);
-    const DoubledSurface after = evaluateDoubledSurface(rebuilt, metrics);
-    INFO("doubled surface online " << before.percent << " % of " << before.mesh_area
-                                   << " m2, re-fused " << after.percent << " % of "
-                                   << after.mesh_area << " m2; re-fusion "
-                                   << pipeline.meshRebuildSeconds() << " s");
-    CHECK(before.percent > 2.0);
-    CHECK(after.percent < 0.5);
-    CHECK(after.percent < 0.2 * before.percent);
 }
