@@ -218,7 +218,9 @@ TileResult decimateSingleTile(const TriangleMesh& mesh, const std::vector<int>& 
     const std::vector<bool> every_vertex(local.vertices.size(), true);
     TriangleMesh candidate;
     candidate.vertices = local.vertices;
-    double target = max_error;
+    // Half the bound first: meshoptimizer's quadric error at the bound itself gave a result
+    // beyond it in 193 of 219 tiles (mesh_decimation.hpp), a simplification and a check wasted.
+    double target = 0.5 * max_error;
     for (int attempt = 0; attempt < kMaxAttempts; ++attempt, target *= 0.5) {
         ++result.attempts;
         const std::size_t count = meshopt_simplify(

@@ -14,7 +14,8 @@
 // measuring the symmetric Hausdorff distance between input and output on samples (vertices,
 // edge midpoints and centroids of each mesh, against the other's triangles), and the
 // simplification is repeated with half the target until the measured distance is within
-// `max_error`. This is done tile by tile (columns `tile` metres square, in parallel, each tile's
+// `max_error`. The first target is half the bound: at the bound itself the result missed it in
+// 193 of 219 tiles of a 150-frame city mesh (by 1.5x at the median). This is done tile by tile (columns `tile` metres square, in parallel, each tile's
 // cut locked like a border), because on a mapped surface a few folds and specks, where the quadrics
 // underestimate, exceed any target (measured on a 10-scan TSDF mesh: 2.4-5 cm at targets from 1 cm
 // down to 0.2 mm): after 6 halvings their tile is split into quarters, each decimated on its
