@@ -9,7 +9,7 @@
 #   lidarmesh bench odometry --config configs/realtime.yaml --frames 150 --no-stage-benchmarks
 #     frame 73.6 ms median, 105 ms p95 (registration 14 ms, 4 ICP iterations; map 57-62 ms:
 #     integration 30, extraction 12, commit 19); drift 0.039 %, ATE 1.7 cm; finish() 3.1 s
-#     (1.85-1.92 s at eb5fd91: a cheaper decimation check, evictions in 2 x 2 tile groups)
+#     (1.70-1.85 s at e2df69a: a cheaper decimation check, evictions in 2 x 2 tile groups)
 #   seed 2: drift 0.025 %, ATE 1.2 cm; no frame at the 15-iteration cap on either seed
 #   lidarmesh evaluate map: F@10cm 84.7 / 84.5 %, precision 93.6 / 92.9 %, accuracy 3.7 /
 #     3.4 cm (seeds 1 / 2)
