@@ -11,7 +11,6 @@
 #include <unordered_map>
 
 #include <meshoptimizer.h>
-#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "core/radix_sort.hpp"
