@@ -64,8 +64,10 @@ std::optional<std::vector<Eigen::Vector3d>> binaryPlyPositions(const std::string
         }
         stride += io_detail::plySizeOf(property.type);
     }
-    if (found != 7 || stride == 0) return std::nullopt;
-    if (bytes.size() < header.body_offset + vertex.count * stride) return std::nullopt;
+    if (found != 7 || stride == 0 || bytes.size() < header.body_offset) return std::nullopt;
+    // A body shorter than its rows (or a count so large it overflows) is the general reader's
+    // to report.
+    if (vertex.count > (bytes.size() - header.body_offset) / stride) return std::nullopt;
     std::vector<Eigen::Vector3d> points(vertex.count);
     const char* body = bytes.data() + header.body_offset;
     tbb::parallel_for(std::size_t{0}, vertex.count, [&](std::size_t i) {
