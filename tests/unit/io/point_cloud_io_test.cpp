@@ -164,4 +164,11 @@ TEST_CASE("io: readPointCloud reads every PLY layout as the scan reader does", "
         "property float z\nproperty double x\nproperty short tag\nproperty float y\nend_header\n",
         rows.substr(0, rows.size() - 5));
     CHECK_THROWS_WITH(readPointCloud(cut), Catch::Contains("cut.ply"));
+    // A count whose rows would overflow the size: the same error, no allocation of them.
+    const std::string huge = write(
+        "huge.ply",
+        "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999999999\n"
+        "property float x\nproperty float y\nproperty float z\nend_header\n",
+        std::string(12, '\0'));
+    CHECK_THROWS_WITH(readPointCloud(huge), Catch::Contains("huge.ply"));
 }
