@@ -1,7 +1,5 @@
 #include "io/point_cloud_io.hpp"
 
-#include <cstdint>
-#include <cstring>
 #include <optional>
 
 #include <tbb/parallel_for.h>
@@ -16,25 +14,6 @@
 namespace lidarmesh {
 
 namespace {
-
-double valueAt(const char* p, io_detail::PlyType type) {
-    using io_detail::PlyType;
-    auto get = [p](auto v) {
-        std::memcpy(&v, p, sizeof v);
-        return static_cast<double>(v);
-    };
-    switch (type) {
-        case PlyType::Int8: return get(std::int8_t{});
-        case PlyType::UInt8: return get(std::uint8_t{});
-        case PlyType::Int16: return get(std::int16_t{});
-        case PlyType::UInt16: return get(std::uint16_t{});
-        case PlyType::Int32: return get(std::int32_t{});
-        case PlyType::UInt32: return get(std::uint32_t{});
-        case PlyType::Float32: return get(float{});
-        case PlyType::Float64: return get(double{});
-    }
-    return 0.0;
-}
 
 // The positions of a binary little-endian PLY whose first element is a vertex element of
 // fixed-size rows (no list property) with x, y and z, read straight from its rows in parallel;
@@ -72,7 +51,7 @@ std::optional<std::vector<Eigen::Vector3d>> binaryPlyPositions(const std::string
     const char* body = bytes.data() + header.body_offset;
     tbb::parallel_for(std::size_t{0}, vertex.count, [&](std::size_t i) {
         const char* row = body + i * stride;
-        for (int a = 0; a < 3; ++a) points[i][a] = valueAt(row + offset[a], type[a]);
+        for (int a = 0; a < 3; ++a) points[i][a] = io_detail::plyDecode(type[a], row + offset[a]);
     });
     return points;
 }

@@ -1,10 +1,12 @@
 #include "io/detail/ply_header.hpp"
 
+#include <cstdint>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/detail/binary.hpp"
 
 namespace lidarmesh::io_detail {
 
@@ -140,6 +142,28 @@ std::size_t plySizeOf(PlyType type) {
             return 8;
     }
     return 0;
+}
+
+double plyDecode(PlyType type, const char* bytes) {
+    switch (type) {
+        case PlyType::Int8:
+            return loadLittleEndian<std::int8_t>(bytes);
+        case PlyType::UInt8:
+            return loadLittleEndian<std::uint8_t>(bytes);
+        case PlyType::Int16:
+            return loadLittleEndian<std::int16_t>(bytes);
+        case PlyType::UInt16:
+            return loadLittleEndian<std::uint16_t>(bytes);
+        case PlyType::Int32:
+            return loadLittleEndian<std::int32_t>(bytes);
+        case PlyType::UInt32:
+            return loadLittleEndian<std::uint32_t>(bytes);
+        case PlyType::Float32:
+            return loadLittleEndian<float>(bytes);
+        case PlyType::Float64:
+            return loadLittleEndian<double>(bytes);
+    }
+    return 0.0;
 }
 
 }  // namespace lidarmesh::io_detail

@@ -21,6 +21,9 @@ struct PlyHeader {
 
 // Bytes of one binary value of `type`.
 std::size_t plySizeOf(PlyType type);
+// The value of `type` whose little-endian bytes start at `bytes`, as a double (exact for every
+// PLY scalar type).
+double plyDecode(PlyType type, const char* bytes);
 
 // The header at the start of `bytes` (the whole file). DataError naming `path` and the header
 // line for an unknown keyword, format or type, a malformed line, or a missing end_header.

@@ -4,10 +4,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdint>
 
 #include "core/error.hpp"
-#include "io/detail/binary.hpp"
 #include "io/detail/files.hpp"
 #include "io/detail/ply_header.hpp"
 
@@ -17,28 +15,6 @@ namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
     throw DataError(path + ": " + what);
-}
-
-double decode(PlyType type, const char* bytes) {
-    switch (type) {
-        case PlyType::Int8:
-            return loadLittleEndian<std::int8_t>(bytes);
-        case PlyType::UInt8:
-            return loadLittleEndian<std::uint8_t>(bytes);
-        case PlyType::Int16:
-            return loadLittleEndian<std::int16_t>(bytes);
-        case PlyType::UInt16:
-            return loadLittleEndian<std::uint16_t>(bytes);
-        case PlyType::Int32:
-            return loadLittleEndian<std::int32_t>(bytes);
-        case PlyType::UInt32:
-            return loadLittleEndian<std::uint32_t>(bytes);
-        case PlyType::Float32:
-            return loadLittleEndian<float>(bytes);
-        case PlyType::Float64:
-            return loadLittleEndian<double>(bytes);
-    }
-    return 0.0;
 }
 
 class BinaryCursor {
@@ -53,7 +29,7 @@ public:
         std::copy_n(bytes_.data() + at_, n, buf);
         if (swap_) std::reverse(buf, buf + n);
         at_ += n;
-        value = decode(type, buf);
+        value = plyDecode(type, buf);
         return true;
     }
     void beginItem(const PlyElement& /*element*/) {}
