@@ -58,15 +58,25 @@ std::uint64_t cornersHash(const std::array<int, 3>& t) {
     return h;
 }
 
-// Calls f(first, last) for each run of equal keys of the sorted pairs.
-template <class F>
-void forEachRun(const std::vector<std::pair<std::uint64_t, int>>& sorted, F&& f) {
-    for (std::size_t first = 0; first < sorted.size();) {
+// Each listed index's first copy: the first index, in the order listed, with the same hash
+// that same(a, b) says it equals (itself if none before it); -1 for indices not listed. By a
+// stable radix sort on the hash, so a run of equal hashes keeps the order listed.
+template <class Same>
+std::vector<int> firstCopies(std::vector<std::pair<std::uint64_t, int>> pairs, std::size_t size,
+                             Same same) {
+    radixSort(pairs, [](const std::pair<std::uint64_t, int>& e) { return e.first; });
+    std::vector<int> first_of(size, -1);
+    for (std::size_t first = 0; first < pairs.size();) {
         std::size_t last = first + 1;
-        while (last < sorted.size() && sorted[last].first == sorted[first].first) ++last;
-        f(first, last);
+        while (last < pairs.size() && pairs[last].first == pairs[first].first) ++last;
+        for (std::size_t k = first; k < last; ++k) {
+            std::size_t j = first;
+            while (!same(pairs[j].second, pairs[k].second)) ++j;  // stops at k at the latest
+            first_of[pairs[k].second] = pairs[j].second;
+        }
         first = last;
     }
+    return first_of;
 }
 
 void recomputeNormals(TriangleMesh& mesh, bool vertex_normals) {
@@ -91,18 +101,10 @@ TriangleMesh weldVertices(const TriangleMesh& mesh) {
     const auto& p = mesh.vertices;
     std::vector<std::pair<std::uint64_t, int>> order(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = {positionHash(p[i]), static_cast<int>(i)};
-    radixSort(order, [](const std::pair<std::uint64_t, int>& e) { return e.first; });
-    std::vector<int> remap(n);
+    const std::vector<int> remap =
+        firstCopies(std::move(order), n, [&p](int a, int b) { return p[a] == p[b]; });
     std::vector<bool> keep(n, false);
-    forEachRun(order, [&](std::size_t first, std::size_t last) {
-        for (std::size_t k = first; k < last; ++k) {
-            const int v = order[k].second;
-            std::size_t j = first;
-            while (p[order[j].second] != p[v]) ++j;  // stops at k at the latest
-            remap[v] = order[j].second;
-            if (j == k) keep[v] = true;
-        }
-    });
+    for (std::size_t v = 0; v < n; ++v) keep[v] = remap[v] == static_cast<int>(v);
     // The triangles' first copies, in their order: the same by hash of their welded corners
     // (canonical rotation), then exactly, lowest index first.
     std::vector<std::array<int, 3>> welded(mesh.triangles.size());
@@ -115,24 +117,14 @@ TriangleMesh weldVertices(const TriangleMesh& mesh) {
         welded[i] = canonical(w);
         candidates.emplace_back(cornersHash(welded[i]), static_cast<int>(i));
     }
-    std::vector<bool> first_copy(mesh.triangles.size(), false);
-    {
-        std::vector<std::pair<std::uint64_t, int>> sorted = candidates;
-        radixSort(sorted, [](const std::pair<std::uint64_t, int>& e) { return e.first; });
-        forEachRun(sorted, [&](std::size_t first, std::size_t last) {
-            for (std::size_t k = first; k < last; ++k) {
-                const int i = sorted[k].second;
-                std::size_t j = first;
-                while (welded[sorted[j].second] != welded[i]) ++j;
-                if (j == k) first_copy[i] = true;
-            }
-        });
-    }
+    const std::vector<int> first_copy =
+        firstCopies(candidates, mesh.triangles.size(),
+                    [&welded](int a, int b) { return welded[a] == welded[b]; });
     TriangleMesh out = mesh;
     out.triangles.clear();
     out.triangle_normals.clear();
     for (const auto& [hash, i] : candidates) {
-        if (!first_copy[i]) continue;
+        if (first_copy[i] != i) continue;
         const auto& t = mesh.triangles[i];
         out.triangles.emplace_back(remap[t[0]], remap[t[1]], remap[t[2]]);
     }

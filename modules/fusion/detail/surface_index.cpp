@@ -69,12 +69,7 @@ SurfaceIndex::SurfaceIndex(const TriangleMesh& mesh, const std::vector<int>& ids
         for (int x = a.x(); x <= b.x(); ++x) {
             for (int y = a.y(); y <= b.y(); ++y) {
                 for (int z = a.z(); z <= b.z(); ++z) {
-                    const std::uint64_t key =
-                        (static_cast<std::uint64_t>(x) * static_cast<std::uint64_t>(box_size_.y()) +
-                         static_cast<std::uint64_t>(y)) *
-                            static_cast<std::uint64_t>(box_size_.z()) +
-                        static_cast<std::uint64_t>(z);
-                    filed.emplace_back(key, static_cast<int>(slot));
+                    filed.emplace_back(keyOf({x, y, z}), static_cast<int>(slot));
                 }
             }
         }
@@ -92,14 +87,17 @@ SurfaceIndex::SurfaceIndex(const TriangleMesh& mesh, const std::vector<int>& ids
     cell_start_.push_back(static_cast<std::uint32_t>(filed.size()));
 }
 
+std::uint64_t SurfaceIndex::keyOf(const Eigen::Vector3i& c) const {
+    return (static_cast<std::uint64_t>(c.x()) * static_cast<std::uint64_t>(box_size_.y()) +
+            static_cast<std::uint64_t>(c.y())) *
+               static_cast<std::uint64_t>(box_size_.z()) +
+           static_cast<std::uint64_t>(c.z());
+}
+
 std::pair<const int*, const int*> SurfaceIndex::cellSlots(const Eigen::Vector3d& p) const {
     const Eigen::Vector3i c = cellOf(p) - box_lo_;
     if ((c.array() < 0).any() || (c.array() >= box_size_.array()).any()) return {nullptr, nullptr};
-    const std::uint64_t key =
-        (static_cast<std::uint64_t>(c.x()) * static_cast<std::uint64_t>(box_size_.y()) +
-         static_cast<std::uint64_t>(c.y())) *
-            static_cast<std::uint64_t>(box_size_.z()) +
-        static_cast<std::uint64_t>(c.z());
+    const std::uint64_t key = keyOf(c);
     const auto it = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), key);
     if (it == cell_keys_.end() || *it != key) return {nullptr, nullptr};
     const std::size_t k = static_cast<std::size_t>(it - cell_keys_.begin());

@@ -47,6 +47,8 @@ public:
 
 private:
     Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const;
+    // The key of a cell given relative to box_lo_ (inside the box).
+    std::uint64_t keyOf(const Eigen::Vector3i& cell) const;
     // The slots filed under p's cell: [first, last) of slots_, empty outside the box.
     std::pair<const int*, const int*> cellSlots(const Eigen::Vector3d& p) const;
 

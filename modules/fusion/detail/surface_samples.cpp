@@ -62,16 +62,15 @@ std::vector<Eigen::Vector3d> surfaceSamples(const TriangleMesh& from, const Mesh
                                             const std::vector<bool>& from_vertex_shared) {
     const auto& p = from.vertices;
     // The keys of `from` that `other` lacks: one merge of two sorted lists.
-    auto unshared = [other](const std::vector<std::uint64_t>& mine,
-                            const std::vector<std::uint64_t>& theirs) {
-        if (!other) return mine;
+    auto unshared = [](const std::vector<std::uint64_t>& mine,
+                       const std::vector<std::uint64_t>& theirs) {
         std::vector<std::uint64_t> left;
         std::set_difference(mine.begin(), mine.end(), theirs.begin(), theirs.end(),
                             std::back_inserter(left));
         return left;
     };
     const std::vector<std::uint64_t> edges =
-        unshared(from_parts.edges(), other ? other->edges() : from_parts.edges());
+        other ? unshared(from_parts.edges(), other->edges()) : from_parts.edges();
     const std::vector<std::uint64_t> triangles =
         other ? unshared(from_parts.triangles(), other->triangles()) : std::vector<std::uint64_t>{};
     std::vector<Eigen::Vector3d> samples;
