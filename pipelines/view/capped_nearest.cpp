@@ -35,15 +35,18 @@ CappedNearest::CappedNearest(const std::vector<Eigen::Vector3d>& points, double 
     int index_bits = 1, key_bits = 1;
     while ((std::uint64_t{1} << index_bits) < points.size()) ++index_bits;
     while (key_bits < 64 && (std::uint64_t{1} << key_bits) < cells) ++key_bits;
+    // Each point's cell, then the points in cell order.
     std::vector<std::uint64_t> cell_of(points.size());
+    tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
+        Eigen::Vector3i c;
+        cellOf(points[i], c);
+        cell_of[i] = keyOf(c);
+    });
     std::vector<std::uint32_t> index(points.size());
     if (index_bits + key_bits <= 64) {
         std::vector<std::uint64_t> packed(points.size());
-        tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
-            Eigen::Vector3i c;
-            cellOf(points[i], c);
-            packed[i] = (keyOf(c) << index_bits) | i;
-        });
+        tbb::parallel_for(std::size_t{0}, points.size(),
+                          [&](std::size_t i) { packed[i] = (cell_of[i] << index_bits) | i; });
         radixSort(packed, [index_bits](std::uint64_t v) { return v >> index_bits; });
         const std::uint64_t mask = (std::uint64_t{1} << index_bits) - 1;
         tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
@@ -52,11 +55,9 @@ CappedNearest::CappedNearest(const std::vector<Eigen::Vector3d>& points, double 
         });
     } else {
         std::vector<std::pair<std::uint64_t, std::uint32_t>> order(points.size());
-        tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
-            Eigen::Vector3i c;
-            cellOf(points[i], c);
-            order[i] = {keyOf(c), static_cast<std::uint32_t>(i)};
-        });
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            order[i] = {cell_of[i], static_cast<std::uint32_t>(i)};
+        }
         radixSort(order, [](const std::pair<std::uint64_t, std::uint32_t>& e) { return e.first; });
         for (std::size_t i = 0; i < order.size(); ++i) {
             cell_of[i] = order[i].first;
